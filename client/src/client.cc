@@ -1,0 +1,211 @@
+#include "psoloc/client/client.h"
+
+#include <grpcpp/grpcpp.h>
+
+#include <utility>
+
+#include "client/src/connection.h"
+#include "client/src/proto_convert.h"
+#include "client/src/session_impl.h"
+#include "psoloc/v1/map_service.grpc.pb.h"
+#include "psoloc/v1/session_service.grpc.pb.h"
+
+namespace psoloc::client {
+
+std::unique_ptr<grpc::ClientContext> make_context(const Connection& connection,
+                                                  bool with_deadline) {
+  auto context = std::make_unique<grpc::ClientContext>();
+  if (!connection.bearer_token.empty()) {
+    context->AddMetadata("authorization", "Bearer " + connection.bearer_token);
+  }
+  if (with_deadline) {
+    context->set_deadline(std::chrono::system_clock::now() + connection.call_deadline);
+  }
+  return context;
+}
+
+class Client::Impl {
+ public:
+  Impl(ClientOptions options, std::shared_ptr<const Connection> connection)
+      : options_(std::move(options)),
+        connection_(std::move(connection)),
+        maps_(v1::MapService::NewStub(connection_->channel)),
+        sessions_(v1::SessionService::NewStub(connection_->channel)) {}
+
+  // One unary call: fresh context with token and deadline, status converted.
+  template <typename Stub, typename Request, typename Response>
+  Status call(Stub* stub,
+              grpc::Status (Stub::*method)(grpc::ClientContext*, const Request&, Response*),
+              const Request& request, Response* response) {
+    std::unique_ptr<grpc::ClientContext> context = make_context(*connection_, true);
+    return from_grpc((stub->*method)(context.get(), request, response));
+  }
+
+  ClientOptions options_;
+  std::shared_ptr<const Connection> connection_;
+  std::unique_ptr<v1::MapService::Stub> maps_;
+  std::unique_ptr<v1::SessionService::Stub> sessions_;
+};
+
+StatusOr<std::unique_ptr<Client>> Client::create(const ClientOptions& options) {
+  if (options.address.empty()) {
+    return make_status(StatusCode::kInvalidArgument, "client.address is empty");
+  }
+  if (options.call_deadline.count() <= 0) {
+    return make_status(StatusCode::kInvalidArgument,
+                       "client.call_deadline is " + std::to_string(options.call_deadline.count()) +
+                           " ms, must be > 0");
+  }
+  if (Status s = validate(options.reconnect); !s.ok()) return s;
+  if (options.bearer_token.find_first_of("\r\n") != std::string::npos) {
+    return make_status(StatusCode::kInvalidArgument, "client.bearer_token contains a line break");
+  }
+
+  std::shared_ptr<grpc::ChannelCredentials> credentials;
+  if (options.tls_root_cert_pem.has_value()) {
+    grpc::SslCredentialsOptions ssl;
+    ssl.pem_root_certs = *options.tls_root_cert_pem;
+    credentials = grpc::SslCredentials(ssl);
+  } else {
+    credentials = grpc::InsecureChannelCredentials();
+  }
+  // The channel's own reconnect backoff follows the session policy, so a restarted
+  // server is reachable again as soon as the session retries (gRPC's default caps
+  // at 120 s).
+  grpc::ChannelArguments args;
+  const auto to_int = [](std::chrono::milliseconds ms) {
+    return static_cast<int>(std::min<int64_t>(ms.count(), INT32_MAX));
+  };
+  args.SetInt(GRPC_ARG_INITIAL_RECONNECT_BACKOFF_MS,
+              std::max(1, to_int(options.reconnect.initial_delay)));
+  args.SetInt(GRPC_ARG_MIN_RECONNECT_BACKOFF_MS,
+              std::max(1, to_int(options.reconnect.initial_delay)));
+  args.SetInt(GRPC_ARG_MAX_RECONNECT_BACKOFF_MS, std::max(1, to_int(options.reconnect.max_delay)));
+  auto connection = std::make_shared<Connection>();
+  connection->channel = grpc::CreateCustomChannel(options.address, credentials, args);
+  connection->bearer_token = options.bearer_token;
+  connection->call_deadline = options.call_deadline;
+  return std::unique_ptr<Client>(
+      new Client(std::make_unique<Impl>(options, std::move(connection))));
+}
+
+Client::Client(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+Client::~Client() = default;
+
+const ClientOptions& Client::options() const { return impl_->options_; }
+
+StatusOr<v1::PutMapResponse> Client::put_map(const v1::Map& map) {
+  v1::PutMapRequest request;
+  *request.mutable_map() = map;
+  v1::PutMapResponse response;
+  if (Status s = impl_->call(impl_->maps_.get(), &v1::MapService::Stub::PutMap, request, &response);
+      !s.ok()) {
+    return s;
+  }
+  return response;
+}
+
+StatusOr<v1::Map> Client::get_map(const std::string& name) {
+  v1::GetMapRequest request;
+  request.set_name(name);
+  v1::GetMapResponse response;
+  if (Status s = impl_->call(impl_->maps_.get(), &v1::MapService::Stub::GetMap, request, &response);
+      !s.ok()) {
+    return s;
+  }
+  return std::move(*response.mutable_map());
+}
+
+StatusOr<std::vector<v1::MapInfo>> Client::list_maps() {
+  v1::ListMapsResponse response;
+  if (Status s = impl_->call(impl_->maps_.get(), &v1::MapService::Stub::ListMaps,
+                             v1::ListMapsRequest(), &response);
+      !s.ok()) {
+    return s;
+  }
+  return std::vector<v1::MapInfo>(response.maps().begin(), response.maps().end());
+}
+
+Status Client::delete_map(const std::string& name) {
+  v1::DeleteMapRequest request;
+  request.set_name(name);
+  v1::DeleteMapResponse response;
+  return impl_->call(impl_->maps_.get(), &v1::MapService::Stub::DeleteMap, request, &response);
+}
+
+StatusOr<v1::SessionInfo> Client::create_session(const std::string& map_name,
+                                                 const v1::SessionConfig& config) {
+  v1::CreateSessionRequest request;
+  request.set_map_name(map_name);
+  *request.mutable_config() = config;
+  v1::CreateSessionResponse response;
+  if (Status s = impl_->call(impl_->sessions_.get(), &v1::SessionService::Stub::CreateSession,
+                             request, &response);
+      !s.ok()) {
+    return s;
+  }
+  return std::move(*response.mutable_session());
+}
+
+StatusOr<v1::SessionInfo> Client::get_session(const std::string& id) {
+  v1::GetSessionRequest request;
+  request.set_id(id);
+  v1::GetSessionResponse response;
+  if (Status s = impl_->call(impl_->sessions_.get(), &v1::SessionService::Stub::GetSession, request,
+                             &response);
+      !s.ok()) {
+    return s;
+  }
+  return std::move(*response.mutable_session());
+}
+
+StatusOr<std::vector<v1::SessionInfo>> Client::list_sessions() {
+  v1::ListSessionsResponse response;
+  if (Status s = impl_->call(impl_->sessions_.get(), &v1::SessionService::Stub::ListSessions,
+                             v1::ListSessionsRequest(), &response);
+      !s.ok()) {
+    return s;
+  }
+  return std::vector<v1::SessionInfo>(response.sessions().begin(), response.sessions().end());
+}
+
+StatusOr<v1::SessionInfo> Client::close_session(const std::string& id) {
+  v1::CloseSessionRequest request;
+  request.set_id(id);
+  v1::CloseSessionResponse response;
+  if (Status s = impl_->call(impl_->sessions_.get(), &v1::SessionService::Stub::CloseSession,
+                             request, &response);
+      !s.ok()) {
+    return s;
+  }
+  return std::move(*response.mutable_session());
+}
+
+StatusOr<v1::LocalizeOnceResponse> Client::localize_once(const v1::LocalizeOnceRequest& request) {
+  v1::LocalizeOnceResponse response;
+  if (Status s = impl_->call(impl_->sessions_.get(), &v1::SessionService::Stub::LocalizeOnce,
+                             request, &response);
+      !s.ok()) {
+    return s;
+  }
+  return response;
+}
+
+StatusOr<std::unique_ptr<Session>> Client::attach_session(const std::string& id,
+                                                          SessionOptions options) {
+  if (id.empty()) return make_status(StatusCode::kInvalidArgument, "session id is empty");
+  if (Status s = validate(options.backoff); !s.ok()) return s;
+  auto impl = std::make_shared<Session::Impl>(impl_->connection_, id, std::move(options));
+  impl->start();
+  return std::make_unique<Session>(std::move(impl));
+}
+
+StatusOr<std::unique_ptr<Session>> Client::start_session(const std::string& map_name,
+                                                         const v1::SessionConfig& config,
+                                                         SessionOptions options) {
+  StatusOr<v1::SessionInfo> info = create_session(map_name, config);
+  if (!info.ok()) return info.status();
+  return attach_session(info->id(), std::move(options));
+}
+
+}  // namespace psoloc::client

@@ -1,0 +1,123 @@
+#include "client/src/proto_convert.h"
+
+#include <cmath>
+#include <limits>
+#include <string>
+
+namespace psoloc::client {
+namespace {
+
+void to_proto(const Pose2& pose, v1::Pose2* out) {
+  out->set_x(pose.x);
+  out->set_y(pose.y);
+  out->set_theta(pose.theta);
+}
+
+Pose2 from_proto(const v1::Pose2& pose) { return {pose.x(), pose.y(), pose.theta()}; }
+
+LocalizationStatus from_proto(v1::LocalizationStatus status) {
+  switch (status) {
+    case v1::STATUS_NEED_MORE_DATA:
+      return LocalizationStatus::kNeedMoreData;
+    case v1::STATUS_LOCALIZED:
+      return LocalizationStatus::kLocalized;
+    case v1::STATUS_UNVERIFIED:
+      return LocalizationStatus::kUnverified;
+    case v1::STATUS_LOST:
+      return LocalizationStatus::kLost;
+    default:
+      return LocalizationStatus::kUnspecified;
+  }
+}
+
+Status invalid(std::string message) {
+  return make_status(StatusCode::kInvalidArgument, std::move(message));
+}
+
+}  // namespace
+
+void to_proto(const Scan& scan, v1::Scan* out) {
+  out->Clear();
+  for (const Laser& laser : scan.lasers) {
+    v1::Laser* l = out->add_lasers();
+    to_proto(laser.mount, l->mutable_mount());
+    l->set_angle_min(laser.angle_min_rad);
+    l->set_angle_increment(laser.angle_increment_rad);
+    l->set_range_min(laser.range_min_m);
+    l->set_range_max(laser.range_max_m);
+    // NaN and inf both mean no return; the server rejects NaN on the wire (REP 117
+    // uses +inf), so NaN travels as +inf.
+    auto* ranges = l->mutable_ranges();
+    ranges->Reserve(static_cast<int>(laser.ranges_m.size()));
+    for (const float r : laser.ranges_m) {
+      ranges->AddAlreadyReserved(std::isnan(r) ? std::numeric_limits<float>::infinity() : r);
+    }
+  }
+}
+
+void to_proto(const OdometryDelta& delta, v1::OdometryDelta* out) {
+  out->set_dx(delta.dx_m);
+  out->set_dy(delta.dy_m);
+  out->set_dtheta(delta.dtheta_rad);
+}
+
+PoseEstimate from_proto(const v1::PoseEstimate& estimate) {
+  PoseEstimate out;
+  out.sequence = estimate.sequence();
+  out.timestamp_s = estimate.timestamp();
+  out.status = from_proto(estimate.status());
+  out.has_pose = estimate.has_pose();
+  out.pose = from_proto(estimate.pose());
+  out.fitness_m = estimate.fitness();
+  out.repeats = estimate.repeats();
+  out.evaluations = estimate.evaluations();
+  out.compute_ms = estimate.compute_ms();
+  out.dropped = estimate.dropped();
+  if (estimate.has_anchor()) {
+    out.anchor = AnchorPose{estimate.anchor_timestamp(), from_proto(estimate.anchor_pose())};
+  }
+  return out;
+}
+
+Status from_grpc(const grpc::Status& status) {
+  if (status.ok()) return Status::Ok();
+  return make_status(static_cast<StatusCode>(status.error_code()), status.error_message());
+}
+
+Status validate(const Scan& scan) {
+  if (!std::isfinite(scan.timestamp_s)) return invalid("scan.timestamp_s is not finite");
+  if (scan.lasers.empty()) return invalid("scan.lasers is empty, need at least one laser");
+  for (size_t i = 0; i < scan.lasers.size(); ++i) {
+    const Laser& laser = scan.lasers[i];
+    const std::string name = "scan.lasers[" + std::to_string(i) + "].";
+    if (!std::isfinite(laser.mount.x) || !std::isfinite(laser.mount.y) ||
+        !std::isfinite(laser.mount.theta)) {
+      return invalid(name + "mount is not finite");
+    }
+    if (laser.ranges_m.empty()) return invalid(name + "ranges_m is empty");
+    if (!std::isfinite(laser.angle_min_rad)) return invalid(name + "angle_min_rad is not finite");
+    if (!(laser.angle_increment_rad > 0.0) || !std::isfinite(laser.angle_increment_rad)) {
+      return invalid(name + "angle_increment_rad is " + std::to_string(laser.angle_increment_rad) +
+                     ", must be > 0");
+    }
+    if (!(laser.range_min_m >= 0.0) || !std::isfinite(laser.range_min_m)) {
+      return invalid(name + "range_min_m is " + std::to_string(laser.range_min_m) +
+                     ", must be >= 0");
+    }
+    if (!(laser.range_max_m > laser.range_min_m) || !std::isfinite(laser.range_max_m)) {
+      return invalid(name + "range_max_m is " + std::to_string(laser.range_max_m) +
+                     ", must be finite and > range_min_m");
+    }
+  }
+  return Status::Ok();
+}
+
+Status validate(const OdometryDelta& delta) {
+  if (!std::isfinite(delta.dx_m) || !std::isfinite(delta.dy_m) ||
+      !std::isfinite(delta.dtheta_rad)) {
+    return invalid("odometry is not finite");
+  }
+  return Status::Ok();
+}
+
+}  // namespace psoloc::client

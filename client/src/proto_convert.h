@@ -1,0 +1,25 @@
+#pragma once
+
+// SDK plain types <-> psoloc.v1 messages, and grpc::Status -> Status. Internal.
+
+#include <grpcpp/support/status.h>
+
+#include "psoloc/client/status.h"
+#include "psoloc/client/types.h"
+#include "psoloc/v1/session_service.pb.h"
+
+namespace psoloc::client {
+
+void to_proto(const Scan& scan, v1::Scan* out);
+void to_proto(const OdometryDelta& delta, v1::OdometryDelta* out);
+PoseEstimate from_proto(const v1::PoseEstimate& estimate);
+
+Status from_grpc(const grpc::Status& status);
+
+// Client-side check of a scan before it is queued: at least one laser with at least
+// one beam, finite mount, angle_increment > 0, 0 <= range_min < range_max. The
+// message names the field, e.g. "scan.lasers[1].angle_increment_rad is 0, must be > 0".
+Status validate(const Scan& scan);
+Status validate(const OdometryDelta& delta);
+
+}  // namespace psoloc::client

@@ -1,0 +1,340 @@
+#include "psoloc/client/session.h"
+
+#include <grpcpp/grpcpp.h>
+
+#include <condition_variable>
+#include <deque>
+#include <mutex>
+#include <thread>
+#include <utility>
+
+#include "client/src/connection.h"
+#include "client/src/proto_convert.h"
+#include "client/src/session_impl.h"
+#include "psoloc/client/se2.h"
+#include "psoloc/v1/session_service.grpc.pb.h"
+
+namespace psoloc::client {
+namespace {
+
+// Errors after which re-attaching can help. NOT_FOUND (session gone),
+// INVALID_ARGUMENT, UNAUTHENTICATED, PERMISSION_DENIED, ... are final.
+// FAILED_PRECONDITION is retried (bounded by the backoff): a server answers it while
+// the broken stream is still attached on its side. OK counts as
+// retryable: a server that ends the stream cleanly (shutdown) may come back, and a
+// closed session then fails the re-attach with NOT_FOUND.
+bool is_retryable(StatusCode code) {
+  switch (code) {
+    case StatusCode::kOk:
+    case StatusCode::kCancelled:
+    case StatusCode::kUnknown:
+    case StatusCode::kDeadlineExceeded:
+    case StatusCode::kAborted:
+    case StatusCode::kInternal:
+    case StatusCode::kUnavailable:
+    case StatusCode::kResourceExhausted:
+    case StatusCode::kFailedPrecondition:  // the old stream is still attached server-side
+      return true;
+    default:
+      return false;
+  }
+}
+
+}  // namespace
+
+Session::Impl::Impl(std::shared_ptr<const Connection> connection, std::string id,
+                    SessionOptions options)
+    : connection_(std::move(connection)),
+      stub_(v1::SessionService::NewStub(connection_->channel)),
+      id_(std::move(id)),
+      options_(std::move(options)) {
+  if (options_.max_queued_scans == 0) options_.max_queued_scans = 1;
+  if (options_.max_queued_poses == 0) options_.max_queued_poses = 1;
+}
+
+Session::Impl::~Impl() { close(); }
+
+void Session::Impl::start() {
+  manager_ = std::thread([this] { run(); });
+}
+
+StatusOr<uint64_t> Session::Impl::send(const Scan& scan, const OdometryDelta& odometry) {
+  if (Status s = validate(scan); !s.ok()) return s;
+  if (Status s = validate(odometry); !s.ok()) return s;
+  Outbound item;
+  item.timestamp_s = scan.timestamp_s;
+  item.odometry = odometry;
+  to_proto(scan, &item.scan);  // converted here, off the network thread's critical path
+  std::lock_guard lock(mu_);
+  if (state_ == SessionState::kFailed) return failure_;
+  if (closing_)
+    return make_status(StatusCode::kFailedPrecondition, "session " + id_ + " is closed");
+  item.sequence = next_sequence_++;
+  const uint64_t sequence = item.sequence;
+  pending_.push_back(std::move(item));
+  // While reconnecting keep only the newest scan; while connected bound the queue.
+  const size_t limit = state_ == SessionState::kReconnecting ? 1 : options_.max_queued_scans;
+  while (pending_.size() > limit) coalesce_oldest_locked();
+  cv_.notify_all();
+  return sequence;
+}
+
+void Session::Impl::coalesce_oldest_locked() {
+  // The oldest scan is never sent: the next one carries its motion as well.
+  Outbound& next = pending_[1];
+  next.odometry = compose(pending_.front().odometry, next.odometry);
+  pending_.pop_front();
+  ++stats_.coalesced;
+}
+
+StatusOr<PoseEstimate> Session::Impl::next_pose(std::chrono::milliseconds timeout) {
+  std::unique_lock lock(mu_);
+  const bool ready = pose_cv_.wait_for(lock, timeout, [&] {
+    return !poses_.empty() || state_ == SessionState::kFailed || stopped_;
+  });
+  if (!poses_.empty()) {
+    PoseEstimate estimate = std::move(poses_.front());
+    poses_.pop_front();
+    return estimate;
+  }
+  if (state_ == SessionState::kFailed) return failure_;
+  if (stopped_)
+    return make_status(StatusCode::kFailedPrecondition, "session " + id_ + " is closed");
+  (void)ready;
+  return make_status(StatusCode::kDeadlineExceeded,
+                     "no estimate within " + std::to_string(timeout.count()) + " ms");
+}
+
+Status Session::Impl::drain(std::chrono::milliseconds timeout) {
+  std::unique_lock lock(mu_);
+  pose_cv_.wait_for(lock, timeout, [&] {
+    return (pending_.empty() && resend_.empty() && in_flight_.empty()) ||
+           state_ == SessionState::kFailed || stopped_;
+  });
+  if (state_ == SessionState::kFailed) return failure_;
+  if (pending_.empty() && resend_.empty() && in_flight_.empty()) return Status::Ok();
+  if (stopped_)
+    return make_status(StatusCode::kFailedPrecondition, "session " + id_ + " is closed");
+  return make_status(StatusCode::kDeadlineExceeded,
+                     std::to_string(pending_.size() + resend_.size() + in_flight_.size()) +
+                         " scans still unanswered after " + std::to_string(timeout.count()) +
+                         " ms");
+}
+
+SessionState Session::Impl::state() const {
+  std::lock_guard lock(mu_);
+  return state_;
+}
+
+Status Session::Impl::failure() const {
+  std::lock_guard lock(mu_);
+  return failure_;
+}
+
+SessionStats Session::Impl::stats() const {
+  std::lock_guard lock(mu_);
+  return stats_;
+}
+
+void Session::Impl::close() {
+  {
+    std::lock_guard lock(mu_);
+    closing_ = true;
+    if (active_context_ != nullptr) active_context_->TryCancel();
+    cv_.notify_all();
+  }
+  if (manager_.joinable() && manager_.get_id() != std::this_thread::get_id()) manager_.join();
+}
+
+void Session::Impl::break_stream() {
+  std::lock_guard lock(mu_);
+  if (active_context_ != nullptr) active_context_->TryCancel();
+}
+
+void Session::Impl::set_state_locked(SessionState state, const Status& why,
+                                     std::vector<StateChange>* changes) {
+  if (state_ == state) return;
+  state_ = state;
+  changes->push_back({state, why});
+  pose_cv_.notify_all();
+}
+
+void Session::Impl::notify(std::vector<StateChange>* changes) {
+  if (options_.on_state) {
+    for (const StateChange& change : *changes) options_.on_state(change.state, change.why);
+  }
+  changes->clear();
+}
+
+void Session::Impl::read_loop(Stream* stream) {
+  v1::PoseEstimate message;
+  while (stream->Read(&message)) {
+    PoseEstimate estimate = from_proto(message);
+    {
+      std::lock_guard lock(mu_);
+      // Answers come in order; older unanswered scans were coalesced by the server.
+      while (!in_flight_.empty() && in_flight_.front().sequence <= estimate.sequence) {
+        in_flight_.pop_front();
+      }
+      answered_on_stream_ = true;
+      ++stats_.answered;
+      poses_.push_back(estimate);
+      while (poses_.size() > options_.max_queued_poses) poses_.pop_front();
+    }
+    pose_cv_.notify_all();
+    if (options_.on_pose) options_.on_pose(estimate);
+  }
+  std::lock_guard lock(mu_);
+  stream_ended_ = true;
+  cv_.notify_all();
+}
+
+StatusOr<uint64_t> Session::Impl::fetch_received_scans() {
+  v1::GetSessionRequest request;
+  request.set_id(id_);
+  v1::GetSessionResponse response;
+  std::unique_ptr<grpc::ClientContext> context = make_context(*connection_, true);
+  if (Status s = from_grpc(stub_->GetSession(context.get(), request, &response)); !s.ok()) {
+    return s;
+  }
+  return response.session().counters().scans();
+}
+
+Status Session::Impl::prepare_locked(std::unique_lock<std::mutex>& lock) {
+  if (!need_baseline_ && resend_.empty()) return Status::Ok();
+  lock.unlock();
+  StatusOr<uint64_t> received = fetch_received_scans();
+  lock.lock();
+  if (!received.ok()) return received.status();
+  if (need_baseline_) {
+    expected_received_ = *received;
+    need_baseline_ = false;
+  }
+  // The server received a prefix of what was written (one ordered stream). Scans it
+  // has were processed, their estimates lost (the server counts those in the next
+  // estimate's `dropped`); the rest go again, so no motion is lost or applied twice.
+  const uint64_t missing = expected_received_ > *received ? expected_received_ - *received : 0;
+  while (resend_.size() > missing) resend_.pop_front();
+  expected_received_ -= resend_.size();
+  return Status::Ok();
+}
+
+Status Session::Impl::stream_once(std::unique_lock<std::mutex>& lock,
+                                  std::vector<StateChange>* changes) {
+  std::unique_ptr<grpc::ClientContext> context = make_context(*connection_, false);
+  active_context_ = context.get();
+  stream_ended_ = false;
+  if (opened_streams_++ > 0) ++stats_.reconnects;
+  lock.unlock();
+  std::unique_ptr<Stream> stream = stub_->Localize(context.get());
+  std::thread reader([this, s = stream.get()] { read_loop(s); });
+  lock.lock();
+  if (closing_) context->TryCancel();
+
+  bool named = false;  // the first message of a stream names the session
+  while (true) {
+    cv_.wait(lock,
+             [&] { return closing_ || stream_ended_ || !resend_.empty() || !pending_.empty(); });
+    if (closing_ || stream_ended_) break;
+    const bool from_resend = !resend_.empty();
+    std::deque<Outbound>& queue = from_resend ? resend_ : pending_;
+    Outbound item = std::move(queue.front());
+    queue.pop_front();
+    lock.unlock();
+    v1::LocalizeRequest request;
+    if (!named) request.set_session_id(id_);
+    request.set_sequence(item.sequence);
+    request.set_timestamp(item.timestamp_s);
+    *request.mutable_scan() = item.scan;
+    to_proto(item.odometry, request.mutable_odometry());
+    const bool written = stream->Write(request);
+    lock.lock();
+    if (!written) {
+      // Not on the wire: it goes first on the next stream, odometry intact.
+      queue.push_front(std::move(item));
+      break;
+    }
+    named = true;
+    ++stats_.sent;
+    ++expected_received_;
+    if (from_resend) ++stats_.resent;
+    in_flight_.push_back(std::move(item));
+    set_state_locked(SessionState::kConnected, Status::Ok(), changes);
+    lock.unlock();
+    notify(changes);
+    lock.lock();
+  }
+  if (closing_) context->TryCancel();
+  lock.unlock();
+  // A failed write means the call is over, so the reader's Read() returns too.
+  reader.join();
+  const Status why = from_grpc(stream->Finish());
+  lock.lock();
+  active_context_ = nullptr;
+  // Written but unanswered: prepare_locked() decides which of them the server lacks.
+  while (!in_flight_.empty()) {
+    resend_.push_front(std::move(in_flight_.back()));
+    in_flight_.pop_back();
+  }
+  return why;
+}
+
+void Session::Impl::run() {
+  std::vector<StateChange> changes;
+  int failed_attempts = 0;
+  std::unique_lock lock(mu_);
+  while (!closing_) {
+    answered_on_stream_ = false;
+    Status why = prepare_locked(lock);
+    if (why.ok() && !closing_) why = stream_once(lock, &changes);
+    if (closing_) break;
+    if (answered_on_stream_) failed_attempts = 0;
+    if (!is_retryable(why.code)) {
+      failure_ = why;
+      set_state_locked(SessionState::kFailed, why, &changes);
+      break;
+    }
+    const BackoffPolicy& backoff = options_.backoff;
+    if (backoff.max_attempts > 0 && failed_attempts >= backoff.max_attempts) {
+      failure_ =
+          make_status(StatusCode::kUnavailable,
+                      "session " + id_ + ": gave up after " + std::to_string(failed_attempts) +
+                          " reconnect attempts; last error: " + why.to_string());
+      set_state_locked(SessionState::kFailed, failure_, &changes);
+      break;
+    }
+    set_state_locked(SessionState::kReconnecting, why, &changes);
+    while (pending_.size() > 1) coalesce_oldest_locked();
+    const std::chrono::milliseconds delay = backoff_delay(backoff, failed_attempts);
+    ++failed_attempts;
+    lock.unlock();
+    notify(&changes);
+    lock.lock();
+    cv_.wait_for(lock, delay, [&] { return closing_; });
+  }
+  if (state_ != SessionState::kFailed) {
+    set_state_locked(SessionState::kClosed, Status::Ok(), &changes);
+  }
+  stopped_ = true;
+  pose_cv_.notify_all();
+  lock.unlock();
+  notify(&changes);
+}
+
+Session::Session(std::shared_ptr<Impl> impl) : impl_(std::move(impl)) {}
+Session::~Session() { close(); }
+const std::string& Session::id() const { return impl_->id(); }
+StatusOr<uint64_t> Session::send(const Scan& scan, const OdometryDelta& odometry) {
+  return impl_->send(scan, odometry);
+}
+StatusOr<PoseEstimate> Session::next_pose(std::chrono::milliseconds timeout) {
+  return impl_->next_pose(timeout);
+}
+Status Session::drain(std::chrono::milliseconds timeout) { return impl_->drain(timeout); }
+SessionState Session::state() const { return impl_->state(); }
+Status Session::failure() const { return impl_->failure(); }
+SessionStats Session::stats() const { return impl_->stats(); }
+void Session::close() { impl_->close(); }
+void Session::break_stream_for_testing() { impl_->break_stream(); }
+
+}  // namespace psoloc::client

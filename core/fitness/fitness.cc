@@ -1,0 +1,63 @@
+#include "core/fitness/fitness.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <limits>
+
+namespace psoloc {
+
+ScanFitness::ScanFitness(const NearestWallDistance& distance, const SearchSpace* space,
+                         FitnessConfig config)
+    : distance_(distance), space_(space), config_(config) {}
+
+void ScanFitness::set_points(std::vector<Eigen::Vector2f> robot_points) {
+  points_ = std::move(robot_points);
+  transformed_.resize(points_.size());
+  distances_.resize(points_.size());
+}
+
+double ScanFitness::evaluate(const Pose2& pose) const {
+  if (points_.empty()) return std::numeric_limits<double>::infinity();
+  // Transform in float: the distance lookup is float anyway and this halves the
+  // memory traffic of the hot loop.
+  const float c = static_cast<float>(std::cos(pose.theta));
+  const float s = static_cast<float>(std::sin(pose.theta));
+  const float tx = static_cast<float>(pose.x);
+  const float ty = static_cast<float>(pose.y);
+  const size_t n = points_.size();
+  for (size_t i = 0; i < n; ++i) {
+    const Eigen::Vector2f& p = points_[i];
+    transformed_[i] = {tx + c * p.x() - s * p.y(), ty + s * p.x() + c * p.y()};
+  }
+  distance_.distances(transformed_, distances_);
+  double sum = 0.0;
+  if (config_.truncate_m > 0.0) {
+    const float cap = static_cast<float>(config_.truncate_m);
+    for (size_t i = 0; i < n; ++i) sum += std::min(distances_[i], cap);
+  } else {
+    for (size_t i = 0; i < n; ++i) sum += distances_[i];
+  }
+  double fitness = sum / static_cast<double>(n);  // Eq. (3)
+  if (space_ != nullptr && !space_->contains(pose.translation())) {
+    fitness += config_.outside_penalty_m;
+  }
+  return fitness;
+}
+
+void ScanFitness::evaluate_swarm(const Eigen::Ref<const Eigen::Matrix3Xd>& poses,
+                                 std::span<double> out) const {
+  assert(out.size() == static_cast<size_t>(poses.cols()));
+  for (Eigen::Index k = 0; k < poses.cols(); ++k) {
+    out[static_cast<size_t>(k)] = evaluate(Pose2(poses(0, k), poses(1, k), poses(2, k)));
+  }
+}
+
+std::vector<Eigen::Vector2d> ScanFitness::world_points(const Pose2& pose) const {
+  std::vector<Eigen::Vector2d> world;
+  world.reserve(points_.size());
+  for (const Eigen::Vector2f& p : points_) world.push_back(pose * p.cast<double>());
+  return world;
+}
+
+}  // namespace psoloc

@@ -1,0 +1,53 @@
+#pragma once
+
+// ScanFitness: the paper's fitness, Eq. (3): the mean over the measured wall points
+// of the distance from the point, transformed by the candidate pose, to the nearest
+// wall. The robust variant truncates each distance at `truncate_m`, so clutter and
+// obstacles cannot dominate. Lower is better.
+
+#include <Eigen/Core>
+#include <span>
+#include <vector>
+
+#include "core/distance/nearest_wall_distance.h"
+#include "core/geometry/pose2.h"
+#include "core/map/search_space.h"
+
+namespace psoloc {
+
+struct FitnessConfig {
+  // 0 = the paper's plain mean (Eq. 3). > 0: each distance is min(d, truncate_m).
+  double truncate_m = 0.0;
+  // Added to the fitness of a pose outside the search space, so no optimizer
+  // settles outside the building.
+  double outside_penalty_m = 1.0;
+};
+
+class ScanFitness {
+ public:
+  // `distance` and `space` must outlive this object. `space` may be null (no penalty).
+  ScanFitness(const NearestWallDistance& distance, const SearchSpace* space, FitnessConfig config);
+
+  // Sets the wall points (robot frame, m) that the next evaluations score.
+  void set_points(std::vector<Eigen::Vector2f> robot_points);
+  size_t point_count() const { return points_.size(); }
+  const std::vector<Eigen::Vector2f>& points() const { return points_; }
+
+  // Eq. (3) at one pose. With no points the fitness is +inf.
+  double evaluate(const Pose2& pose) const;
+  // The whole swarm in one call: poses is 3 x N (x, y, theta), out has N entries.
+  void evaluate_swarm(const Eigen::Ref<const Eigen::Matrix3Xd>& poses, std::span<double> out) const;
+
+  // The points transformed by pose into the map frame (for rendering and tests).
+  std::vector<Eigen::Vector2d> world_points(const Pose2& pose) const;
+
+ private:
+  const NearestWallDistance& distance_;
+  const SearchSpace* space_;
+  FitnessConfig config_;
+  std::vector<Eigen::Vector2f> points_;
+  mutable std::vector<Eigen::Vector2f> transformed_;  // scratch, reused across calls
+  mutable std::vector<float> distances_;              // scratch
+};
+
+}  // namespace psoloc

@@ -1,0 +1,209 @@
+#include "core/localize/alm_localizer.h"
+
+#include <chrono>
+#include <limits>
+
+#include "core/localize/alm_check.h"
+#include "core/scan/beam_selection.h"
+
+namespace psoloc {
+
+namespace {
+
+// Fewer wall points than this cannot pin down three degrees of freedom.
+constexpr size_t kMinWallPoints = 3;
+
+double elapsed_ms(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+      .count();
+}
+
+}  // namespace
+
+AlmLocalizer::AlmLocalizer(LocalizerConfig config, std::unique_ptr<NearestWallDistance> distance,
+                           std::unique_ptr<SearchSpace> space, std::unique_ptr<Optimizer> optimizer)
+    : config_(std::move(config)),
+      distance_(std::move(distance)),
+      space_(std::move(space)),
+      optimizer_(std::move(optimizer)),
+      search_(*optimizer_, *space_, config_),
+      rng_(config_.seed) {}
+
+void AlmLocalizer::reset() {
+  rng_ = Rng(config_.seed);
+  localized_ = false;
+  anchor_.reset();
+  last_verified_ = Pose2();
+  motion_since_verified_ = Pose2();
+  consecutive_unverified_ = 0;
+  first_scan_ = true;
+}
+
+LocalizationResult AlmLocalizer::process(const Scan& scan, const Pose2& odometry_delta) {
+  const auto start = std::chrono::steady_clock::now();
+  const Pose2 delta = first_scan_ ? Pose2() : odometry_delta;
+  first_scan_ = false;
+  if (anchor_) anchor_->motion_since = anchor_->motion_since * delta;
+  motion_since_verified_ = motion_since_verified_ * delta;
+
+  LocalizationResult result;
+  ScanFitness fitness(*distance_, space_.get(), config_.fitness);
+  fitness.set_points(select_wall_points(scan, config_.beams));
+
+  if (fitness.point_count() < kMinWallPoints) {
+    // Nothing to match: carry the motion forward and say so.
+    if (localized_) {
+      result.has_pose = true;
+      result.pose = last_verified_ * motion_since_verified_;
+      result.fitness = std::numeric_limits<double>::infinity();
+      count_unverified(&result);
+    } else {
+      result.status = LocalizationStatus::kNeedMoreData;
+    }
+  } else if (!config_.alm.enabled) {
+    process_plain(fitness, &result);
+  } else if (localized_) {
+    process_tracking(fitness, &result);
+  } else {
+    process_initial(fitness, scan.timestamp_s, &result);
+  }
+  result.compute_ms = elapsed_ms(start);
+  return result;
+}
+
+void AlmLocalizer::process_plain(const ScanFitness& fitness, LocalizationResult* result) {
+  // Vanilla optimizer: nothing verifies the estimate, so it is accepted as is.
+  const PoseSearchResult search = search_.search(fitness, std::nullopt, rng_.derive_seed());
+  record(search, result);
+  result->status = LocalizationStatus::kLocalized;
+  result->has_pose = true;
+  result->pose = search.hypotheses.front().pose;
+  result->fitness = search.hypotheses.front().fitness;
+}
+
+void AlmLocalizer::process_initial(const ScanFitness& fitness, double timestamp_s,
+                                   LocalizationResult* result) {
+  if (!anchor_) {
+    anchor_ = Anchor{timestamp_s, fitness.points(), Pose2()};
+    result->status = LocalizationStatus::kNeedMoreData;
+    return;
+  }
+  if (!enough_motion(anchor_->motion_since)) {
+    result->status = LocalizationStatus::kNeedMoreData;
+    return;
+  }
+  // Algorithm 4: both scans are searched from scratch on every repeat.
+  ScanFitness anchor_fitness(*distance_, space_.get(), config_.fitness);
+  anchor_fitness.set_points(anchor_->points);
+  std::optional<Hypothesis> best_second;
+  for (int repeat = 0; repeat <= config_.alm.max_repeats; ++repeat) {
+    const PoseSearchResult first = search_.search(anchor_fitness, std::nullopt, rng_.derive_seed());
+    const PoseSearchResult second = search_.search(fitness, std::nullopt, rng_.derive_seed());
+    result->evaluations += first.evaluations;
+    record(second, result);
+    if (!best_second || second.hypotheses.front().fitness < best_second->fitness) {
+      best_second = second.hypotheses.front();
+    }
+    // Multi-hypothesis: the best consistent pair among the distinct minima.
+    const Hypothesis* accepted_first = nullptr;
+    const Hypothesis* accepted_second = nullptr;
+    double best_sum = std::numeric_limits<double>::infinity();
+    for (const Hypothesis& a : first.hypotheses) {
+      for (const Hypothesis& b : second.hypotheses) {
+        if (a.fitness + b.fitness >= best_sum) continue;
+        if (check_motion(a.pose, b.pose, anchor_->motion_since, config_.alm).passed) {
+          accepted_first = &a;
+          accepted_second = &b;
+          best_sum = a.fitness + b.fitness;
+        }
+      }
+    }
+    if (accepted_second != nullptr) {
+      result->status = LocalizationStatus::kLocalized;
+      result->has_pose = true;
+      result->pose = accepted_second->pose;
+      result->fitness = accepted_second->fitness;
+      result->anchor = AnchorEstimate{anchor_->timestamp_s, accepted_first->pose};
+      localized_ = true;
+      last_verified_ = accepted_second->pose;
+      motion_since_verified_ = Pose2();
+      consecutive_unverified_ = 0;
+      anchor_.reset();
+      return;
+    }
+    if (repeat < config_.alm.max_repeats) ++result->repeats;
+  }
+  // Capped: report the best estimate as unverified and start a fresh pair from
+  // this scan, so a stale anchor's odometry drift cannot block acquisition.
+  result->status = LocalizationStatus::kUnverified;
+  result->has_pose = true;
+  result->pose = best_second->pose;
+  result->fitness = best_second->fitness;
+  anchor_ = Anchor{anchor_->timestamp_s, fitness.points(), Pose2()};
+}
+
+void AlmLocalizer::process_tracking(const ScanFitness& fitness, LocalizationResult* result) {
+  // Algorithm 5: one run per repeat, checked against the last verified pose.
+  const Pose2 prediction = last_verified_ * motion_since_verified_;
+  std::optional<Hypothesis> best;
+  for (int repeat = 0; repeat <= config_.alm.max_repeats; ++repeat) {
+    const PoseSearchResult search =
+        search_.search(fitness, tracking_window(prediction), rng_.derive_seed());
+    record(search, result);
+    for (const Hypothesis& h : search.hypotheses) {
+      if (check_motion(last_verified_, h.pose, motion_since_verified_, config_.alm).passed) {
+        result->status = LocalizationStatus::kLocalized;
+        result->has_pose = true;
+        result->pose = h.pose;
+        result->fitness = h.fitness;
+        last_verified_ = h.pose;
+        motion_since_verified_ = Pose2();
+        consecutive_unverified_ = 0;
+        return;
+      }
+    }
+    if (!best || search.hypotheses.front().fitness < best->fitness) {
+      best = search.hypotheses.front();
+    }
+    if (repeat < config_.alm.max_repeats) ++result->repeats;
+  }
+  result->has_pose = true;
+  result->pose = best->pose;
+  result->fitness = best->fitness;
+  count_unverified(result);
+}
+
+void AlmLocalizer::count_unverified(LocalizationResult* result) {
+  result->status = LocalizationStatus::kUnverified;
+  ++consecutive_unverified_;
+  if (consecutive_unverified_ >= config_.alm.lost_after_unverified) {
+    // Kidnapped or badly slipped: forget the track and re-acquire with Algorithm 4.
+    result->status = LocalizationStatus::kLost;
+    localized_ = false;
+    consecutive_unverified_ = 0;
+    anchor_.reset();
+  }
+}
+
+void AlmLocalizer::record(const PoseSearchResult& search, LocalizationResult* result) const {
+  result->evaluations += search.evaluations;
+  if (!config_.record_swarm) return;
+  result->convergence = search.run.convergence;
+  result->swarm.clear();
+  const Eigen::MatrixXd& population = search.run.final_population;
+  for (Eigen::Index k = 0; k < population.cols(); ++k) {
+    result->swarm.emplace_back(population(0, k), population(1, k), population(2, k));
+  }
+}
+
+bool AlmLocalizer::enough_motion(const Pose2& motion) const {
+  return motion.translation_norm() >= config_.alm.min_pair_translation_m ||
+         std::abs(motion.theta) >= config_.alm.min_pair_rotation_rad;
+}
+
+std::optional<SearchWindow> AlmLocalizer::tracking_window(const Pose2& prediction) const {
+  if (config_.tracking.window_m <= 0.0) return std::nullopt;
+  return SearchWindow{prediction, config_.tracking.window_m, config_.tracking.window_rad};
+}
+
+}  // namespace psoloc

@@ -1,0 +1,19 @@
+#include "core/localize/localizer.h"
+
+namespace psoloc {
+
+std::string to_string(LocalizationStatus status) {
+  switch (status) {
+    case LocalizationStatus::kNeedMoreData:
+      return "NEED_MORE_DATA";
+    case LocalizationStatus::kLocalized:
+      return "LOCALIZED";
+    case LocalizationStatus::kUnverified:
+      return "UNVERIFIED";
+    case LocalizationStatus::kLost:
+      return "LOST";
+  }
+  return "UNKNOWN";
+}
+
+}  // namespace psoloc

@@ -1,0 +1,59 @@
+#pragma once
+
+// Localizer: the session API. It takes one (scan, odometry delta) at a time and
+// returns a pose estimate with its verification status. It does no I/O, so the
+// offline tool, the gRPC server and the tests all drive the same object.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/geometry/pose2.h"
+#include "core/scan/scan.h"
+
+namespace psoloc {
+
+enum class LocalizationStatus {
+  kNeedMoreData,  // no verified pose yet: waiting for enough motion to form an ALM pair
+  kLocalized,     // verified by the ALM integrity check (or plain optimizer with ALM off)
+  kUnverified,    // best estimate, but the check failed after the capped repeats
+  kLost,          // too many consecutive unverified scans: re-initializing (Algorithm 4)
+};
+
+std::string to_string(LocalizationStatus status);
+
+// The verified pose of an earlier scan, reported once an Algorithm 4 pair is
+// accepted: the pair's first scan gets its pose this way.
+struct AnchorEstimate {
+  double timestamp_s = 0.0;
+  Pose2 pose;
+};
+
+struct LocalizationResult {
+  LocalizationStatus status = LocalizationStatus::kNeedMoreData;
+  bool has_pose = false;    // false only while kNeedMoreData / kLost with nothing to report
+  Pose2 pose;               // map frame
+  double fitness = 0.0;     // Eq. (3) at `pose`, m
+  int repeats = 0;          // ALM reruns (dispersions) for this scan
+  int64_t evaluations = 0;  // fitness evaluations for this scan
+  double compute_ms = 0.0;  // wall time spent in process()
+  std::optional<AnchorEstimate> anchor;
+  // Candidate poses and best fitness per iteration of the last optimizer run, for
+  // rendering the swarm and convergence plots (filled when record_swarm is set).
+  std::vector<Pose2> swarm;
+  std::vector<double> convergence;
+};
+
+class Localizer {
+ public:
+  virtual ~Localizer() = default;
+  // odometry_delta: the robot's motion since the previous scan given to this
+  // localizer, expressed in the robot frame at that previous scan (ignored for the
+  // first scan). The scan must be valid (see validate(Scan)).
+  virtual LocalizationResult process(const Scan& scan, const Pose2& odometry_delta) = 0;
+  // Forgets everything: the next scan starts a new global localization.
+  virtual void reset() = 0;
+};
+
+}  // namespace psoloc

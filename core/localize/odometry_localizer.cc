@@ -1,0 +1,38 @@
+#include "core/localize/odometry_localizer.h"
+
+#include <chrono>
+
+#include "core/fitness/fitness.h"
+#include "core/scan/beam_selection.h"
+
+namespace psoloc {
+
+OdometryLocalizer::OdometryLocalizer(LocalizerConfig config,
+                                     std::unique_ptr<NearestWallDistance> distance)
+    : config_(std::move(config)), distance_(std::move(distance)), pose_(config_.initial_pose) {}
+
+void OdometryLocalizer::reset() {
+  pose_ = config_.initial_pose;
+  first_scan_ = true;
+}
+
+LocalizationResult OdometryLocalizer::process(const Scan& scan, const Pose2& odometry_delta) {
+  const auto start = std::chrono::steady_clock::now();
+  if (!first_scan_) pose_ = pose_ * odometry_delta;
+  first_scan_ = false;
+
+  ScanFitness fitness(*distance_, nullptr, config_.fitness);
+  fitness.set_points(select_wall_points(scan, config_.beams));
+  LocalizationResult result;
+  // Nothing verifies dead reckoning; its estimate is the method's answer.
+  result.status = LocalizationStatus::kLocalized;
+  result.has_pose = true;
+  result.pose = pose_;
+  result.fitness = fitness.evaluate(pose_);
+  result.evaluations = 1;
+  result.compute_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+}  // namespace psoloc

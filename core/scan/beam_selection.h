@@ -1,0 +1,27 @@
+#pragma once
+
+// Beam selection: which readings of a scan become wall points for the fitness.
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "core/scan/scan.h"
+
+namespace psoloc {
+
+struct BeamSelection {
+  // Keep only the central k beams of each laser (0 = all). The paper limits
+  // Pepper's 15 segments to the central 11, a 44 deg FOV (section 3.3).
+  int central_beams = 0;
+  // Readings at or beyond this are not used (the paper: 3.5 m). 0 = no limit.
+  double max_usable_range_m = 0.0;
+  // Subsample each laser evenly to at most this many beams (0 = no limit), for
+  // dense scanners with 180 to 1080 beams.
+  int max_beams_per_laser = 0;
+};
+
+// The selected returns of a scan as points in the robot frame (m). No-return
+// readings (see Laser::is_return) are dropped, never used as wall points.
+std::vector<Eigen::Vector2f> select_wall_points(const Scan& scan, const BeamSelection& selection);
+
+}  // namespace psoloc

@@ -1,0 +1,49 @@
+#include "core/scan/scan.h"
+
+#include <cmath>
+#include <string>
+
+namespace psoloc {
+
+bool Laser::is_return(size_t i) const {
+  const float r = ranges_m[i];
+  return std::isfinite(r) && r >= range_min_m && r < range_max_m;
+}
+
+namespace {
+
+std::string laser_field(size_t index, const char* field) {
+  return "scan.lasers[" + std::to_string(index) + "]." + field;
+}
+
+}  // namespace
+
+Status validate(const Scan& scan) {
+  if (scan.lasers.empty()) return make_error("scan has no lasers");
+  for (size_t i = 0; i < scan.lasers.size(); ++i) {
+    const Laser& laser = scan.lasers[i];
+    if (!std::isfinite(laser.mount.x) || !std::isfinite(laser.mount.y) ||
+        !std::isfinite(laser.mount.theta)) {
+      return make_error(laser_field(i, "mount") + " is not finite");
+    }
+    if (!std::isfinite(laser.angle_min_rad)) {
+      return make_error(laser_field(i, "angle_min") + " is not finite");
+    }
+    if (!std::isfinite(laser.angle_increment_rad) || laser.angle_increment_rad <= 0.0) {
+      return make_error(laser_field(i, "angle_increment") + " is " +
+                        std::to_string(laser.angle_increment_rad) + ", must be > 0");
+    }
+    if (!std::isfinite(laser.range_min_m) || laser.range_min_m < 0.0) {
+      return make_error(laser_field(i, "range_min") + " is " + std::to_string(laser.range_min_m) +
+                        ", must be >= 0");
+    }
+    if (!std::isfinite(laser.range_max_m) || laser.range_max_m <= laser.range_min_m) {
+      return make_error(laser_field(i, "range_max") + " is " + std::to_string(laser.range_max_m) +
+                        ", must be > range_min");
+    }
+    if (laser.ranges_m.empty()) return make_error(laser_field(i, "ranges") + " is empty");
+  }
+  return Status::Ok();
+}
+
+}  // namespace psoloc

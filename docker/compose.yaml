@@ -1,0 +1,21 @@
+# psoloc-server with a persistent map volume and a gRPC health check.
+# Not run on the development machines (no Docker engine there).
+services:
+  psoloc-server:
+    build:
+      context: ..
+      dockerfile: docker/Dockerfile
+    image: psoloc-server:latest
+    ports:
+      - "127.0.0.1:50051:50051"
+    volumes:
+      - psoloc-maps:/var/lib/psoloc
+    healthcheck:
+      # `psoloc health` asks grpc.health.v1.Health on the server.
+      test: ["CMD", "psoloc", "health", "--server", "127.0.0.1:50051"]
+      interval: 10s
+      timeout: 3s
+      retries: 3
+    restart: unless-stopped
+volumes:
+  psoloc-maps:

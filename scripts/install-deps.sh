@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# Installs every Debian package psoloc needs to build, test, fuzz and benchmark.
+# Used by the README, .ci/run and docker/Dockerfile; keep the three in step.
+set -euo pipefail
+
+packages=(
+  # toolchain
+  build-essential cmake ninja-build pkg-config git xz-utils ca-certificates
+  # core: linear algebra and logging
+  libeigen3-dev libspdlog-dev libfmt-dev
+  # core io: YAML maps and configs, PNG grids, compressed (.gz/.xz) logs
+  libyaml-cpp-dev libpng-dev libboost-dev libboost-iostreams-dev zlib1g-dev liblzma-dev
+  # command line tool
+  libcli11-dev
+  # network: gRPC + Protobuf (server, client SDK)
+  libgrpc++-dev libprotobuf-dev protobuf-compiler protobuf-compiler-grpc
+  # tests and benchmarks
+  libgtest-dev libgmock-dev libbenchmark-dev openssl
+  # sanitizers, fuzzing and static checks
+  clang libclang-rt-14-dev clang-format clang-tidy
+)
+
+if [[ "${1:-}" == "--print" ]]; then
+  printf '%s\n' "${packages[@]}"
+  exit 0
+fi
+
+sudo=""
+if [[ "$(id -u)" != "0" ]]; then sudo="sudo"; fi
+export DEBIAN_FRONTEND=noninteractive
+$sudo apt-get update -qq
+$sudo apt-get install -y -qq --no-install-recommends "${packages[@]}"

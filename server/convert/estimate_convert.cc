@@ -1,0 +1,81 @@
+#include "server/convert/estimate_convert.h"
+
+#include <google/protobuf/descriptor.h>
+
+#include "server/convert/pose_convert.h"
+
+namespace psoloc {
+
+v1::LocalizationStatus to_proto(LocalizationStatus status) {
+  switch (status) {
+    case LocalizationStatus::kNeedMoreData:
+      return v1::STATUS_NEED_MORE_DATA;
+    case LocalizationStatus::kLocalized:
+      return v1::STATUS_LOCALIZED;
+    case LocalizationStatus::kUnverified:
+      return v1::STATUS_UNVERIFIED;
+    case LocalizationStatus::kLost:
+      return v1::STATUS_LOST;
+  }
+  return v1::STATUS_UNSPECIFIED;
+}
+
+LocalizationStatus from_proto(v1::LocalizationStatus status) {
+  switch (status) {
+    case v1::STATUS_LOCALIZED:
+      return LocalizationStatus::kLocalized;
+    case v1::STATUS_UNVERIFIED:
+      return LocalizationStatus::kUnverified;
+    case v1::STATUS_LOST:
+      return LocalizationStatus::kLost;
+    default:
+      return LocalizationStatus::kNeedMoreData;
+  }
+}
+
+v1::PoseEstimate to_proto(const LocalizationResult& result, uint64_t sequence, double timestamp_s,
+                          uint32_t dropped) {
+  v1::PoseEstimate out;
+  out.set_sequence(sequence);
+  out.set_timestamp(timestamp_s);
+  out.set_status(to_proto(result.status));
+  if (result.has_pose) {
+    // In C++ has_pose() is the presence of `pose` (protoc gives the bool field 4 no
+    // accessors, its name clashes); set field 4 by reflection for other languages.
+    *out.mutable_pose() = to_proto(result.pose);
+    const google::protobuf::FieldDescriptor* flag =
+        v1::PoseEstimate::descriptor()->FindFieldByName("has_pose");
+    if (flag != nullptr && flag->type() == google::protobuf::FieldDescriptor::TYPE_BOOL) {
+      out.GetReflection()->SetBool(&out, flag, true);
+    }
+  }
+  out.set_fitness(result.fitness);
+  out.set_repeats(result.repeats < 0 ? 0U : static_cast<uint32_t>(result.repeats));
+  out.set_evaluations(result.evaluations < 0 ? 0U : static_cast<uint64_t>(result.evaluations));
+  out.set_compute_ms(result.compute_ms);
+  out.set_dropped(dropped);
+  if (result.anchor.has_value()) {
+    out.set_has_anchor(true);
+    out.set_anchor_timestamp(result.anchor->timestamp_s);
+    *out.mutable_anchor_pose() = to_proto(result.anchor->pose);
+  }
+  return out;
+}
+
+LocalizationResult from_proto(const v1::PoseEstimate& estimate) {
+  LocalizationResult result;
+  result.status = from_proto(estimate.status());
+  result.has_pose = estimate.has_pose();
+  result.pose = Pose2(estimate.pose().x(), estimate.pose().y(), estimate.pose().theta());
+  result.fitness = estimate.fitness();
+  result.repeats = static_cast<int>(estimate.repeats());
+  result.evaluations = static_cast<int64_t>(estimate.evaluations());
+  result.compute_ms = estimate.compute_ms();
+  if (estimate.has_anchor()) {
+    const v1::Pose2& a = estimate.anchor_pose();
+    result.anchor = AnchorEstimate{estimate.anchor_timestamp(), Pose2(a.x(), a.y(), a.theta())};
+  }
+  return result;
+}
+
+}  // namespace psoloc

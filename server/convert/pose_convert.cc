@@ -1,0 +1,40 @@
+#include "server/convert/pose_convert.h"
+
+#include "server/convert/field_check.h"
+
+namespace psoloc {
+
+using convert::check_finite;
+using convert::field;
+
+v1::Pose2 to_proto(const Pose2& pose) {
+  v1::Pose2 out;
+  out.set_x(pose.x);
+  out.set_y(pose.y);
+  out.set_theta(pose.theta);
+  return out;
+}
+
+Result<Pose2> from_proto(const v1::Pose2& pose, const std::string& path) {
+  PSOLOC_RETURN_IF_ERROR(check_finite(pose.x(), field(path, "x")));
+  PSOLOC_RETURN_IF_ERROR(check_finite(pose.y(), field(path, "y")));
+  PSOLOC_RETURN_IF_ERROR(check_finite(pose.theta(), field(path, "theta")));
+  return Pose2(pose.x(), pose.y(), normalize_angle(pose.theta()));
+}
+
+v1::OdometryDelta to_odometry_proto(const Pose2& delta) {
+  v1::OdometryDelta out;
+  out.set_dx(delta.x);
+  out.set_dy(delta.y);
+  out.set_dtheta(delta.theta);
+  return out;
+}
+
+Result<Pose2> from_proto(const v1::OdometryDelta& delta, const std::string& path) {
+  PSOLOC_RETURN_IF_ERROR(check_finite(delta.dx(), field(path, "dx")));
+  PSOLOC_RETURN_IF_ERROR(check_finite(delta.dy(), field(path, "dy")));
+  PSOLOC_RETURN_IF_ERROR(check_finite(delta.dtheta(), field(path, "dtheta")));
+  return Pose2(delta.dx(), delta.dy(), normalize_angle(delta.dtheta()));
+}
+
+}  // namespace psoloc

@@ -1,0 +1,46 @@
+#include "server/convert/config_convert.h"
+#include "server/convert/map_convert.h"
+#include "server/handlers/handlers.h"
+#include "server/handlers/limits.h"
+#include "server/handlers/unary.h"
+#include "server/storage/map_name.h"
+
+namespace psoloc {
+
+grpc::ServerUnaryReactor* handle_create_session(ServiceContext& ctx,
+                                                grpc::CallbackServerContext* call,
+                                                const v1::CreateSessionRequest* request,
+                                                v1::CreateSessionResponse* response) {
+  return run_unary(ctx.pool, call, [&ctx, request, response]() -> grpc::Status {
+    const std::string& map_name = request->map_name();
+    if (Status s = validate_map_name(map_name); !s.ok()) return invalid_argument(s.error());
+    if (grpc::Status s = check_config_limits(request->config(), ctx.limits); !s.ok()) return s;
+    Result<LocalizerConfig> config = from_proto(request->config());
+    if (!config.ok()) return invalid_argument(config.error());
+
+    std::shared_ptr<const v1::Map> map;
+    {
+      // The reservation marks the map in use, so DeleteMap refuses from here on.
+      std::lock_guard<std::mutex> lease(ctx.map_lease_mutex);
+      map = ctx.maps.get(map_name);
+      if (map == nullptr) return {grpc::StatusCode::NOT_FOUND, "no map named '" + map_name + "'"};
+      if (grpc::Status s = ctx.sessions.reserve(map_name); !s.ok()) return s;
+    }
+    Result<Map> core_map = from_proto(*map);
+    Result<std::unique_ptr<Localizer>> localizer =
+        core_map.ok() ? ctx.localizer_factory(*core_map, *config)
+                      : Result<std::unique_ptr<Localizer>>(make_error(core_map.error()));
+    if (!localizer.ok()) {
+      ctx.sessions.cancel(map_name);
+      return invalid_argument("cannot build a localizer for map '" + map_name +
+                              "': " + localizer.error());
+    }
+    std::shared_ptr<Session> session =
+        ctx.sessions.commit(map_name, *config, std::move(localizer).value());
+    if (session->closed()) return {grpc::StatusCode::UNAVAILABLE, "server is shutting down"};
+    *response->mutable_session() = session->info();
+    return grpc::Status::OK;
+  });
+}
+
+}  // namespace psoloc

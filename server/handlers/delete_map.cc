@@ -1,0 +1,28 @@
+#include <spdlog/spdlog.h>
+
+#include "server/handlers/handlers.h"
+#include "server/handlers/unary.h"
+#include "server/storage/map_name.h"
+
+namespace psoloc {
+
+grpc::ServerUnaryReactor* handle_delete_map(ServiceContext& ctx, grpc::CallbackServerContext* call,
+                                            const v1::DeleteMapRequest* request,
+                                            v1::DeleteMapResponse* /*response*/) {
+  return run_unary(ctx.pool, call, [&ctx, request]() -> grpc::Status {
+    const std::string& name = request->name();
+    if (Status s = validate_map_name(name); !s.ok()) return invalid_argument(s.error());
+    std::lock_guard<std::mutex> lease(ctx.map_lease_mutex);
+    if (ctx.sessions.map_in_use(name)) {
+      return {grpc::StatusCode::FAILED_PRECONDITION,
+              "map '" + name + "' is used by an open session; close its sessions first"};
+    }
+    Result<bool> removed = ctx.maps.remove(name);
+    if (!removed.ok()) return {grpc::StatusCode::INTERNAL, removed.error()};
+    if (!*removed) return {grpc::StatusCode::NOT_FOUND, "no map named '" + name + "'"};
+    spdlog::info("map={} event=delete", name);
+    return grpc::Status::OK;
+  });
+}
+
+}  // namespace psoloc

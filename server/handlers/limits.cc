@@ -1,0 +1,53 @@
+#include "server/handlers/limits.h"
+
+#include <fmt/format.h>
+
+#include "server/convert/map_convert.h"
+#include "server/convert/scan_convert.h"
+
+namespace psoloc {
+
+namespace {
+
+grpc::Status exhausted(std::string message) {
+  return {grpc::StatusCode::RESOURCE_EXHAUSTED, std::move(message)};
+}
+
+}  // namespace
+
+grpc::Status check_map_limits(const v1::Map& map, const ServerLimits& limits) {
+  const MapSize size = map_size(map);
+  if (size.cells > limits.max_map_cells) {
+    return exhausted(fmt::format("map.grid has {} cells, the server allows {}", size.cells,
+                                 limits.max_map_cells));
+  }
+  if (size.segments > limits.max_map_segments) {
+    return exhausted(fmt::format("map.walls has {} walls, the server allows {}", size.segments,
+                                 limits.max_map_segments));
+  }
+  return grpc::Status::OK;
+}
+
+grpc::Status check_scan_limits(const v1::Scan& scan, const ServerLimits& limits,
+                               const std::string& path) {
+  const size_t beams = beam_count(scan);
+  if (beams > limits.max_beams_per_scan) {
+    return exhausted(fmt::format("{} has {} beams, the server allows {}", path, beams,
+                                 limits.max_beams_per_scan));
+  }
+  return grpc::Status::OK;
+}
+
+grpc::Status check_config_limits(const v1::SessionConfig& config, const ServerLimits& limits) {
+  if (config.population() > limits.max_population) {
+    return exhausted(fmt::format("config.population is {}, the server allows {}",
+                                 config.population(), limits.max_population));
+  }
+  if (config.iterations() > limits.max_iterations) {
+    return exhausted(fmt::format("config.iterations is {}, the server allows {}",
+                                 config.iterations(), limits.max_iterations));
+  }
+  return grpc::Status::OK;
+}
+
+}  // namespace psoloc

@@ -1,0 +1,175 @@
+// The Localize stream: the robot streams scans, the session answers with estimates.
+//
+// Per-stream state lives here and is released when the call ends. The first message
+// must name the session; a session takes one stream at a time, so a second
+// concurrent attach fails with FAILED_PRECONDITION and the first keeps running. (We
+// refuse rather than replace so a stray client cannot steal a robot's session; a
+// dead stream is detected by gRPC keepalive and then detaches by itself.) A write
+// that fails means the client is gone. No gRPC op is started while a mutex is held.
+
+#include <cmath>
+#include <mutex>
+#include <optional>
+
+#include <spdlog/spdlog.h>
+
+#include "server/convert/estimate_convert.h"
+#include "server/convert/pose_convert.h"
+#include "server/convert/scan_convert.h"
+#include "server/handlers/handlers.h"
+#include "server/handlers/limits.h"
+#include "server/session/session_id.h"
+
+namespace psoloc {
+
+namespace {
+
+class LocalizeReactor final : public LocalizeStreamReactor,
+                              public EstimateSink,
+                              public std::enable_shared_from_this<LocalizeReactor> {
+ public:
+  explicit LocalizeReactor(ServiceContext& ctx) : ctx_(ctx) {}
+
+  void start() {
+    self_ = shared_from_this();  // released at OnDone, like `delete this`
+    if (!ctx_.streams.add(shared_from_this())) {
+      finish({grpc::StatusCode::UNAVAILABLE, "server is shutting down"});
+      return;
+    }
+    StartRead(&request_);
+  }
+
+  void OnReadDone(bool ok) override {
+    if (!ok) {  // the client half-closed: answer what is in flight, then end with OK
+      if (session_ == nullptr) {
+        finish(grpc::Status::OK);
+        return;
+      }
+      session_->when_idle([self = shared_from_this()] { self->finish(grpc::Status::OK); });
+      return;
+    }
+    if (grpc::Status s = accept(request_); !s.ok()) {
+      finish(s);
+      return;
+    }
+    StartRead(&request_);
+  }
+
+  bool deliver(const Estimate& estimate) override {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (finish_requested_) return false;
+      response_ =
+          to_proto(estimate.result, estimate.sequence, estimate.timestamp_s, estimate.dropped);
+      write_in_flight_ = true;
+    }
+    StartWrite(&response_);
+    return true;
+  }
+
+  void OnWriteDone(bool ok) override {
+    std::optional<grpc::Status> deferred;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      write_in_flight_ = false;
+      if (finish_requested_ && !finish_sent_) {
+        finish_sent_ = true;
+        deferred = finish_status_;
+      }
+    }
+    if (deferred.has_value()) Finish(*deferred);
+    if (session_ != nullptr) session_->delivered(ok);
+    if (!ok) finish({grpc::StatusCode::CANCELLED, "the client is gone (write failed)"});
+  }
+
+  // Idempotent; waits for a write in flight to complete first.
+  void finish(const grpc::Status& status) override {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (finish_requested_) return;
+      finish_requested_ = true;
+      finish_status_ = status;
+      if (write_in_flight_) return;  // OnWriteDone finishes
+      finish_sent_ = true;
+    }
+    Finish(status);
+  }
+
+  void OnCancel() override { finish({grpc::StatusCode::CANCELLED, "the call was cancelled"}); }
+
+  void OnDone() override {
+    if (session_ != nullptr) session_->detach(this);
+    spdlog::debug("session={} event=stream_done scans={}", session_id_, scans_);
+    ctx_.streams.remove(this);
+    std::shared_ptr<LocalizeReactor> last =
+        std::move(self_);  // may destroy *this: touch nothing after
+  }
+
+ private:
+  grpc::Status accept(const v1::LocalizeRequest& request) {
+    if (session_ == nullptr) {
+      if (Status s = validate_session_id(request.session_id()); !s.ok()) {
+        return {grpc::StatusCode::INVALID_ARGUMENT,
+                "the first LocalizeRequest must name the session: " + s.error()};
+      }
+      std::shared_ptr<Session> session = ctx_.sessions.get(request.session_id());
+      if (session == nullptr) {
+        return {grpc::StatusCode::NOT_FOUND, "no session " + request.session_id()};
+      }
+      if (grpc::Status s = session->attach(shared_from_this()); !s.ok()) return s;
+      session_ = std::move(session);
+      session_id_ = session_->id();
+    } else if (!request.session_id().empty() && request.session_id() != session_id_) {
+      return {grpc::StatusCode::INVALID_ARGUMENT,
+              "session_id changed within the stream (attached to " + session_id_ + ")"};
+    }
+    if (!std::isfinite(request.timestamp())) {
+      return {grpc::StatusCode::INVALID_ARGUMENT,
+              "timestamp is " + std::to_string(request.timestamp()) + ", must be finite"};
+    }
+    if (grpc::Status s = check_scan_limits(request.scan(), ctx_.limits, "scan"); !s.ok()) return s;
+    Result<Scan> scan = from_proto(request.scan(), request.timestamp());
+    if (!scan.ok()) return {grpc::StatusCode::INVALID_ARGUMENT, scan.error()};
+    Result<Pose2> delta = from_proto(request.odometry(), "odometry");
+    if (!delta.ok()) return {grpc::StatusCode::INVALID_ARGUMENT, delta.error()};
+    ++scans_;
+    spdlog::debug("session={} event=scan seq={}", session_id_, request.sequence());
+    session_->submit(
+        ScanRequest{request.sequence(), request.timestamp(), std::move(scan).value(), *delta});
+    return grpc::Status::OK;
+  }
+
+  ServiceContext& ctx_;
+  std::shared_ptr<LocalizeReactor> self_;
+  v1::LocalizeRequest request_;       // touched only by the read chain
+  std::shared_ptr<Session> session_;  // set by the first read, before any write
+  std::string session_id_;
+  uint64_t scans_ = 0;
+
+  std::mutex mutex_;  // guards the write / finish state below
+  v1::PoseEstimate response_;
+  bool write_in_flight_ = false;
+  bool finish_requested_ = false;
+  bool finish_sent_ = false;
+  grpc::Status finish_status_;
+};
+
+class RejectedStream final : public LocalizeStreamReactor {
+ public:
+  explicit RejectedStream(const grpc::Status& status) { Finish(status); }
+  void OnDone() override { delete this; }
+};
+
+}  // namespace
+
+LocalizeStreamReactor* handle_localize(ServiceContext& ctx, grpc::CallbackServerContext* /*call*/) {
+  auto reactor = std::make_shared<LocalizeReactor>(ctx);
+  reactor->start();  // keeps itself alive until OnDone
+  return reactor.get();
+}
+
+LocalizeStreamReactor* reject_stream(const grpc::Status& status) {
+  return new RejectedStream(status);
+}
+
+}  // namespace psoloc

@@ -1,0 +1,92 @@
+// psoloc-server: serves MapService and SessionService until SIGINT / SIGTERM.
+
+#include <boost/asio/io_context.hpp>
+#include <boost/asio/signal_set.hpp>
+#include <csignal>
+#include <cstdio>
+
+#include <spdlog/spdlog.h>
+#include <CLI/CLI.hpp>
+
+#include "server/auth/token_auth.h"
+#include "server/psoloc_server.h"
+
+int main(int argc, char** argv) {
+  psoloc::ServerOptions options;
+  std::string token_file;
+  std::string log_level = "info";
+  CLI::App app{"psoloc-server: PSO-ALM global 2D LIDAR localization over gRPC"};
+  app.add_option("--listen", options.listen, "host:port to listen on (port 0 picks one)")
+      ->capture_default_str();
+  app.add_option("--data-dir", options.data_dir,
+                 "directory of the stored maps (created if missing; empty = memory only)");
+  app.add_option("--tls-cert", options.tls_cert_file, "PEM certificate chain (enables TLS)")
+      ->check(CLI::ExistingFile);
+  app.add_option("--tls-key", options.tls_key_file, "PEM private key")->check(CLI::ExistingFile);
+  app.add_option("--token-file", token_file,
+                 "file whose first line is the bearer token every call must present")
+      ->check(CLI::ExistingFile);
+  app.add_option("--max-sessions", options.limits.max_sessions, "open sessions at most")
+      ->capture_default_str();
+  app.add_option("--idle-timeout", options.idle_timeout_s,
+                 "s after which a session with no stream and no scan is closed (0 = never)")
+      ->capture_default_str();
+  app.add_option("--threads", options.threads, "worker threads (0 = one per core)")
+      ->capture_default_str();
+  app.add_option("--max-map-cells", options.limits.max_map_cells, "grid cells per map at most")
+      ->capture_default_str();
+  app.add_option("--max-map-segments", options.limits.max_map_segments,
+                 "walls per wall map at most")
+      ->capture_default_str();
+  app.add_option("--max-beams", options.limits.max_beams_per_scan, "beams per scan at most")
+      ->capture_default_str();
+  app.add_option("--max-message-bytes", options.limits.max_message_bytes,
+                 "largest request accepted, bytes")
+      ->capture_default_str();
+  app.add_option("--max-population", options.limits.max_population,
+                 "largest SessionConfig.population accepted")
+      ->capture_default_str();
+  app.add_option("--max-iterations", options.limits.max_iterations,
+                 "largest SessionConfig.iterations accepted")
+      ->capture_default_str();
+  app.add_option("--shutdown-deadline", options.shutdown_deadline_s,
+                 "s granted to in-flight calls at shutdown")
+      ->capture_default_str();
+  app.add_option("--log-level", log_level, "trace, debug, info, warn, error")
+      ->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+
+  spdlog::set_level(spdlog::level::from_str(log_level));
+  if (!token_file.empty()) {
+    psoloc::Result<std::string> token = psoloc::load_token_file(token_file);
+    if (!token.ok()) {
+      spdlog::error("{}", token.error());
+      return 2;
+    }
+    options.token = *token;
+  }
+
+  // Signals are caught from before the server starts, so an early SIGTERM still
+  // shuts down cleanly.
+  boost::asio::io_context io;
+  boost::asio::signal_set signals(io, SIGINT, SIGTERM);
+  int received = 0;
+  signals.async_wait([&](const boost::system::error_code& ec, int signal) {
+    if (!ec) received = signal;
+  });
+
+  psoloc::PsolocServer server;
+  psoloc::Result<int> port = server.start(options);
+  if (!port.ok()) {
+    spdlog::error("psoloc-server: {}", port.error());
+    return 1;
+  }
+  spdlog::info("psoloc-server ready on {}", server.address());
+  spdlog::default_logger()->flush();
+
+  io.run();  // until a signal arrives
+  spdlog::info("psoloc-server: received signal {}", received);
+  server.shutdown();
+  spdlog::default_logger()->flush();
+  return 0;
+}

@@ -1,0 +1,150 @@
+#include "server/psoloc_server.h"
+
+#include <algorithm>
+#include <chrono>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include <grpcpp/ext/proto_server_reflection_plugin.h>
+#include <grpcpp/health_check_service_interface.h>
+#include <spdlog/spdlog.h>
+
+#include "core/localize/make_localizer.h"
+#include "server/service/map_service.h"
+#include "server/service/service_context.h"
+#include "server/service/session_service.h"
+#include "server/session/session_manager.h"
+#include "server/storage/map_store.h"
+
+namespace psoloc {
+
+namespace {
+
+Result<std::string> read_pem(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return make_error("cannot read " + path.string());
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  return buffer.str();
+}
+
+Result<std::shared_ptr<grpc::ServerCredentials>> make_credentials(const ServerOptions& options) {
+  const bool has_cert = !options.tls_cert_file.empty();
+  const bool has_key = !options.tls_key_file.empty();
+  if (!has_cert && !has_key) return grpc::InsecureServerCredentials();
+  if (has_cert != has_key) return make_error("TLS needs both --tls-cert and --tls-key");
+  Result<std::string> cert = read_pem(options.tls_cert_file);
+  if (!cert.ok()) return make_error(cert.error());
+  Result<std::string> key = read_pem(options.tls_key_file);
+  if (!key.ok()) return make_error(key.error());
+  grpc::SslServerCredentialsOptions ssl;
+  ssl.pem_key_cert_pairs.push_back({*key, *cert});
+  return grpc::SslServerCredentials(ssl);
+}
+
+}  // namespace
+
+std::string with_port(const std::string& listen, int port) {
+  const auto colon = listen.rfind(':');
+  const std::string host = colon == std::string::npos ? listen : listen.substr(0, colon);
+  return host + ":" + std::to_string(port);
+}
+
+PsolocServer::PsolocServer() = default;
+
+PsolocServer::~PsolocServer() { shutdown(); }
+
+Result<int> PsolocServer::start(const ServerOptions& options) {
+  std::lock_guard<std::mutex> lock(lifecycle_mutex_);
+  if (running_ || server_ != nullptr) return make_error("server already started");
+  options_ = options;
+  if (options_.limits.max_message_bytes <= 0) {
+    return make_error("max message size must be > 0 bytes");
+  }
+  Result<std::shared_ptr<grpc::ServerCredentials>> credentials = make_credentials(options_);
+  if (!credentials.ok()) return make_error(credentials.error());
+
+  Result<std::unique_ptr<MapStore>> store = MapStore::open(options_.data_dir);
+  if (!store.ok()) return make_error(store.error());
+  maps_ = std::move(store).value();
+
+  const int threads = options_.threads > 0
+                          ? options_.threads
+                          : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  pool_ = std::make_unique<boost::asio::thread_pool>(static_cast<size_t>(threads));
+  sessions_ = std::make_unique<SessionManager>(
+      pool_->get_executor(),
+      SessionManagerOptions{options_.limits.max_sessions, options_.idle_timeout_s});
+  LocalizerFactory factory = options_.localizer_factory;
+  if (!factory) factory = make_localizer;
+  ctx_.reset(new ServiceContext{*maps_,
+                                *sessions_,
+                                streams_,
+                                pool_->get_executor(),
+                                options_.limits,
+                                std::move(factory),
+                                TokenAuth(options_.token),
+                                {}});
+  map_service_ = std::make_unique<MapServiceImpl>(*ctx_);
+  session_service_ = std::make_unique<SessionServiceImpl>(*ctx_);
+
+  grpc::EnableDefaultHealthCheckService(true);
+  grpc::reflection::InitProtoReflectionServerBuilderPlugin();
+  grpc::ServerBuilder builder;
+  int selected_port = 0;
+  builder.AddListeningPort(options_.listen, *credentials, &selected_port);
+  builder.RegisterService(map_service_.get());
+  builder.RegisterService(session_service_.get());
+  builder.SetMaxReceiveMessageSize(options_.limits.max_message_bytes);
+  builder.SetMaxSendMessageSize(options_.limits.max_message_bytes);
+  // Detect dead robots (a stream that never ends) and allow client keepalive pings
+  // every 10 s or slower.
+  builder.AddChannelArgument(GRPC_ARG_KEEPALIVE_TIME_MS, 20'000);
+  builder.AddChannelArgument(GRPC_ARG_KEEPALIVE_TIMEOUT_MS, 10'000);
+  builder.AddChannelArgument(GRPC_ARG_HTTP2_MIN_RECV_PING_INTERVAL_WITHOUT_DATA_MS, 10'000);
+  builder.AddChannelArgument(GRPC_ARG_KEEPALIVE_PERMIT_WITHOUT_CALLS, 1);
+  server_ = builder.BuildAndStart();
+  if (server_ == nullptr || selected_port == 0) {
+    server_.reset();
+    sessions_->stop(grpc::Status(grpc::StatusCode::CANCELLED, "server failed to start"));
+    pool_->join();
+    return make_error("cannot listen on " + options_.listen);
+  }
+  sessions_->start_expiry();
+  port_ = selected_port;
+  address_ = with_port(options_.listen, port_);
+  running_ = true;
+  spdlog::info("psoloc-server: maps={} threads={} max_sessions={} idle_timeout_s={} tls={} auth={}",
+               maps_->size(), threads, options_.limits.max_sessions, options_.idle_timeout_s,
+               !options_.tls_cert_file.empty(), ctx_->auth.enabled());
+  return port_;
+}
+
+void PsolocServer::shutdown() {
+  std::lock_guard<std::mutex> lock(lifecycle_mutex_);
+  if (!running_) return;
+  running_ = false;
+  spdlog::info("psoloc-server: shutting down (deadline {} s)", options_.shutdown_deadline_s);
+  if (auto* health = server_->GetHealthCheckService()) health->Shutdown();
+  const grpc::Status stopping(grpc::StatusCode::CANCELLED, "the server is shutting down");
+  streams_.finish_all(stopping);
+  sessions_->stop(stopping);
+  const auto deadline =
+      std::chrono::system_clock::now() +
+      std::chrono::duration_cast<std::chrono::system_clock::duration>(
+          std::chrono::duration<double>(std::max(0.0, options_.shutdown_deadline_s)));
+  server_->Shutdown(deadline);  // returns once every call has finished
+  server_->Wait();
+  pool_->join();  // computations of closed sessions end; nothing new is posted
+  server_.reset();
+  session_service_.reset();
+  map_service_.reset();
+  ctx_.reset();
+  sessions_.reset();
+  maps_.reset();
+  pool_.reset();
+  spdlog::info("psoloc-server: stopped");
+}
+
+}  // namespace psoloc

@@ -1,0 +1,68 @@
+#pragma once
+
+// PsolocServer: the whole gRPC server (MapService, SessionService, health and
+// reflection) in one object, so tests run it in-process on port 0 and main.cc only
+// parses flags and waits for a signal.
+
+#include <boost/asio/thread_pool.hpp>
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include <grpcpp/grpcpp.h>
+
+#include "core/common/result.h"
+#include "server/handlers/stream_registry.h"
+#include "server/server_options.h"
+
+namespace psoloc {
+
+class MapStore;
+class SessionManager;
+class MapServiceImpl;
+class SessionServiceImpl;
+struct ServiceContext;
+
+class PsolocServer {
+ public:
+  PsolocServer();
+  ~PsolocServer();  // shuts down if still running
+  PsolocServer(const PsolocServer&) = delete;
+  PsolocServer& operator=(const PsolocServer&) = delete;
+
+  // Loads the maps, binds and starts serving. Returns the bound port (the chosen
+  // one when options.listen asks for port 0).
+  Result<int> start(const ServerOptions& options);
+  // Stops accepting calls, finishes every Localize stream with CANCELLED, gives
+  // in-flight calls options.shutdown_deadline_s, then drains the worker pool and
+  // releases every session. Idempotent.
+  void shutdown();
+
+  int port() const { return port_; }
+  // options.listen with the bound port, e.g. "127.0.0.1:50051".
+  const std::string& address() const { return address_; }
+
+  // For tests and main: the running server's parts (null before start).
+  MapStore* maps() { return maps_.get(); }
+  SessionManager* sessions() { return sessions_.get(); }
+
+ private:
+  ServerOptions options_;
+  std::unique_ptr<boost::asio::thread_pool> pool_;
+  std::unique_ptr<MapStore> maps_;
+  std::unique_ptr<SessionManager> sessions_;
+  StreamRegistry streams_;
+  std::unique_ptr<ServiceContext> ctx_;
+  std::unique_ptr<MapServiceImpl> map_service_;
+  std::unique_ptr<SessionServiceImpl> session_service_;
+  std::unique_ptr<grpc::Server> server_;
+  std::mutex lifecycle_mutex_;
+  bool running_ = false;
+  int port_ = 0;
+  std::string address_;
+};
+
+// "host:port" with the port replaced ("[::1]:0" -> "[::1]:41234").
+std::string with_port(const std::string& listen, int port);
+
+}  // namespace psoloc

@@ -1,0 +1,48 @@
+#pragma once
+
+// ServerOptions: everything psoloc-server's flags set, so tests can start a server
+// in-process (PsolocServer::start) with the same knobs.
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "core/common/result.h"
+#include "core/localize/localizer.h"
+#include "core/localize/localizer_config.h"
+#include "core/map/map.h"
+
+namespace psoloc {
+
+// Limits on what one client may ask for; each is checked before the large
+// allocation it guards (RESOURCE_EXHAUSTED).
+struct ServerLimits {
+  size_t max_sessions = 64;               // open sessions
+  uint64_t max_map_cells = 50'000'000;    // grid width * height
+  uint64_t max_map_segments = 1'000'000;  // walls of a wall map
+  size_t max_beams_per_scan = 16'384;     // over all lasers
+  int max_message_bytes = 64 << 20;       // bytes, gRPC receive limit
+  uint32_t max_population = 10'000;       // SessionConfig.population
+  uint32_t max_iterations = 100'000;      // SessionConfig.iterations
+};
+
+using LocalizerFactory =
+    std::function<Result<std::unique_ptr<Localizer>>(const Map&, const LocalizerConfig&)>;
+
+struct ServerOptions {
+  std::string listen = "127.0.0.1:50051";  // host:port; port 0 picks a free one
+  std::filesystem::path data_dir;          // empty: maps in memory only
+  std::filesystem::path tls_cert_file;     // PEM; with tls_key_file enables TLS
+  std::filesystem::path tls_key_file;      // PEM
+  std::string token;                       // bearer token; empty = no auth. Never logged.
+  int threads = 0;                         // worker pool size; 0 = hardware_concurrency()
+  double idle_timeout_s = 300.0;           // s; 0 = sessions never expire
+  double shutdown_deadline_s = 5.0;        // s granted to in-flight calls at shutdown
+  ServerLimits limits;
+  // Builds session localizers; empty = make_localizer (tests inject slow fakes).
+  LocalizerFactory localizer_factory;
+};
+
+}  // namespace psoloc

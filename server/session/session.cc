@@ -1,0 +1,205 @@
+#include "server/session/session.h"
+
+#include <boost/asio/post.hpp>
+
+#include <spdlog/spdlog.h>
+
+#include "server/convert/config_convert.h"
+#include "server/convert/estimate_convert.h"
+#include "server/convert/pose_convert.h"
+
+namespace psoloc {
+
+Session::Session(std::string id, std::string map_name, const LocalizerConfig& config,
+                 std::unique_ptr<Localizer> localizer, const boost::asio::any_io_executor& pool)
+    : id_(std::move(id)),
+      map_name_(std::move(map_name)),
+      config_proto_(to_proto(config)),
+      localizer_(std::move(localizer)),
+      strand_(boost::asio::make_strand(pool)),
+      last_activity_(Clock::now()) {}
+
+grpc::Status Session::attach(std::shared_ptr<EstimateSink> sink) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (closed_) return {grpc::StatusCode::NOT_FOUND, "session " + id_ + " is closed"};
+  if (sink_ != nullptr) {
+    return {grpc::StatusCode::FAILED_PRECONDITION,
+            "session " + id_ + " already has a Localize stream attached; end it first"};
+  }
+  sink_ = std::move(sink);
+  last_activity_ = Clock::now();
+  spdlog::info("session={} event=attach", id_);
+  return grpc::Status::OK;
+}
+
+void Session::detach(const EstimateSink* sink) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (sink_.get() != sink || sink == nullptr) return;
+  sink_.reset();
+  last_activity_ = Clock::now();
+  spdlog::info("session={} event=detach scans={} answered={} dropped={}", id_, counters_.scans(),
+               counters_.answered(), counters_.dropped());
+}
+
+void Session::submit(ScanRequest request) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  counters_.set_scans(counters_.scans() + 1);
+  last_activity_ = Clock::now();
+  if (closed_) return;
+  if (!busy_) {
+    busy_ = true;
+    current_ = std::move(request);
+    current_dropped_ = 0;
+    boost::asio::post(strand_, [self = shared_from_this()] { self->run_current(); });
+  } else if (pending_.has_value()) {
+    // Coalesce: the newer scan replaces the pending one; compose the odometry so the
+    // delta still runs from the last computed scan to this one.
+    spdlog::debug("session={} event=coalesce seq={} replaced_by={}", id_, pending_->sequence,
+                  request.sequence);
+    request.odometry_delta = pending_->odometry_delta * request.odometry_delta;
+    pending_ = std::move(request);
+    ++pending_dropped_;
+    counters_.set_dropped(counters_.dropped() + 1);
+  } else {
+    pending_ = std::move(request);
+    pending_dropped_ = 0;
+  }
+}
+
+void Session::run_current() {
+  ScanRequest request;
+  uint32_t dropped = 0;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (closed_ || !current_.has_value() || localizer_ == nullptr) {
+      busy_ = false;
+      return;
+    }
+    request = std::move(*current_);
+    current_.reset();
+    dropped = current_dropped_ + carried_dropped_;
+    carried_dropped_ = 0;
+  }
+  const auto start = Clock::now();
+  LocalizationResult result = localizer_->process(request.scan, request.odometry_delta);
+  const double elapsed_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+  if (result.compute_ms <= 0.0) result.compute_ms = elapsed_ms;
+
+  Estimate estimate{request.sequence, request.timestamp_s, std::move(result), dropped};
+  std::shared_ptr<EstimateSink> sink;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const LocalizationResult& r = estimate.result;
+    counters_.set_repeats(counters_.repeats() + static_cast<uint64_t>(std::max(r.repeats, 0)));
+    counters_.set_compute_ms(counters_.compute_ms() + r.compute_ms);
+    if (r.status == LocalizationStatus::kLocalized) {
+      counters_.set_localized(counters_.localized() + 1);
+    }
+    if (r.status == LocalizationStatus::kUnverified) {
+      counters_.set_unverified(counters_.unverified() + 1);
+    }
+    last_status_ = to_proto(r.status);
+    if (r.has_pose) last_pose_ = r.pose;
+    sink = sink_;
+    inflight_dropped_ = dropped;
+  }
+  spdlog::debug(
+      "session={} event=estimate seq={} status={} dropped={} fitness={:.4f} repeats={} "
+      "compute_ms={:.1f}",
+      id_, estimate.sequence, to_string(estimate.result.status), dropped, estimate.result.fitness,
+      estimate.result.repeats, estimate.result.compute_ms);
+  if (sink != nullptr && sink->deliver(estimate)) return;  // delivered() continues
+  delivered(false);
+}
+
+void Session::delivered(bool ok) {
+  std::vector<std::function<void()>> callbacks;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (ok) {
+      counters_.set_answered(counters_.answered() + 1);
+    } else {
+      // Nobody received this estimate: count it (and what it covered) in the next one.
+      carried_dropped_ += 1 + inflight_dropped_;
+      counters_.set_dropped(counters_.dropped() + 1);
+    }
+    inflight_dropped_ = 0;
+    advance_locked(&callbacks);
+  }
+  for (auto& callback : callbacks) callback();
+}
+
+void Session::advance_locked(std::vector<std::function<void()>>* idle_callbacks) {
+  last_activity_ = Clock::now();
+  if (!closed_ && pending_.has_value()) {
+    current_ = std::move(pending_);
+    current_dropped_ = pending_dropped_;
+    pending_.reset();
+    pending_dropped_ = 0;
+    boost::asio::post(strand_, [self = shared_from_this()] { self->run_current(); });
+    return;
+  }
+  busy_ = false;
+  pending_.reset();
+  idle_callbacks->swap(idle_callbacks_);
+}
+
+void Session::when_idle(std::function<void()> callback) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (busy_ && !closed_) {
+      idle_callbacks_.push_back(std::move(callback));
+      return;
+    }
+  }
+  callback();
+}
+
+void Session::close(const grpc::Status& reason) {
+  std::shared_ptr<EstimateSink> sink;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (closed_) return;
+    closed_ = true;
+    pending_.reset();
+    idle_callbacks_.clear();
+    sink = std::move(sink_);
+  }
+  spdlog::info("session={} event=close reason=\"{}\"", id_, reason.error_message());
+  if (sink != nullptr) sink->finish(reason);
+  // Released on the strand, so a computation in progress finishes first.
+  boost::asio::post(strand_, [self = shared_from_this()] { self->localizer_.reset(); });
+}
+
+bool Session::closed() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return closed_;
+}
+
+bool Session::attached() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return sink_ != nullptr;
+}
+
+double Session::idle_seconds(Clock::time_point now) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (busy_) return 0.0;
+  return std::chrono::duration<double>(now - last_activity_).count();
+}
+
+v1::SessionInfo Session::info() const {
+  const double idle = idle_seconds();
+  std::lock_guard<std::mutex> lock(mutex_);
+  v1::SessionInfo out;
+  out.set_id(id_);
+  out.set_map_name(map_name_);
+  *out.mutable_config() = config_proto_;
+  out.set_state(sink_ != nullptr ? v1::SESSION_STREAMING : v1::SESSION_OPEN);
+  *out.mutable_counters() = counters_;
+  out.set_idle_seconds(idle);
+  out.set_last_status(last_status_);
+  if (last_pose_.has_value()) *out.mutable_last_pose() = to_proto(*last_pose_);
+  return out;
+}
+
+}  // namespace psoloc

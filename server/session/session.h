@@ -1,0 +1,101 @@
+#pragma once
+
+// Session: one robot's localization session. It owns its core Localizer, a strand
+// of the server's worker pool (so its scans are computed in order, never on a gRPC
+// thread), its counters, and a single pending slot for backpressure.
+//
+// Backpressure (coalescing): a session computes one scan at a time, and sends its
+// estimate before starting the next. A scan that arrives meanwhile waits in the
+// pending slot; a newer one replaces it, composing the odometry (SE(2):
+// pending_delta * new_delta) so no motion is lost, and the next estimate's
+// `dropped` counts the scans coalesced away. An estimate that cannot be delivered
+// (no stream attached) is counted in the next estimate's `dropped` too. So memory per
+// session is bounded and every scan is either answered or counted.
+
+#include <boost/asio/any_io_executor.hpp>
+#include <boost/asio/strand.hpp>
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <grpcpp/support/status.h>
+
+#include "core/localize/localizer.h"
+#include "core/localize/localizer_config.h"
+#include "psoloc/v1/session_service.pb.h"
+#include "server/session/estimate_sink.h"
+
+namespace psoloc {
+
+struct ScanRequest {
+  uint64_t sequence = 0;
+  double timestamp_s = 0.0;
+  Scan scan;
+  Pose2 odometry_delta;  // since the previous scan sent to this session, robot frame
+};
+
+class Session : public std::enable_shared_from_this<Session> {
+ public:
+  using Clock = std::chrono::steady_clock;
+
+  Session(std::string id, std::string map_name, const LocalizerConfig& config,
+          std::unique_ptr<Localizer> localizer, const boost::asio::any_io_executor& pool);
+
+  const std::string& id() const { return id_; }
+  const std::string& map_name() const { return map_name_; }
+
+  // Attaches a stream: FAILED_PRECONDITION while another stream is attached (the
+  // first one keeps the session; see docs in session_service), NOT_FOUND once closed.
+  grpc::Status attach(std::shared_ptr<EstimateSink> sink);
+  void detach(const EstimateSink* sink);
+
+  // Queues a validated scan (any thread; never blocks on compute).
+  void submit(ScanRequest request);
+  // The sink finished sending the last estimate (ok = false: the client is gone).
+  void delivered(bool ok);
+  // Runs `callback` once nothing is pending, computing or being sent (maybe now).
+  void when_idle(std::function<void()> callback);
+
+  // Ends the session: the stream is finished with `reason`, pending work dropped, and
+  // the localizer released (after a computation in progress ends).
+  void close(const grpc::Status& reason);
+
+  bool closed() const;
+  bool attached() const;
+  // Seconds since the last activity, 0 while a scan is in flight.
+  double idle_seconds(Clock::time_point now = Clock::now()) const;
+  v1::SessionInfo info() const;
+
+ private:
+  void run_current();  // on the strand
+  void advance_locked(std::vector<std::function<void()>>* idle_callbacks);
+
+  const std::string id_;
+  const std::string map_name_;
+  const v1::SessionConfig config_proto_;
+  std::unique_ptr<Localizer> localizer_;  // touched only on the strand
+  boost::asio::strand<boost::asio::any_io_executor> strand_;
+
+  mutable std::mutex mutex_;  // guards everything below
+  bool closed_ = false;
+  bool busy_ = false;  // a scan is computing or its estimate is being sent
+  std::optional<ScanRequest> current_;
+  uint32_t current_dropped_ = 0;
+  std::optional<ScanRequest> pending_;
+  uint32_t pending_dropped_ = 0;
+  uint32_t carried_dropped_ = 0;   // estimates no stream received
+  uint32_t inflight_dropped_ = 0;  // `dropped` of the estimate being sent
+  std::shared_ptr<EstimateSink> sink_;
+  std::vector<std::function<void()>> idle_callbacks_;
+  Clock::time_point last_activity_;
+  v1::SessionCounters counters_;
+  v1::LocalizationStatus last_status_ = v1::STATUS_UNSPECIFIED;
+  std::optional<Pose2> last_pose_;
+};
+
+}  // namespace psoloc

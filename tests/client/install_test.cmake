@@ -1,0 +1,33 @@
+# ctest script (client_install_package): builds client/ standalone, installs it into a
+# temporary prefix, then configures and builds a consumer that only does
+# find_package(psoloc) and links psoloc::client, and runs it.
+# Inputs: PSOLOC_CLIENT_SOURCE, PSOLOC_CONSUMER_SOURCE, PSOLOC_WORK_DIR, PSOLOC_GENERATOR.
+cmake_minimum_required(VERSION 3.20)
+
+file(REMOVE_RECURSE ${PSOLOC_WORK_DIR})
+set(build ${PSOLOC_WORK_DIR}/client-build)
+set(prefix ${PSOLOC_WORK_DIR}/prefix)
+set(consumer ${PSOLOC_WORK_DIR}/consumer-build)
+
+function(run_step name)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "${name} failed (${rc}):\n${out}\n${err}")
+  endif()
+  message(STATUS "${name}: ok")
+endfunction()
+
+run_step("configure client" ${CMAKE_COMMAND} -S ${PSOLOC_CLIENT_SOURCE} -B ${build}
+         -G ${PSOLOC_GENERATOR} -DCMAKE_BUILD_TYPE=Release)
+run_step("build client" ${CMAKE_COMMAND} --build ${build} -j2)
+run_step("install client" ${CMAKE_COMMAND} --install ${build} --prefix ${prefix})
+foreach(f lib/cmake/psoloc/psolocConfig.cmake include/psoloc/client/client.h
+          include/psoloc/v1/session_service.grpc.pb.h)
+  if(NOT EXISTS ${prefix}/${f})
+    message(FATAL_ERROR "install is missing ${f}")
+  endif()
+endforeach()
+run_step("configure consumer" ${CMAKE_COMMAND} -S ${PSOLOC_CONSUMER_SOURCE} -B ${consumer}
+         -G ${PSOLOC_GENERATOR} -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release)
+run_step("build consumer" ${CMAKE_COMMAND} --build ${consumer} -j2)
+run_step("run consumer" ${consumer}/consumer)

@@ -1,0 +1,140 @@
+// Client: the unary map and session calls against a real in-process server.
+#include "psoloc/client/client.h"
+
+#include <gtest/gtest.h>
+
+#include "tests/client/client_test_support.h"
+
+namespace psoloc::client {
+namespace {
+
+using psoloc::testing::make_client;
+using psoloc::testing::room_map;
+using psoloc::testing::ServerHarness;
+
+TEST(Client, CreateRejectsBadOptions) {
+  ClientOptions options;
+  options.address = "";
+  EXPECT_EQ(Client::create(options).status().code, StatusCode::kInvalidArgument);
+  options.address = "127.0.0.1:1";
+  options.call_deadline = std::chrono::milliseconds(0);
+  EXPECT_EQ(Client::create(options).status().code, StatusCode::kInvalidArgument);
+  options.call_deadline = std::chrono::milliseconds(100);
+  options.reconnect.multiplier = 0.0;
+  Status s = Client::create(options).status();
+  EXPECT_EQ(s.code, StatusCode::kInvalidArgument);
+  EXPECT_NE(s.message.find("backoff.multiplier"), std::string::npos) << s.message;
+}
+
+TEST(Client, NoServerIsAStatusNotACrash) {
+  ClientOptions options;
+  options.address = "127.0.0.1:1";  // nothing listens on port 1
+  options.call_deadline = std::chrono::milliseconds(500);
+  auto client = Client::create(options);
+  ASSERT_TRUE(client.ok());
+  StatusOr<std::vector<v1::MapInfo>> maps = (*client)->list_maps();
+  ASSERT_FALSE(maps.ok());
+  EXPECT_TRUE(maps.status().code == StatusCode::kUnavailable ||
+              maps.status().code == StatusCode::kDeadlineExceeded)
+      << maps.status().to_string();
+}
+
+TEST(Client, MapPutGetListDelete) {
+  ServerHarness harness;
+  ASSERT_TRUE(harness.ok()) << harness.error();
+  auto client = make_client(harness.server().address());
+  ASSERT_NE(client, nullptr);
+
+  StatusOr<v1::PutMapResponse> put = client->put_map(room_map("lab"));
+  ASSERT_TRUE(put.ok()) << put.status().to_string();
+  EXPECT_FALSE(put->replaced());
+  EXPECT_EQ(put->info().kind(), "walls");
+  EXPECT_TRUE(client->put_map(room_map("lab"))->replaced());
+
+  StatusOr<v1::Map> got = client->get_map("lab");
+  ASSERT_TRUE(got.ok()) << got.status().to_string();
+  ASSERT_TRUE(got->has_walls());
+  EXPECT_EQ(got->walls().polygons(0).corners_size(), 4);
+
+  StatusOr<std::vector<v1::MapInfo>> maps = client->list_maps();
+  ASSERT_TRUE(maps.ok());
+  ASSERT_EQ(maps->size(), 1U);
+  EXPECT_EQ((*maps)[0].name(), "lab");
+
+  EXPECT_TRUE(client->delete_map("lab").ok());
+  EXPECT_EQ(client->get_map("lab").status().code, StatusCode::kNotFound);
+  EXPECT_EQ(client->delete_map("lab").code, StatusCode::kNotFound);
+}
+
+TEST(Client, BadMapIsInvalidArgumentNamingTheField) {
+  ServerHarness harness;
+  ASSERT_TRUE(harness.ok()) << harness.error();
+  auto client = make_client(harness.server().address());
+  v1::Map map = room_map("bad");
+  map.mutable_walls()->mutable_polygons(0)->mutable_corners()->DeleteSubrange(1, 2);
+  Status s = client->put_map(map).status();
+  EXPECT_EQ(s.code, StatusCode::kInvalidArgument);
+  EXPECT_NE(s.message.find("map.walls.polygons[0]"), std::string::npos) << s.message;
+  EXPECT_EQ(client->put_map(room_map("../etc")).status().code, StatusCode::kInvalidArgument);
+}
+
+TEST(Client, SessionCreateGetListClose) {
+  ServerHarness harness;
+  ASSERT_TRUE(harness.ok()) << harness.error();
+  auto client = make_client(harness.server().address());
+  ASSERT_TRUE(client->put_map(room_map("lab")).ok());
+
+  EXPECT_EQ(client->create_session("nope").status().code, StatusCode::kNotFound);
+  StatusOr<v1::SessionInfo> created = client->create_session("lab");
+  ASSERT_TRUE(created.ok()) << created.status().to_string();
+  EXPECT_FALSE(created->id().empty());
+  EXPECT_EQ(created->map_name(), "lab");
+
+  StatusOr<v1::SessionInfo> got = client->get_session(created->id());
+  ASSERT_TRUE(got.ok());
+  EXPECT_EQ(got->counters().scans(), 0U);
+  StatusOr<std::vector<v1::SessionInfo>> sessions = client->list_sessions();
+  ASSERT_TRUE(sessions.ok());
+  ASSERT_EQ(sessions->size(), 1U);
+
+  EXPECT_TRUE(client->close_session(created->id()).ok());
+  EXPECT_EQ(client->get_session(created->id()).status().code, StatusCode::kNotFound);
+  EXPECT_EQ(client->close_session(created->id()).status().code, StatusCode::kNotFound);
+}
+
+TEST(Client, BearerTokenIsSentOnEveryCall) {
+  ServerOptions options;
+  options.token = "s3cret-token";
+  ServerHarness harness(options);
+  ASSERT_TRUE(harness.ok()) << harness.error();
+
+  auto anonymous = make_client(harness.server().address());
+  EXPECT_EQ(anonymous->list_maps().status().code, StatusCode::kUnauthenticated);
+  auto wrong = make_client(harness.server().address(), "guess");
+  EXPECT_EQ(wrong->list_maps().status().code, StatusCode::kUnauthenticated);
+
+  auto authorized = make_client(harness.server().address(), "s3cret-token");
+  ASSERT_TRUE(authorized->put_map(room_map("lab")).ok());
+  StatusOr<v1::SessionInfo> session = authorized->create_session("lab");
+  ASSERT_TRUE(session.ok()) << session.status().to_string();
+
+  // The stream (and the session lookup before it) carry the token as well.
+  auto stream = authorized->attach_session(session->id(), psoloc::testing::fast_backoff_options());
+  ASSERT_TRUE(stream.ok());
+  ASSERT_TRUE((*stream)->send(psoloc::testing::sdk_scan(1.0), OdometryDelta{}).ok());
+  StatusOr<PoseEstimate> estimate = (*stream)->next_pose(std::chrono::seconds(30));
+  ASSERT_TRUE(estimate.ok()) << estimate.status().to_string();
+  EXPECT_EQ(estimate->sequence, 1U);
+
+  // Without the token the stream fails for good (not retried).
+  auto denied = anonymous->attach_session(session->id(), psoloc::testing::fast_backoff_options());
+  ASSERT_TRUE(denied.ok());
+  StatusOr<PoseEstimate> none = (*denied)->next_pose(std::chrono::seconds(30));
+  EXPECT_EQ(none.status().code, StatusCode::kUnauthenticated) << none.status().to_string();
+  EXPECT_EQ((*denied)->state(), SessionState::kFailed);
+  EXPECT_EQ((*denied)->send(psoloc::testing::sdk_scan(2.0), OdometryDelta{}).status().code,
+            StatusCode::kUnauthenticated);
+}
+
+}  // namespace
+}  // namespace psoloc::client

@@ -1,0 +1,88 @@
+#include "core/scan/beam_selection.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "core/geometry/angle.h"
+
+namespace psoloc {
+namespace {
+
+Laser fan(int beams, double range) {
+  Laser laser;
+  laser.angle_increment_rad = deg_to_rad(4.0);
+  laser.angle_min_rad = -0.5 * (beams - 1) * laser.angle_increment_rad;
+  laser.range_min_m = 0.1;
+  laser.range_max_m = 5.0;
+  laser.ranges_m.assign(static_cast<size_t>(beams), static_cast<float>(range));
+  return laser;
+}
+
+TEST(BeamSelection, NoReturnReadingsAreNeverWallPoints) {
+  Scan scan;
+  scan.lasers.push_back(fan(6, 2.0));
+  auto& r = scan.lasers[0].ranges_m;
+  r[0] = std::numeric_limits<float>::quiet_NaN();
+  r[1] = std::numeric_limits<float>::infinity();
+  r[2] = 5.0f;   // at range_max: no return
+  r[3] = 0.05f;  // below range_min
+  EXPECT_EQ(select_wall_points(scan, {}).size(), 2u);
+}
+
+TEST(BeamSelection, CentralBeamsKeepsThePaperFov) {
+  Scan scan;
+  scan.lasers.push_back(fan(15, 2.0));
+  BeamSelection selection;
+  selection.central_beams = 11;  // FOV 44 deg
+  const auto points = select_wall_points(scan, selection);
+  ASSERT_EQ(points.size(), 11u);
+  double max_angle = 0.0;
+  for (const auto& p : points)
+    max_angle = std::max(max_angle, static_cast<double>(std::abs(std::atan2(p.y(), p.x()))));
+  EXPECT_NEAR(rad_to_deg(max_angle), 20.0, 1e-4);  // +-5 segments of 4 deg
+}
+
+TEST(BeamSelection, MaxRangeAndSubsamplingApply) {
+  Scan scan;
+  scan.lasers.push_back(fan(180, 2.0));
+  scan.lasers[0].ranges_m[10] = 4.0f;
+  BeamSelection selection;
+  selection.max_usable_range_m = 3.5;
+  EXPECT_EQ(select_wall_points(scan, selection).size(), 179u);
+  selection.max_usable_range_m = 0.0;
+  selection.max_beams_per_laser = 60;
+  EXPECT_EQ(select_wall_points(scan, selection).size(), 60u);
+}
+
+TEST(BeamSelection, MountPoseMovesPointsIntoTheRobotFrame) {
+  Scan scan;
+  Laser laser = fan(1, 1.0);
+  laser.angle_min_rad = 0.0;
+  laser.mount = Pose2(0.1, 0.0, kPi / 2);  // looking left
+  scan.lasers.push_back(laser);
+  const auto points = select_wall_points(scan, {});
+  ASSERT_EQ(points.size(), 1u);
+  EXPECT_NEAR(points[0].x(), 0.1, 1e-6);
+  EXPECT_NEAR(points[0].y(), 1.0, 1e-6);
+}
+
+TEST(ScanValidation, NamesTheField) {
+  Scan scan;
+  EXPECT_EQ(validate(scan).error(), "scan has no lasers");
+  scan.lasers.push_back(fan(3, 1.0));
+  scan.lasers.push_back(fan(3, 1.0));
+  EXPECT_TRUE(validate(scan).ok());
+  scan.lasers[1].angle_increment_rad = 0.0;
+  EXPECT_EQ(validate(scan).error(), "scan.lasers[1].angle_increment is 0.000000, must be > 0");
+  scan.lasers[1].angle_increment_rad = 0.1;
+  scan.lasers[1].range_max_m = 0.05;
+  EXPECT_NE(validate(scan).error().find("scan.lasers[1].range_max"), std::string::npos);
+  scan.lasers[1].range_max_m = 5.0;
+  scan.lasers[0].ranges_m.clear();
+  EXPECT_EQ(validate(scan).error(), "scan.lasers[0].ranges is empty");
+}
+
+}  // namespace
+}  // namespace psoloc

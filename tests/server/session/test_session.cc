@@ -1,0 +1,131 @@
+#include "server/session/session.h"
+
+#include <gtest/gtest.h>
+
+#include <boost/asio/thread_pool.hpp>
+
+#include "tests/server/server_test_support.h"
+#include "tests/server/session/session_test_sink.h"
+#include "tests/support/pose_matchers.h"
+
+namespace psoloc {
+namespace {
+
+using testing::FakeLocalizer;
+using testing::FakeLog;
+using testing::Gate;
+using testing::PoseNear;
+using testing::RecordingSink;
+
+class SessionTest : public ::testing::Test {
+ protected:
+  std::shared_ptr<Session> make_session(std::shared_ptr<Gate> gate = nullptr) {
+    return std::make_shared<Session>("0123456789abcdef0123456789abcdef", "room", default_preset(),
+                                     std::make_unique<FakeLocalizer>(log_, std::move(gate)),
+                                     pool_.get_executor());
+  }
+  static ScanRequest scan(uint64_t sequence, const Pose2& delta) {
+    Scan s;
+    s.timestamp_s = static_cast<double>(sequence);
+    return ScanRequest{sequence, static_cast<double>(sequence), s, delta};
+  }
+  void TearDown() override { pool_.join(); }
+
+  boost::asio::thread_pool pool_{2};
+  std::shared_ptr<FakeLog> log_ = std::make_shared<FakeLog>();
+};
+
+TEST_F(SessionTest, CoalescesPendingScansAndComposesOdometry) {
+  auto gate = std::make_shared<Gate>(0);
+  auto session = make_session(gate);
+  auto sink = std::make_shared<RecordingSink>();
+  sink->bind(session);
+  ASSERT_TRUE(session->attach(sink).ok());
+
+  const Pose2 d1(0.1, 0.0, 0.0), d2(0.2, 0.0, 0.3), d3(0.1, 0.05, -0.2), d4(0.3, 0.0, 0.5);
+  session->submit(scan(1, d1));
+  ASSERT_TRUE(gate->wait_for_waiters(1));  // scan 1 is computing and held
+  session->submit(scan(2, d2));            // pending
+  session->submit(scan(3, d3));            // replaces 2
+  session->submit(scan(4, d4));            // replaces 3
+  gate->open();
+  ASSERT_TRUE(sink->wait_for(2));
+  session->when_idle([] {});
+
+  const std::vector<Estimate> estimates = sink->estimates();
+  ASSERT_EQ(estimates.size(), 2U);
+  EXPECT_EQ(estimates[0].sequence, 1U);
+  EXPECT_EQ(estimates[0].dropped, 0U);
+  EXPECT_EQ(estimates[1].sequence, 4U);
+  EXPECT_EQ(estimates[1].dropped, 2U);
+  {
+    std::lock_guard<std::mutex> lock(log_->mutex);
+    ASSERT_EQ(log_->deltas.size(), 2U);
+    EXPECT_THAT(log_->deltas[1], PoseNear(d2 * d3 * d4, 1e-12, 1e-12));
+    EXPECT_EQ(log_->timestamps[1], 4.0);
+  }
+  // The fake dead-reckons from scan 1: no motion was lost to coalescing.
+  EXPECT_THAT(estimates[1].result.pose, PoseNear(d2 * d3 * d4, 1e-12, 1e-12));
+  const v1::SessionCounters counters = session->info().counters();
+  EXPECT_EQ(counters.scans(), 4U);
+  EXPECT_EQ(counters.answered(), 2U);
+  EXPECT_EQ(counters.dropped(), 2U);
+  EXPECT_EQ(counters.localized(), 2U);
+  EXPECT_EQ(counters.scans(), counters.answered() + counters.dropped());
+}
+
+TEST_F(SessionTest, EstimatesWithoutAStreamAreCountedInTheNextOne) {
+  auto session = make_session();
+  session->submit(scan(1, Pose2()));
+  bool idle = false;
+  std::mutex m;
+  std::condition_variable cv;
+  session->when_idle([&] {
+    std::lock_guard<std::mutex> lock(m);
+    idle = true;
+    cv.notify_all();
+  });
+  {
+    std::unique_lock<std::mutex> lock(m);
+    ASSERT_TRUE(cv.wait_for(lock, std::chrono::seconds(20), [&] { return idle; }));
+  }
+  auto sink = std::make_shared<RecordingSink>();
+  sink->bind(session);
+  ASSERT_TRUE(session->attach(sink).ok());
+  session->submit(scan(2, Pose2(0.1, 0, 0)));
+  ASSERT_TRUE(sink->wait_for(1));
+  EXPECT_EQ(sink->estimates()[0].sequence, 2U);
+  EXPECT_EQ(sink->estimates()[0].dropped, 1U);  // scan 1's estimate reached nobody
+}
+
+TEST_F(SessionTest, OneStreamAtATime) {
+  auto session = make_session();
+  auto first = std::make_shared<RecordingSink>();
+  auto second = std::make_shared<RecordingSink>();
+  ASSERT_TRUE(session->attach(first).ok());
+  EXPECT_EQ(session->attach(second).error_code(), grpc::StatusCode::FAILED_PRECONDITION);
+  session->detach(second.get());  // not attached: no effect
+  EXPECT_TRUE(session->attached());
+  session->detach(first.get());
+  EXPECT_FALSE(session->attached());
+  EXPECT_TRUE(session->attach(second).ok());
+}
+
+TEST_F(SessionTest, CloseFinishesTheStreamAndReleasesTheLocalizer) {
+  auto session = make_session();
+  auto sink = std::make_shared<RecordingSink>();
+  ASSERT_TRUE(session->attach(sink).ok());
+  session->close(grpc::Status(grpc::StatusCode::ABORTED, "closed"));
+  ASSERT_TRUE(sink->finished().has_value());
+  EXPECT_EQ(sink->finished()->error_code(), grpc::StatusCode::ABORTED);
+  EXPECT_TRUE(testing::eventually([&] {
+    std::lock_guard<std::mutex> lock(log_->mutex);
+    return log_->destroyed == 1;
+  }));
+  session->submit(scan(1, Pose2()));  // ignored: no localizer, no crash
+  EXPECT_TRUE(session->closed());
+  EXPECT_EQ(session->attach(sink).error_code(), grpc::StatusCode::NOT_FOUND);
+}
+
+}  // namespace
+}  // namespace psoloc

@@ -1,0 +1,96 @@
+#include "server/session/session_manager.h"
+
+#include <gtest/gtest.h>
+
+#include <boost/asio/thread_pool.hpp>
+
+#include "server/session/session_id.h"
+#include "tests/server/server_test_support.h"
+#include "tests/server/session/session_test_sink.h"
+
+namespace psoloc {
+namespace {
+
+using testing::FakeLocalizer;
+using testing::FakeLog;
+
+class SessionManagerTest : public ::testing::Test {
+ protected:
+  std::shared_ptr<Session> create(SessionManager& manager, const std::string& map) {
+    if (!manager.reserve(map).ok()) return nullptr;
+    return manager.commit(map, default_preset(), std::make_unique<FakeLocalizer>(log_, nullptr));
+  }
+  int destroyed() {
+    std::lock_guard<std::mutex> lock(log_->mutex);
+    return log_->destroyed;
+  }
+  boost::asio::thread_pool pool_{2};
+  std::shared_ptr<FakeLog> log_ = std::make_shared<FakeLog>();
+};
+
+TEST_F(SessionManagerTest, CapsOpenSessionsAndTracksMapUse) {
+  SessionManager manager(pool_.get_executor(), {2, 0.0});
+  auto a = create(manager, "room");
+  ASSERT_NE(a, nullptr);
+  ASSERT_TRUE(manager.reserve("grid").ok());  // reserved slots count too
+  grpc::Status third = manager.reserve("room");
+  EXPECT_EQ(third.error_code(), grpc::StatusCode::RESOURCE_EXHAUSTED);
+  EXPECT_TRUE(manager.map_in_use("grid"));
+  manager.cancel("grid");
+  EXPECT_FALSE(manager.map_in_use("grid"));
+  EXPECT_TRUE(manager.map_in_use("room"));
+  EXPECT_TRUE(validate_session_id(a->id()).ok());
+  EXPECT_EQ(manager.get(a->id()), a);
+  EXPECT_EQ(manager.list().size(), 1U);
+  EXPECT_EQ(manager.close(a->id(), grpc::Status::CANCELLED), a);
+  EXPECT_FALSE(manager.map_in_use("room"));
+  EXPECT_EQ(manager.get(a->id()), nullptr);
+  EXPECT_EQ(manager.close(a->id(), grpc::Status::CANCELLED), nullptr);
+  manager.stop(grpc::Status::CANCELLED);
+  pool_.join();
+  EXPECT_EQ(destroyed(), 1);
+}
+
+TEST_F(SessionManagerTest, IdleSessionsExpireAndReleaseEverything) {
+  SessionManager manager(pool_.get_executor(), {8, 0.05});
+  auto session = create(manager, "room");
+  ASSERT_NE(session, nullptr);
+  const std::string id = session->id();
+  session.reset();
+  manager.start_expiry();
+  EXPECT_TRUE(testing::eventually([&] { return manager.get(id) == nullptr; }));
+  EXPECT_FALSE(manager.map_in_use("room"));
+  EXPECT_TRUE(testing::eventually([&] { return destroyed() == 1; }));
+  manager.stop(grpc::Status::CANCELLED);
+}
+
+TEST_F(SessionManagerTest, AttachedSessionsDoNotExpire) {
+  SessionManager manager(pool_.get_executor(), {8, 0.01});
+  auto attached = create(manager, "room");
+  auto idle = create(manager, "room");
+  auto sink = std::make_shared<testing::RecordingSink>();
+  ASSERT_TRUE(attached->attach(sink).ok());
+  // Wait until the idle one is past the timeout (what we wait for, not a timing check).
+  ASSERT_TRUE(testing::eventually([&] { return idle->idle_seconds() > 0.02; }));
+  EXPECT_EQ(manager.expire_idle(), 1U);
+  EXPECT_NE(manager.get(attached->id()), nullptr);
+  EXPECT_EQ(manager.get(idle->id()), nullptr);
+  manager.stop(grpc::Status(grpc::StatusCode::CANCELLED, "stopping"));
+  ASSERT_TRUE(sink->finished().has_value());
+  EXPECT_EQ(sink->finished()->error_code(), grpc::StatusCode::CANCELLED);
+  EXPECT_EQ(manager.reserve("room").error_code(), grpc::StatusCode::UNAVAILABLE);
+}
+
+TEST(SessionId, RandomAndValidated) {
+  const std::string a = make_session_id();
+  EXPECT_NE(a, make_session_id());
+  EXPECT_TRUE(validate_session_id(a).ok());
+  EXPECT_FALSE(validate_session_id("").ok());
+  EXPECT_FALSE(validate_session_id(a.substr(1)).ok());
+  EXPECT_FALSE(validate_session_id("ABCDEF0123456789ABCDEF0123456789").ok());
+  EXPECT_EQ(validate_session_id("../etc").error(),
+            "session id '../etc' is malformed: expected 32 lowercase hex digits");
+}
+
+}  // namespace
+}  // namespace psoloc

@@ -1,0 +1,23 @@
+# The `psoloc` command line tool. psoloc::cli holds the commands and the shared
+# run pipeline (so tests can drive them); main.cc only dispatches.
+find_package(CLI11 CONFIG QUIET)
+
+file(GLOB cli_sources CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/psoloc/commands/*.cc
+  ${CMAKE_CURRENT_SOURCE_DIR}/psoloc/run/*.cc)
+if(NOT PSOLOC_BUILD_NETWORK)
+  list(FILTER cli_sources EXCLUDE REGEX ".*/(remote_[a-z_]*|map_commands|session_commands|replay)\\.cc$")
+endif()
+
+add_library(psoloc_cli ${cli_sources})
+add_library(psoloc::cli ALIAS psoloc_cli)
+target_include_directories(psoloc_cli PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(psoloc_cli PUBLIC psoloc::core psoloc::core_io PRIVATE yaml-cpp psoloc::warnings)
+if(PSOLOC_BUILD_NETWORK)
+  target_link_libraries(psoloc_cli PUBLIC psoloc::client psoloc::server)
+  target_compile_definitions(psoloc_cli PUBLIC PSOLOC_WITH_NETWORK=1)
+endif()
+
+add_executable(psoloc psoloc/main.cc)
+target_link_libraries(psoloc PRIVATE psoloc::cli psoloc::warnings)
+install(TARGETS psoloc RUNTIME DESTINATION bin)

@@ -1,0 +1,118 @@
+// `psoloc map put|get|ls|rm`: the maps a server hosts (MapService).
+
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "core/io/map_file.h"
+#include "server/convert/map_convert.h"
+#include "tools/psoloc/commands/command_error.h"
+#include "tools/psoloc/commands/commands.h"
+#include "tools/psoloc/run/server_options.h"
+
+namespace psoloc {
+namespace {
+
+struct MapOptions {
+  ServerOptions server;
+  std::string name;
+  std::string path;  // put: the map file; get: --out
+};
+
+// "walls, 13 walls" / "grid, 384 x 384 cells at 0.05 m".
+std::string describe(const v1::MapInfo& info) {
+  if (info.kind() == "grid") {
+    return "grid, " + std::to_string(info.width()) + " x " + std::to_string(info.height()) +
+           " cells at " + std::to_string(info.resolution()) + " m";
+  }
+  return info.kind() + ", " + std::to_string(info.walls()) + " walls";
+}
+
+void run_put(const MapOptions& options) {
+  Result<Map> map = load_map(options.path);
+  if (!map.ok()) throw CommandError(map.error());
+  const v1::Map proto = to_proto(*map, options.name);
+  std::unique_ptr<client::Client> client = connect_client(options.server);
+  client::StatusOr<v1::PutMapResponse> response = client->put_map(proto);
+  if (!response.ok()) throw_status("put map '" + options.name + "'", response.status());
+  std::printf("%s map '%s' (%s, %llu bytes)\n", response->replaced() ? "replaced" : "created",
+              options.name.c_str(), describe(response->info()).c_str(),
+              static_cast<unsigned long long>(response->info().size_bytes()));
+}
+
+void run_get(const MapOptions& options) {
+  std::unique_ptr<client::Client> client = connect_client(options.server);
+  client::StatusOr<v1::Map> proto = client->get_map(options.name);
+  if (!proto.ok()) throw_status("get map '" + options.name + "'", proto.status());
+  if (options.path.empty()) {
+    const v1::MapInfo info = map_info(*proto);
+    std::printf("map '%s': %s, %llu bytes\n", options.name.c_str(), describe(info).c_str(),
+                static_cast<unsigned long long>(info.size_bytes()));
+    return;
+  }
+  Result<Map> map = from_proto(*proto);
+  if (!map.ok()) throw CommandError("map '" + options.name + "' from the server: " + map.error());
+  if (Status s = save_map(options.path, *map); !s.ok()) throw CommandError(s.error());
+  std::printf("wrote map '%s' to %s\n", options.name.c_str(), options.path.c_str());
+}
+
+void run_ls(const MapOptions& options) {
+  std::unique_ptr<client::Client> client = connect_client(options.server);
+  client::StatusOr<std::vector<v1::MapInfo>> maps = client->list_maps();
+  if (!maps.ok()) throw_status("list maps", maps.status());
+  if (maps->empty()) {
+    std::printf("no maps\n");
+    return;
+  }
+  std::printf("%-32s %12s  %s\n", "NAME", "BYTES", "KIND");
+  for (const v1::MapInfo& info : *maps) {
+    std::printf("%-32s %12llu  %s\n", info.name().c_str(),
+                static_cast<unsigned long long>(info.size_bytes()), describe(info).c_str());
+  }
+}
+
+void run_rm(const MapOptions& options) {
+  std::unique_ptr<client::Client> client = connect_client(options.server);
+  if (client::Status s = client->delete_map(options.name); !s.ok()) {
+    throw_status("delete map '" + options.name + "'", s);
+  }
+  std::printf("deleted map '%s'\n", options.name.c_str());
+}
+
+}  // namespace
+
+void add_map_command(CLI::App& app) {
+  CLI::App* map = app.add_subcommand("map", "Manage the maps on a psoloc server");
+  map->require_subcommand(1);
+
+  auto put = std::make_shared<MapOptions>();
+  CLI::App* put_cmd = map->add_subcommand("put", "Upload a map file (creates or replaces NAME)");
+  add_server_options(*put_cmd, put->server);
+  put_cmd->add_option("NAME", put->name, "Map name on the server")->required();
+  put_cmd->add_option("MAP", put->path, "Map YAML (wall map or map_server grid)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  put_cmd->callback([put] { run_put(*put); });
+
+  auto get = std::make_shared<MapOptions>();
+  CLI::App* get_cmd = map->add_subcommand("get", "Download a map (summary, or YAML with --out)");
+  add_server_options(*get_cmd, get->server);
+  get_cmd->add_option("NAME", get->name, "Map name on the server")->required();
+  get_cmd->add_option("--out", get->path, "Write the map YAML here");
+  get_cmd->callback([get] { run_get(*get); });
+
+  auto ls = std::make_shared<MapOptions>();
+  CLI::App* ls_cmd = map->add_subcommand("ls", "List the maps");
+  add_server_options(*ls_cmd, ls->server);
+  ls_cmd->callback([ls] { run_ls(*ls); });
+
+  auto rm = std::make_shared<MapOptions>();
+  CLI::App* rm_cmd = map->add_subcommand("rm", "Delete a map (fails while a session uses it)");
+  add_server_options(*rm_cmd, rm->server);
+  rm_cmd->add_option("NAME", rm->name, "Map name on the server")->required();
+  rm_cmd->callback([rm] { run_rm(*rm); });
+}
+
+}  // namespace psoloc

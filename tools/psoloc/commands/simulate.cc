@@ -1,0 +1,153 @@
+// `psoloc simulate`: the paper's simulator (section 3.2) as a command. Drives the
+// robot along M1..M7 (or --poses) through the corner-perturbed bundled workspace
+// and writes a CARMEN log (ODOM, ROBOTLASER1 per laser, TRUEPOS) and, on request,
+// the *unperturbed* map the localizer should get.
+
+#include <CLI/CLI.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <memory>
+#include <sstream>
+#include <string>
+
+#include "core/io/carmen_writer.h"
+#include "core/io/wall_map_yaml.h"
+#include "core/sim/simulation.h"
+#include "tools/psoloc/commands/command_error.h"
+#include "tools/psoloc/commands/commands.h"
+
+namespace psoloc {
+
+namespace {
+
+struct SimulateOptions {
+  std::string out_path;
+  std::string map_out_path;
+  uint64_t seed = 1;
+  double pcl_percent = 0.0;
+  double pcc_percent = 0.0;
+  std::string lasers = "pepper";
+  std::string poses_path;
+  int steps_between = 0;
+  std::string obstacle = "none";
+  double obstacle_distance_m = 1.5;
+  bool odom_slip = false;
+  bool odom_drift = false;
+};
+
+// "x y theta_deg" per line; '#' starts a comment. Errors name file and line.
+std::vector<Pose2> read_poses(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw CommandError(path + ": cannot open");
+  std::vector<Pose2> poses;
+  std::string line;
+  size_t number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    if (const size_t hash = line.find('#'); hash != std::string::npos) line.resize(hash);
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    std::istringstream fields(line);
+    double x = 0.0;
+    double y = 0.0;
+    double theta_deg = 0.0;
+    std::string extra;
+    if (!(fields >> x >> y >> theta_deg) || (fields >> extra) || !std::isfinite(x) ||
+        !std::isfinite(y) || !std::isfinite(theta_deg)) {
+      throw CommandError(path + ":" + std::to_string(number) +
+                         ": expected 'x y theta_deg' (three finite numbers)");
+    }
+    poses.emplace_back(x, y, normalize_angle(deg_to_rad(theta_deg)));
+  }
+  if (poses.empty()) throw CommandError(path + ": no poses");
+  return poses;
+}
+
+std::string describe(const SimulateOptions& o) {
+  char buffer[256];
+  std::snprintf(buffer, sizeof buffer,
+                "psoloc simulate --seed %llu --pcl %g --pcc %g --lasers %s --steps-between %d "
+                "--obstacle %s --obstacle-distance %g%s%s",
+                static_cast<unsigned long long>(o.seed), o.pcl_percent, o.pcc_percent,
+                o.lasers.c_str(), o.steps_between, o.obstacle.c_str(), o.obstacle_distance_m,
+                o.odom_slip ? " --odom-slip" : "", o.odom_drift ? " --odom-drift" : "");
+  return buffer;
+}
+
+void run_simulate(const SimulateOptions& options) {
+  SimulationConfig config;
+  Result<LidarLayout> layout = lidar_layout_by_name(options.lasers);
+  if (!layout.ok()) throw CommandError("--lasers: " + layout.error());
+  config.layout = std::move(layout).value();
+  Result<ObstacleKind> obstacle = obstacle_kind_by_name(options.obstacle);
+  if (!obstacle.ok()) throw CommandError("--obstacle: " + obstacle.error());
+  config.obstacle = *obstacle;
+  config.obstacle_distance_m = options.obstacle_distance_m;
+  config.pcl_percent = options.pcl_percent;
+  config.pcc_percent = options.pcc_percent;
+  config.steps_between = options.steps_between;
+  config.seed = options.seed;
+  config.odometry.slip = options.odom_slip;
+  config.odometry.drift = options.odom_drift;
+  if (!options.poses_path.empty()) config.path = read_poses(options.poses_path);
+
+  const Result<SimulationResult> sim = run_simulation(config);
+  if (!sim.ok()) throw CommandError(sim.error());
+
+  CarmenWriteOptions write_options;
+  write_options.comments = {
+      describe(options),
+      "simulated in psoloc's bundled 4 x 3.2 m workspace (a reconstruction of the paper's lab)",
+      "message formats: ODOM, ROBOTLASER1 (one line per laser, same timestamp), TRUEPOS"};
+  if (Status s = write_carmen_log(sim->log, options.out_path, write_options); !s.ok()) {
+    throw CommandError(s.error());
+  }
+  if (!options.map_out_path.empty()) {
+    // The localizer's map is the unperturbed workspace: the perturbed one is the world.
+    if (Status s = save_wall_map_yaml(options.map_out_path, config.workspace); !s.ok()) {
+      throw CommandError(s.error());
+    }
+  }
+  std::printf("wrote %zu scans (lasers per scan: %zu) to %s%s%s\n", sim->log.scans.size(),
+              config.layout.lasers.size(), options.out_path.c_str(),
+              options.map_out_path.empty() ? "" : ", map to ", options.map_out_path.c_str());
+}
+
+}  // namespace
+
+void add_simulate_command(CLI::App& app) {
+  auto options = std::make_shared<SimulateOptions>();
+  CLI::App* command = app.add_subcommand(
+      "simulate", "Simulate the paper's experiment: a CARMEN log with ground truth (+ map)");
+  command->add_option("--out", options->out_path, "Write the CARMEN log here")->required();
+  command->add_option("--map-out", options->map_out_path,
+                      "Write the unperturbed bundled wall map (YAML) here");
+  command->add_option("--seed", options->seed, "Random seed (same seed, same log)");
+  command->add_option("--pcl", options->pcl_percent, "LIDAR perturbation pcL, percent (Eq. 5)")
+      ->check(CLI::Range(0.0, 99.0));
+  command->add_option("--pcc", options->pcc_percent, "Corner perturbation pcc, percent (Eq. 4)")
+      ->check(CLI::Range(0.0, 99.0));
+  command->add_option("--lasers", options->lasers, "Laser layout")
+      ->check(CLI::IsMember({"pepper", "single270", "flaser180"}));
+  command
+      ->add_option("--poses", options->poses_path,
+                   "Path poses, one 'x y theta_deg' per line (default: M1..M7)")
+      ->check(CLI::ExistingFile);
+  command
+      ->add_option("--steps-between", options->steps_between,
+                   "Interpolated scans between consecutive poses")
+      ->check(CLI::NonNegativeNumber);
+  command->add_option("--obstacle", options->obstacle, "Obstacle in front of the robot")
+      ->check(CLI::IsMember({"none", "minor", "medium", "major"}));
+  command
+      ->add_option("--obstacle-distance", options->obstacle_distance_m,
+                   "Obstacle distance ahead of the robot, m")
+      ->check(CLI::PositiveNumber);
+  command->add_flag("--odom-slip", options->odom_slip, "Add random wheel slip to the odometry");
+  command->add_flag("--odom-drift", options->odom_drift,
+                    "Add systematic drift (heading bias, scale error) to the odometry");
+  command->callback([options] { run_simulate(*options); });
+}
+
+}  // namespace psoloc

@@ -1,0 +1,33 @@
+// psoloc: maps, sessions, log replay, simulation, offline localization, benchmarks
+// and rendering, from one command line tool.
+
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+
+#include "tools/psoloc/commands/command_error.h"
+#include "tools/psoloc/commands/commands.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"psoloc: PSO-ALM global 2D LIDAR localization"};
+  app.require_subcommand(1);
+  psoloc::add_localize_command(app);
+  psoloc::add_simulate_command(app);
+#ifdef PSOLOC_WITH_NETWORK
+  psoloc::add_map_command(app);
+  psoloc::add_session_command(app);
+  psoloc::add_replay_command(app);
+#endif
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const psoloc::CommandError& e) {
+    std::fprintf(stderr, "psoloc: %s\n", e.what());
+    return e.exit_code();
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "psoloc: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

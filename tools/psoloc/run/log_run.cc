@@ -1,0 +1,167 @@
+#include "tools/psoloc/run/log_run.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <thread>
+
+#include "core/eval/localization_metrics.h"
+
+namespace psoloc {
+
+namespace {
+
+bool has_estimate(const ScanOutcome& o) { return o.result.has_pose; }
+
+// The scan whose pose a verified Algorithm 4 pair reports, found by timestamp.
+ScanOutcome* find_anchor(std::vector<ScanOutcome>& outcomes, double timestamp_s) {
+  for (auto it = outcomes.rbegin(); it != outcomes.rend(); ++it) {
+    if (std::abs(it->timestamp_s - timestamp_s) < 1e-9) return &*it;
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+LogRun run_log(Localizer& localizer, const CarmenLog& log, const RunOptions& options) {
+  LogRun run;
+  run.outcomes.reserve(log.scans.size());
+  const std::vector<Pose2> deltas = odometry_deltas(log);
+  const auto start = std::chrono::steady_clock::now();
+  for (size_t i = 0; i < log.scans.size(); ++i) {
+    const LogScan& scan = log.scans[i];
+    if (options.rate > 0.0 && i > 0) {
+      // Pace by the log's own clock, scaled.
+      const double due_s = (scan.timestamp_s - log.scans.front().timestamp_s) / options.rate;
+      std::this_thread::sleep_until(start + std::chrono::duration<double>(due_s));
+    }
+    ScanOutcome outcome;
+    outcome.scan_index = scan.index;
+    outcome.timestamp_s = scan.timestamp_s;
+    outcome.true_pose = scan.true_pose;
+    outcome.result = localizer.process(scan.scan, deltas[i]);
+    if (outcome.result.anchor) {
+      if (ScanOutcome* anchor = find_anchor(run.outcomes, outcome.result.anchor->timestamp_s)) {
+        anchor->result.status = LocalizationStatus::kLocalized;
+        anchor->result.has_pose = true;
+        anchor->result.pose = outcome.result.anchor->pose;
+        anchor->pose_from_anchor = true;
+      }
+    }
+    run.outcomes.push_back(std::move(outcome));
+    if (options.on_progress) options.on_progress(i + 1, log.scans.size());
+  }
+  run.wall_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return run;
+}
+
+Status write_run_outputs(const LogRun& run, const RunOutputs& outputs) {
+  if (outputs.tum_path) {
+    std::FILE* f = std::fopen(outputs.tum_path->c_str(), "w");
+    if (f == nullptr) return make_error(outputs.tum_path->string() + ": cannot write");
+    for (const ScanOutcome& o : run.outcomes) {
+      const LocalizationStatus s = o.result.status;
+      const bool verified = s == LocalizationStatus::kLocalized;
+      if (!has_estimate(o) || (!verified && !outputs.include_unverified)) continue;
+      // TUM: timestamp x y z qx qy qz qw, a yaw-only quaternion.
+      const Pose2& p = o.result.pose;
+      std::fprintf(f, "%.6f %.6f %.6f 0 0 0 %.9f %.9f\n", o.timestamp_s, p.x, p.y,
+                   std::sin(p.theta / 2.0), std::cos(p.theta / 2.0));
+    }
+    if (std::fclose(f) != 0) return make_error(outputs.tum_path->string() + ": write failed");
+  }
+  if (outputs.report_path) {
+    std::FILE* f = std::fopen(outputs.report_path->c_str(), "w");
+    if (f == nullptr) return make_error(outputs.report_path->string() + ": cannot write");
+    const bool with_truth =
+        std::any_of(run.outcomes.begin(), run.outcomes.end(),
+                    [](const ScanOutcome& o) { return o.true_pose.has_value(); });
+    std::fprintf(f,
+                 "scan,timestamp,status,has_pose,x,y,theta,fitness,repeats,evaluations,"
+                 "compute_ms,from_anchor");
+    if (with_truth) std::fprintf(f, ",true_x,true_y,true_theta,err_x,err_y,err_theta_deg,err_m");
+    std::fprintf(f, "\n");
+    for (const ScanOutcome& o : run.outcomes) {
+      const LocalizationResult& r = o.result;
+      std::fprintf(f, "%zu,%.6f,%s,%d,%.6f,%.6f,%.6f,%.6f,%d,%lld,%.3f,%d", o.scan_index,
+                   o.timestamp_s, to_string(r.status).c_str(), r.has_pose ? 1 : 0, r.pose.x,
+                   r.pose.y, r.pose.theta, r.fitness, r.repeats,
+                   static_cast<long long>(r.evaluations), r.compute_ms, o.pose_from_anchor ? 1 : 0);
+      if (with_truth) {
+        if (o.true_pose) {
+          const Pose2& t = *o.true_pose;
+          std::fprintf(f, ",%.6f,%.6f,%.6f", t.x, t.y, t.theta);
+          if (r.has_pose) {
+            const PoseError e = pose_error(r.pose, t);
+            std::fprintf(f, ",%.6f,%.6f,%.4f,%.6f", e.dx_m, e.dy_m, rad_to_deg(e.dtheta_rad),
+                         e.translation_m());
+          } else {
+            std::fprintf(f, ",,,,");
+          }
+        } else {
+          std::fprintf(f, ",,,,,,,");
+        }
+      }
+      std::fprintf(f, "\n");
+    }
+    if (std::fclose(f) != 0) return make_error(outputs.report_path->string() + ": write failed");
+  }
+  return Status::Ok();
+}
+
+void print_run_summary(const LogRun& run, std::FILE* out, bool per_scan) {
+  int counts[4] = {0, 0, 0, 0};
+  double compute_ms = 0.0;
+  double max_ms = 0.0;
+  std::vector<PoseError> errors;
+  std::vector<int> repeats;
+  for (const ScanOutcome& o : run.outcomes) {
+    ++counts[static_cast<int>(o.result.status)];
+    compute_ms += o.result.compute_ms;
+    max_ms = std::max(max_ms, o.result.compute_ms);
+    if (o.true_pose && o.result.status == LocalizationStatus::kLocalized) {
+      errors.push_back(pose_error(o.result.pose, *o.true_pose));
+      repeats.push_back(o.result.repeats);
+    }
+  }
+  if (per_scan) {
+    std::fprintf(out, "%6s %14s %-14s %9s %9s %8s %8s %7s %7s %7s\n", "scan", "timestamp", "status",
+                 "x[m]", "y[m]", "th[deg]", "fit[m]", "rep", "ex[cm]", "ey[cm]");
+    for (const ScanOutcome& o : run.outcomes) {
+      const LocalizationResult& r = o.result;
+      std::fprintf(out, "%6zu %14.3f %-14s", o.scan_index, o.timestamp_s,
+                   to_string(r.status).c_str());
+      if (r.has_pose) {
+        std::fprintf(out, " %9.4f %9.4f %8.2f %8.4f %7d", r.pose.x, r.pose.y,
+                     rad_to_deg(r.pose.theta), r.fitness, r.repeats);
+        if (o.true_pose) {
+          const PoseError e = pose_error(r.pose, *o.true_pose);
+          std::fprintf(out, " %7.2f %7.2f  dw %.2f deg", 100.0 * e.dx_m, 100.0 * e.dy_m,
+                       rad_to_deg(e.dtheta_rad));
+        }
+      }
+      std::fprintf(out, "\n");
+    }
+  }
+  const size_t n = run.outcomes.size();
+  std::fprintf(out, "scans %zu: LOCALIZED %d, UNVERIFIED %d, LOST %d, NEED_MORE_DATA %d\n", n,
+               counts[static_cast<int>(LocalizationStatus::kLocalized)],
+               counts[static_cast<int>(LocalizationStatus::kUnverified)],
+               counts[static_cast<int>(LocalizationStatus::kLost)],
+               counts[static_cast<int>(LocalizationStatus::kNeedMoreData)]);
+  std::fprintf(out, "compute: %.1f ms total, %.2f ms mean per scan, %.2f ms max\n", compute_ms,
+               n > 0 ? compute_ms / static_cast<double>(n) : 0.0, max_ms);
+  if (!errors.empty()) {
+    const ErrorSummary s = summarize_errors(errors, repeats);
+    std::fprintf(out,
+                 "errors over %d localized scans with truth: mean |dx| %.2f cm, |dy| %.2f cm, "
+                 "|dw| %.2f deg; max %.2f cm, %.2f deg; mean repeated %.2f\n",
+                 s.count, s.mean_dx_cm, s.mean_dy_cm, s.mean_dtheta_deg, s.max_translation_cm,
+                 s.max_dtheta_deg, s.mean_repeats);
+    std::fprintf(out, "traps (> 15 cm or > 15 deg): %d of %d; Q_e (Eq. 6) = %.3f\n", s.traps,
+                 s.count, s.quality_qe);
+  }
+}
+
+}  // namespace psoloc

@@ -1,0 +1,59 @@
+#pragma once
+
+// run_log: feeds a CARMEN log through any Localizer, scan by scan, and collects
+// the per-scan outcomes. `psoloc localize` (in-process core) and `psoloc replay`
+// (RemoteLocalizer over gRPC) share this one code path.
+
+#include <cstdio>
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <vector>
+
+#include "core/common/result.h"
+#include "core/io/carmen_log.h"
+#include "core/localize/localizer.h"
+
+namespace psoloc {
+
+struct ScanOutcome {
+  size_t scan_index = 0;
+  double timestamp_s = 0.0;
+  std::optional<Pose2> true_pose;
+  LocalizationResult result;
+  // True when this scan's pose came later, as the verified anchor of an
+  // Algorithm 4 pair (its own result was NEED_MORE_DATA at the time).
+  bool pose_from_anchor = false;
+};
+
+struct LogRun {
+  std::vector<ScanOutcome> outcomes;
+  double wall_ms = 0.0;
+};
+
+struct RunOptions {
+  // Called after each scan (done, total) for progress display; may be empty.
+  std::function<void(size_t, size_t)> on_progress;
+  // Replay pacing: 0 = as fast as possible; 1.0 = the log's own rate, 2.0 = twice as fast.
+  double rate = 0.0;
+};
+
+// Runs every scan of the log in order. The odometry delta given with scan i is
+// odom[i-1]^-1 * odom[i] from the log.
+LogRun run_log(Localizer& localizer, const CarmenLog& log, const RunOptions& options = {});
+
+struct RunOutputs {
+  std::optional<std::filesystem::path> tum_path;     // --out
+  std::optional<std::filesystem::path> report_path;  // --report
+  bool include_unverified = false;                   // --all
+};
+
+// Writes the TUM trajectory and CSV report of a run (see the README for columns).
+Status write_run_outputs(const LogRun& run, const RunOutputs& outputs);
+
+// Prints the human summary: counts per status, timing, and where the log has
+// truth, mean/max errors, traps (> 15 cm or > 15 deg) and Q_e (Eq. 6).
+// With per_scan, one line per scan too (pose, status and, with truth, the errors).
+void print_run_summary(const LogRun& run, std::FILE* out, bool per_scan = false);
+
+}  // namespace psoloc

@@ -1,0 +1,31 @@
+#pragma once
+
+// The connection flags shared by the networked commands (map, session, replay):
+// --server, --token-file, --tls-ca, --timeout.
+
+#include <CLI/CLI.hpp>
+
+#include <memory>
+#include <string>
+
+#include "psoloc/client/client.h"
+
+namespace psoloc {
+
+struct ServerOptions {
+  std::string address = "127.0.0.1:50051";
+  std::string token_file;   // bearer token, first line of the file
+  std::string tls_ca;       // PEM root certificates; set = TLS
+  double timeout_s = 30.0;  // per unary call
+};
+
+// Registers the flags on a subcommand; `options` must outlive parsing.
+void add_server_options(CLI::App& command, ServerOptions& options);
+
+// Throws CommandError with a one-line cause (unreadable token or CA file, bad flag).
+std::unique_ptr<client::Client> connect_client(const ServerOptions& options);
+
+// "NOT_FOUND: map 'x' ..." -> a CommandError naming what failed; exit code 1.
+[[noreturn]] void throw_status(const std::string& what, const client::Status& status);
+
+}  // namespace psoloc
