@@ -2,7 +2,7 @@
 # libraries. psoloc::core_io adds the file formats (YAML maps, map_server images,
 # CARMEN logs, configs), which need yaml-cpp, libpng and Boost.Iostreams.
 
-set(PSOLOC_CORE_DIRS common geometry map distance scan fitness optimize localize sim eval)
+set(PSOLOC_CORE_DIRS common geometry map distance scan fitness optimize localize sim eval mapping)
 set(core_sources "")
 foreach(dir IN LISTS PSOLOC_CORE_DIRS)
   file(GLOB dir_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cc)
@@ -14,6 +14,10 @@ add_library(psoloc::core ALIAS psoloc_core)
 target_include_directories(psoloc_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(psoloc_core PUBLIC Eigen3::Eigen spdlog::spdlog PRIVATE psoloc::warnings)
 set_target_properties(psoloc_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# The math functions never set errno here; without it GCC cannot vectorize the
+# sqrt in DistanceField::transformed_sum (the fitness hot loop). Results are
+# unchanged: this is not -ffast-math.
+target_compile_options(psoloc_core PRIVATE -fno-math-errno)
 
 file(GLOB io_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cc)
 add_library(psoloc_core_io ${io_sources})

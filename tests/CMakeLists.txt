@@ -34,3 +34,7 @@ endif()
 if(PSOLOC_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
+
+if(PSOLOC_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
+endif()

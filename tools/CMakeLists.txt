@@ -4,15 +4,19 @@ find_package(CLI11 CONFIG QUIET)
 
 file(GLOB cli_sources CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/psoloc/commands/*.cc
-  ${CMAKE_CURRENT_SOURCE_DIR}/psoloc/run/*.cc)
+  ${CMAKE_CURRENT_SOURCE_DIR}/psoloc/run/*.cc
+  ${CMAKE_CURRENT_SOURCE_DIR}/psoloc/bench/*.cc
+  ${CMAKE_CURRENT_SOURCE_DIR}/psoloc/render/*.cc)
 if(NOT PSOLOC_BUILD_NETWORK)
-  list(FILTER cli_sources EXCLUDE REGEX ".*/(remote_[a-z_]*|map_commands|session_commands|replay)\\.cc$")
+  list(FILTER cli_sources EXCLUDE REGEX ".*/(remote_[a-z_]*|server_options|map_commands|session_commands|replay)\\.cc$")
 endif()
 
 add_library(psoloc_cli ${cli_sources})
 add_library(psoloc::cli ALIAS psoloc_cli)
 target_include_directories(psoloc_cli PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(psoloc_cli PUBLIC psoloc::core psoloc::core_io PRIVATE yaml-cpp psoloc::warnings)
+# `psoloc bench paper` finds docs/results/paper_reference.yaml through this.
+target_compile_definitions(psoloc_cli PRIVATE PSOLOC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 if(PSOLOC_BUILD_NETWORK)
   target_link_libraries(psoloc_cli PUBLIC psoloc::client psoloc::server)
   target_compile_definitions(psoloc_cli PUBLIC PSOLOC_WITH_NETWORK=1)

@@ -170,6 +170,9 @@ void Session::Impl::read_loop(Stream* stream) {
   v1::PoseEstimate message;
   while (stream->Read(&message)) {
     PoseEstimate estimate = from_proto(message);
+    // The callback runs first, so next_pose() never hands out an estimate whose
+    // callback has not run yet.
+    if (options_.on_pose) options_.on_pose(estimate);
     {
       std::lock_guard lock(mu_);
       // Answers come in order; older unanswered scans were coalesced by the server.
@@ -178,11 +181,10 @@ void Session::Impl::read_loop(Stream* stream) {
       }
       answered_on_stream_ = true;
       ++stats_.answered;
-      poses_.push_back(estimate);
+      poses_.push_back(std::move(estimate));
       while (poses_.size() > options_.max_queued_poses) poses_.pop_front();
     }
     pose_cv_.notify_all();
-    if (options_.on_pose) options_.on_pose(estimate);
   }
   std::lock_guard lock(mu_);
   stream_ended_ = true;

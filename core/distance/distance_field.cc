@@ -180,4 +180,97 @@ void DistanceField::distances(std::span<const Eigen::Vector2f> points, std::span
   }
 }
 
+DistanceField::BlockedPoints DistanceField::block_points(std::span<const Eigen::Vector2f> points) {
+  BlockedPoints blocked;
+  blocked.count = points.size();
+  const size_t padded = (points.size() + kBlock - 1) / kBlock * kBlock;
+  blocked.xs.assign(padded, 0.0f);
+  blocked.ys.assign(padded, 0.0f);
+  for (size_t i = 0; i < points.size(); ++i) {
+    blocked.xs[i] = points[i].x();
+    blocked.ys[i] = points[i].y();
+  }
+  return blocked;
+}
+
+double DistanceField::transformed_sum(double pose_x, double pose_y, double pose_theta,
+                                      const BlockedPoints& points, float cap) const {
+  const Kernel k = kernel_;
+  // Pose in the field frame, then folded with the grid scale: g = a + R p / res.
+  double fx0 = pose_x, fy0 = pose_y, ftheta = pose_theta;
+  if (rotated_) {
+    const double dx = pose_x - frame_x_, dy = pose_y - frame_y_;
+    fx0 = cos_ * dx + sin_ * dy;
+    fy0 = cos_ * dy - sin_ * dx;
+    ftheta = pose_theta - std::atan2(static_cast<double>(sin_), static_cast<double>(cos_));
+  }
+  const float c = static_cast<float>(std::cos(ftheta)) * k.inv_res;
+  const float s = static_cast<float>(std::sin(ftheta)) * k.inv_res;
+  const float ax = (static_cast<float>(fx0) - k.x0) * k.inv_res;
+  const float ay = (static_cast<float>(fy0) - k.y0) * k.inv_res;
+  // Clamping just below the last node keeps the cell index <= size - 2 without an
+  // integer min (SSE2 has none); the lost interpolation weight is < 1e-3 of a cell.
+  const float hi_x = std::nextafter(k.max_fx, 0.0f);
+  const float hi_y = std::nextafter(k.max_fy, 0.0f);
+
+  // Four lanes at a time with GCC/Clang vector extensions (SSE2 on x86-64, NEON on
+  // ARM); only the four corner loads per point are scalar.
+  using V4 = float __attribute__((vector_size(16)));
+  using I4 = int __attribute__((vector_size(16)));
+  const V4 vc = {c, c, c, c}, vs = {s, s, s, s}, vax = {ax, ax, ax, ax}, vay = {ay, ay, ay, ay};
+  const V4 zero = {0, 0, 0, 0}, vhx = {hi_x, hi_x, hi_x, hi_x}, vhy = {hi_y, hi_y, hi_y, hi_y};
+  const V4 vres = {k.res, k.res, k.res, k.res}, vcap = {cap, cap, cap, cap};
+  static_assert(kBlock == 4);
+  V4 acc = {0, 0, 0, 0};
+  for (size_t start = 0; start < points.count; start += 4) {
+    V4 px, py;
+    __builtin_memcpy(&px, points.xs.data() + start, sizeof(V4));
+    __builtin_memcpy(&py, points.ys.data() + start, sizeof(V4));
+    const V4 gx = vax + vc * px - vs * py;
+    const V4 gy = vay + vs * px + vc * py;
+    V4 cx = gx > zero ? gx : zero;
+    V4 cy = gy > zero ? gy : zero;
+    cx = cx < vhx ? cx : vhx;
+    cy = cy < vhy ? cy : vhy;
+    const I4 ix = __builtin_convertvector(cx, I4);
+    const I4 iy = __builtin_convertvector(cy, I4);
+    const V4 tx = cx - __builtin_convertvector(ix, V4);
+    const V4 ty = cy - __builtin_convertvector(iy, V4);
+    // The gathers go through memory: inserting lanes one by one costs more.
+    alignas(16) int cols[4], rows[4];
+    alignas(16) float g00[4], g10[4], g01[4], g11[4];
+    __builtin_memcpy(cols, &ix, sizeof(cols));
+    __builtin_memcpy(rows, &iy, sizeof(rows));
+    for (int j = 0; j < 4; ++j) {
+      const float* v = k.values + static_cast<ptrdiff_t>(rows[j]) * k.width + cols[j];
+      g00[j] = v[0];
+      g10[j] = v[1];
+      g01[j] = v[k.width];
+      g11[j] = v[k.width + 1];
+    }
+    V4 v00, v10, v01, v11;
+    __builtin_memcpy(&v00, g00, sizeof(V4));
+    __builtin_memcpy(&v10, g10, sizeof(V4));
+    __builtin_memcpy(&v01, g01, sizeof(V4));
+    __builtin_memcpy(&v11, g11, sizeof(V4));
+    const V4 ox = gx - cx;
+    const V4 oy = gy - cy;
+    const V4 out2 = ox * ox + oy * oy;
+    V4 outside;
+    for (int j = 0; j < 4; ++j) outside[j] = std::sqrt(out2[j]);  // sqrtps with -fno-math-errno
+    const V4 bottom = v00 + tx * (v10 - v00);
+    const V4 top = v01 + tx * (v11 - v01);
+    V4 d = bottom + ty * (top - bottom) + vres * outside;
+    d = d < vcap ? d : vcap;
+    if (start + 4 > points.count) {  // drop the padding lanes of the last block
+      for (size_t j = points.count - start; j < 4; ++j) d[j] = 0.0f;
+    }
+    acc += d;
+  }
+  // Lane sums in a fixed order: deterministic, if not the scalar summation order.
+  const double total =
+      (static_cast<double>(acc[0]) + acc[1]) + (static_cast<double>(acc[2]) + acc[3]);
+  return total;
+}
+
 }  // namespace psoloc

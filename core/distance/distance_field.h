@@ -49,6 +49,22 @@ class DistanceField final : public NearestWallDistance {
     return lookup_local(cos_ * dx + sin_ * dy, cos_ * dy - sin_ * dx);
   }
 
+  // Robot-frame points as structure of arrays, zero-padded to whole blocks, for
+  // transformed_sum.
+  static constexpr size_t kBlock = 4;
+  struct BlockedPoints {
+    std::vector<float> xs, ys;  // size: count rounded up to a multiple of kBlock
+    size_t count = 0;
+  };
+  static BlockedPoints block_points(std::span<const Eigen::Vector2f> points);
+
+  // The fitness hot loop, fused: the sum over the points of
+  // min(distance(pose * p), cap), four points at a time: the transform, clamping
+  // and interpolation are vector operations around scalar gathers, ~3x fewer
+  // instructions per point than lookup() in a loop (callgrind).
+  double transformed_sum(double pose_x, double pose_y, double pose_theta,
+                         const BlockedPoints& points, float cap) const;
+
   int width() const { return width_; }    // nodes along the field's x
   int height() const { return height_; }  // nodes along the field's y
   double resolution_m() const { return resolution_; }

@@ -9,18 +9,23 @@ namespace psoloc {
 
 ScanFitness::ScanFitness(const NearestWallDistance& distance, const SearchSpace* space,
                          FitnessConfig config)
-    : distance_(distance), space_(space), config_(config) {}
+    : distance_(distance),
+      field_(dynamic_cast<const DistanceField*>(&distance)),
+      space_(space),
+      config_(config) {}
 
 void ScanFitness::set_points(std::vector<Eigen::Vector2f> robot_points) {
   points_ = std::move(robot_points);
+  if (field_ != nullptr) blocked_ = DistanceField::block_points(points_);
   transformed_.resize(points_.size());
   distances_.resize(points_.size());
 }
 
-double ScanFitness::evaluate(const Pose2& pose) const {
-  if (points_.empty()) return std::numeric_limits<double>::infinity();
-  // Transform in float: the distance lookup is float anyway and this halves the
-  // memory traffic of the hot loop.
+double ScanFitness::distance_sum(const Pose2& pose) const {
+  const float cap = config_.truncate_m > 0.0 ? static_cast<float>(config_.truncate_m)
+                                             : std::numeric_limits<float>::infinity();
+  if (field_ != nullptr) return field_->transformed_sum(pose.x, pose.y, pose.theta, blocked_, cap);
+  // Other modes: transform in float (the lookups are float), then one batch call.
   const float c = static_cast<float>(std::cos(pose.theta));
   const float s = static_cast<float>(std::sin(pose.theta));
   const float tx = static_cast<float>(pose.x);
@@ -32,13 +37,13 @@ double ScanFitness::evaluate(const Pose2& pose) const {
   }
   distance_.distances(transformed_, distances_);
   double sum = 0.0;
-  if (config_.truncate_m > 0.0) {
-    const float cap = static_cast<float>(config_.truncate_m);
-    for (size_t i = 0; i < n; ++i) sum += std::min(distances_[i], cap);
-  } else {
-    for (size_t i = 0; i < n; ++i) sum += distances_[i];
-  }
-  double fitness = sum / static_cast<double>(n);  // Eq. (3)
+  for (size_t i = 0; i < n; ++i) sum += std::min(distances_[i], cap);
+  return sum;
+}
+
+double ScanFitness::evaluate(const Pose2& pose) const {
+  if (points_.empty()) return std::numeric_limits<double>::infinity();
+  double fitness = distance_sum(pose) / static_cast<double>(points_.size());  // Eq. (3)
   if (space_ != nullptr && !space_->contains(pose.translation())) {
     fitness += config_.outside_penalty_m;
   }

@@ -9,6 +9,7 @@
 #include <span>
 #include <vector>
 
+#include "core/distance/distance_field.h"
 #include "core/distance/nearest_wall_distance.h"
 #include "core/geometry/pose2.h"
 #include "core/map/search_space.h"
@@ -42,10 +43,16 @@ class ScanFitness {
   std::vector<Eigen::Vector2d> world_points(const Pose2& pose) const;
 
  private:
+  // Sum of (truncated) distances of the points under a pose; the hot loop.
+  double distance_sum(const Pose2& pose) const;
+
   const NearestWallDistance& distance_;
+  // The default mode takes the fused, vectorized path (DistanceField::transformed_sum).
+  const DistanceField* field_ = nullptr;
   const SearchSpace* space_;
   FitnessConfig config_;
   std::vector<Eigen::Vector2f> points_;
+  DistanceField::BlockedPoints blocked_;              // points_ for the fused field loop
   mutable std::vector<Eigen::Vector2f> transformed_;  // scratch, reused across calls
   mutable std::vector<float> distances_;              // scratch
 };

@@ -166,6 +166,17 @@ Result<OccupancyGrid> occupancy_grid_from_image(const Image8& image,
   return grid;
 }
 
+Result<Image8> parse_map_image(std::string_view bytes, const std::string& name) {
+  if (bytes.size() >= 2 && bytes[0] == 'P' && (bytes[1] == '2' || bytes[1] == '5')) {
+    return parse_pgm(bytes, name);
+  }
+  if (bytes.size() >= 4 && static_cast<unsigned char>(bytes[0]) == 0x89 && bytes[1] == 'P' &&
+      bytes[2] == 'N' && bytes[3] == 'G') {
+    return parse_png(bytes, name);
+  }
+  return make_error("'" + name + "' is not a PGM (P2/P5) or PNG image");
+}
+
 Result<OccupancyGrid> load_map_server_map(const std::filesystem::path& yaml_path) {
   std::ifstream in(yaml_path);
   if (!in) return make_error(yaml_path.string() + ": cannot open");
@@ -177,18 +188,9 @@ Result<OccupancyGrid> load_map_server_map(const std::filesystem::path& yaml_path
   const std::string where = yaml_path.string() + ": image: ";
   std::ifstream image_in(meta->image, std::ios::binary);
   if (!image_in) return make_error(where + "cannot open '" + meta->image.string() + "'");
-  char magic[8] = {};
-  image_in.read(magic, sizeof(magic));
-  image_in.close();
-  Result<Image8> image = make_error("unset");
-  if (magic[0] == 'P' && (magic[1] == '2' || magic[1] == '5')) {
-    image = read_pgm(meta->image);
-  } else if (static_cast<unsigned char>(magic[0]) == 0x89 && magic[1] == 'P' && magic[2] == 'N' &&
-             magic[3] == 'G') {
-    image = read_png(meta->image);
-  } else {
-    return make_error(where + "'" + meta->image.string() + "' is not a PGM (P2/P5) or PNG image");
-  }
+  std::ostringstream bytes;
+  bytes << image_in.rdbuf();
+  Result<Image8> image = parse_map_image(bytes.str(), meta->image.string());
   if (!image.ok()) return make_error(where + image.error());
   auto grid = occupancy_grid_from_image(*image, *meta);
   if (!grid.ok()) return make_error(where + grid.error());

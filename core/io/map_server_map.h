@@ -16,6 +16,7 @@
 
 #include <filesystem>
 #include <string>
+#include <string_view>
 
 #include "core/common/result.h"
 #include "core/geometry/pose2.h"
@@ -44,6 +45,10 @@ Result<MapServerMetadata> parse_map_server_yaml(const std::string& text, const s
 // The grid for an image under the given metadata (semantics above).
 Result<OccupancyGrid> occupancy_grid_from_image(const Image8& image,
                                                 const MapServerMetadata& metadata);
+
+// Decodes a map image from its bytes: PGM (P2/P5) or PNG, told apart by the magic.
+// `name` (the image file) names it in errors.
+Result<Image8> parse_map_image(std::string_view bytes, const std::string& name);
 
 // Reads the YAML and its image (PGM P2/P5 or PNG, detected from the file's bytes).
 Result<OccupancyGrid> load_map_server_map(const std::filesystem::path& yaml_path);

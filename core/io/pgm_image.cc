@@ -69,7 +69,12 @@ Result<Image8> parse_pgm(std::string_view bytes, const std::string& name) {
   image.height = static_cast<int>(height);
   image.channels = 1;
   const size_t count = static_cast<size_t>(width) * static_cast<size_t>(height);
-  image.pixels.resize(count);
+  // Check the data is there before allocating: a 20-byte header must not cost a
+  // gigabyte (found by tests/fuzz/fuzz_map_server_map.cc).
+  if (!binary && count > bytes.size() - reader.pos()) {  // every value takes >= 1 byte
+    return make_error(name + ": truncated pixel data: expected " + std::to_string(count) +
+                      " values in " + std::to_string(bytes.size() - reader.pos()) + " bytes");
+  }
   if (binary) {
     // Exactly one whitespace byte separates maxval from the raster.
     const size_t start = reader.pos() + 1;
@@ -79,6 +84,10 @@ Result<Image8> parse_pgm(std::string_view bytes, const std::string& name) {
       return make_error(name + ": truncated pixel data: expected " + std::to_string(count) +
                         " bytes, got " + std::to_string(available));
     }
+  }
+  image.pixels.resize(count);
+  if (binary) {
+    const size_t start = reader.pos() + 1;
     for (size_t i = 0; i < count; ++i) image.pixels[i] = static_cast<uint8_t>(bytes[start + i]);
   } else {
     for (size_t i = 0; i < count; ++i) {

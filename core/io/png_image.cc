@@ -2,8 +2,10 @@
 
 #include <png.h>
 
+#include <cstdint>
 #include <cstring>
 #include <string>
+#include <system_error>
 
 namespace psoloc {
 namespace {
@@ -21,15 +23,15 @@ png_uint_32 format_for(int channels) {
   }
 }
 
-}  // namespace
+// The most pixel bytes `input_bytes` of PNG can decode to: deflate expands at most
+// 1032:1, and unpacking 1-bit palette samples to RGBA at most 32x more. A header
+// claiming more is lying; refusing it keeps a 68-byte file from allocating 3.6 GB
+// (found by tests/fuzz/fuzz_map_server_map.cc).
+size_t max_decoded_bytes(size_t input_bytes) { return (input_bytes + 1024) * 1032 * 32; }
 
-Result<Image8> read_png(const std::filesystem::path& path) {
-  png_image png;
-  std::memset(&png, 0, sizeof(png));
-  png.version = PNG_IMAGE_VERSION;
-  if (png_image_begin_read_from_file(&png, path.c_str()) == 0) {
-    return make_error(path.string() + ": not a readable PNG image: " + png.message);
-  }
+// Decodes an image whose header png_image_begin_read_* has read from `input_bytes`
+// bytes; frees `png`.
+Result<Image8> finish_read(png_image& png, size_t input_bytes, const std::string& name) {
   const bool color = (png.format & PNG_FORMAT_FLAG_COLOR) != 0;
   const bool alpha = (png.format & PNG_FORMAT_FLAG_ALPHA) != 0;
   Image8 image;
@@ -40,15 +42,46 @@ Result<Image8> read_png(const std::filesystem::path& path) {
   png.format = format_for(image.channels);
   if (static_cast<size_t>(png.width) * png.height > (size_t{1} << 30)) {
     png_image_free(&png);
-    return make_error(path.string() + ": PNG image too large");
+    return make_error(name + ": PNG image too large");
+  }
+  if (PNG_IMAGE_SIZE(png) > max_decoded_bytes(input_bytes)) {
+    png_image_free(&png);
+    return make_error(name + ": corrupt PNG image: " + std::to_string(png.width) + " x " +
+                      std::to_string(png.height) + " pixels cannot come from " +
+                      std::to_string(input_bytes) + " bytes");
   }
   image.pixels.resize(PNG_IMAGE_SIZE(png));
   if (png_image_finish_read(&png, nullptr, image.pixels.data(), 0, nullptr) == 0) {
     const std::string message = png.message;
     png_image_free(&png);
-    return make_error(path.string() + ": corrupt PNG image: " + message);
+    return make_error(name + ": corrupt PNG image: " + message);
   }
   return image;
+}
+
+}  // namespace
+
+Result<Image8> read_png(const std::filesystem::path& path) {
+  png_image png;
+  std::memset(&png, 0, sizeof(png));
+  png.version = PNG_IMAGE_VERSION;
+  if (png_image_begin_read_from_file(&png, path.c_str()) == 0) {
+    return make_error(path.string() + ": not a readable PNG image: " + png.message);
+  }
+  std::error_code error;
+  const uintmax_t file_bytes = std::filesystem::file_size(path, error);
+  return finish_read(png, error ? SIZE_MAX / (1032 * 32) - 1024 : static_cast<size_t>(file_bytes),
+                     path.string());
+}
+
+Result<Image8> parse_png(std::string_view bytes, const std::string& name) {
+  png_image png;
+  std::memset(&png, 0, sizeof(png));
+  png.version = PNG_IMAGE_VERSION;
+  if (png_image_begin_read_from_memory(&png, bytes.data(), bytes.size()) == 0) {
+    return make_error(name + ": not a readable PNG image: " + png.message);
+  }
+  return finish_read(png, bytes.size(), name);
 }
 
 Status write_png(const std::filesystem::path& path, const Image8& image) {

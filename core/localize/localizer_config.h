@@ -10,6 +10,7 @@
 #include "core/distance/nearest_wall_distance.h"
 #include "core/fitness/fitness.h"
 #include "core/geometry/pose2.h"
+#include "core/localize/mcl_config.h"
 #include "core/optimize/optimizer_config.h"
 #include "core/scan/beam_selection.h"
 
@@ -66,6 +67,7 @@ struct LocalizerConfig {
   BeamSelection beams;
   FitnessConfig fitness;
   DistanceConfig distance;
+  MclConfig mcl;  // OptimizerKind::kMcl only
   uint64_t seed = 1;
   // Dead reckoning (OptimizerKind::kOdometry) starts here; the paper recalibrates
   // its odometry at M1.

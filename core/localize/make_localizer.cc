@@ -1,6 +1,7 @@
 #include "core/localize/make_localizer.h"
 
 #include "core/localize/alm_localizer.h"
+#include "core/localize/monte_carlo_localizer.h"
 #include "core/localize/odometry_localizer.h"
 #include "core/map/search_space.h"
 
@@ -15,6 +16,11 @@ Result<std::unique_ptr<Localizer>> make_localizer(const Map& map, const Localize
   if (config.optimizer.kind == OptimizerKind::kOdometry) {
     return std::unique_ptr<Localizer>(
         std::make_unique<OdometryLocalizer>(config, std::move(distance).value()));
+  }
+  if (config.optimizer.kind == OptimizerKind::kMcl) {
+    if (Status s = validate(config.mcl); !s.ok()) return make_error("config: " + s.error());
+    return std::unique_ptr<Localizer>(std::make_unique<MonteCarloLocalizer>(
+        config, std::move(distance).value(), make_search_space(map)));
   }
   auto optimizer = make_optimizer(config.optimizer);
   if (!optimizer.ok()) return make_error("config: " + optimizer.error());

@@ -46,8 +46,9 @@ Result<OptimizerKind> parse_optimizer_kind(const std::string& name) {
   if (lower == "ga") return OptimizerKind::kGa;
   if (lower == "geo") return OptimizerKind::kGeo;
   if (lower == "odometry") return OptimizerKind::kOdometry;
+  if (lower == "mcl") return OptimizerKind::kMcl;
   std::string text = "optimizer.kind '";
-  text.append(name).append("' is unknown, must be one of pso, ga, geo, odometry");
+  text.append(name).append("' is unknown, must be one of pso, ga, geo, odometry, mcl");
   return make_error(std::move(text));
 }
 
@@ -61,6 +62,8 @@ std::string to_string(OptimizerKind kind) {
       return "geo";
     case OptimizerKind::kOdometry:
       return "odometry";
+    case OptimizerKind::kMcl:
+      return "mcl";
   }
   return "unknown";
 }
@@ -150,6 +153,7 @@ Status validate(const OptimizerConfig& config) {
     case OptimizerKind::kGeo:
       return validate(config.geo);
     case OptimizerKind::kOdometry:
+    case OptimizerKind::kMcl:
       return Status::Ok();
   }
   return make_error("optimizer.kind is not a known OptimizerKind");
@@ -169,6 +173,9 @@ Result<std::unique_ptr<Optimizer>> make_optimizer(const OptimizerConfig& config)
     case OptimizerKind::kOdometry:
       return make_error(
           "optimizer.kind 'odometry' is dead reckoning, not a search: use OdometryLocalizer");
+    case OptimizerKind::kMcl:
+      return make_error(
+          "optimizer.kind 'mcl' is a particle filter, not a search: use MonteCarloLocalizer");
   }
   return make_error("optimizer.kind is not a known OptimizerKind");
 }

@@ -16,6 +16,7 @@ enum class OptimizerKind {
   kGa,        // adaptive elitist GA, section 2.2.2
   kGeo,       // golden eagle optimizer, Algorithm 3
   kOdometry,  // dead reckoning, the paper's baseline (not an Optimizer: see OdometryLocalizer)
+  kMcl,  // particle filter baseline, nav2_amcl-like (not an Optimizer: see MonteCarloLocalizer)
 };
 
 struct PsoConfig {

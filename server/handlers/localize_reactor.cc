@@ -41,11 +41,12 @@ class LocalizeReactor final : public LocalizeStreamReactor,
 
   void OnReadDone(bool ok) override {
     if (!ok) {  // the client half-closed: answer what is in flight, then end with OK
-      if (session_ == nullptr) {
+      std::shared_ptr<Session> session = attached_session();
+      if (session == nullptr) {
         finish(grpc::Status::OK);
         return;
       }
-      session_->when_idle([self = shared_from_this()] { self->finish(grpc::Status::OK); });
+      session->when_idle([self = shared_from_this()] { self->finish(grpc::Status::OK); });
       return;
     }
     if (grpc::Status s = accept(request_); !s.ok()) {
@@ -78,27 +79,32 @@ class LocalizeReactor final : public LocalizeStreamReactor,
       }
     }
     if (deferred.has_value()) Finish(*deferred);
-    if (session_ != nullptr) session_->delivered(ok);
+    if (std::shared_ptr<Session> session = attached_session()) session->delivered(ok);
     if (!ok) finish({grpc::StatusCode::CANCELLED, "the client is gone (write failed)"});
   }
 
-  // Idempotent; waits for a write in flight to complete first.
+  // Idempotent; waits for a write in flight to complete first. The session is
+  // detached before the client can see the status, so it may re-attach at once.
   void finish(const grpc::Status& status) override {
+    std::shared_ptr<Session> session;
+    bool finish_now = false;
     {
       std::lock_guard<std::mutex> lock(mutex_);
       if (finish_requested_) return;
       finish_requested_ = true;
       finish_status_ = status;
-      if (write_in_flight_) return;  // OnWriteDone finishes
-      finish_sent_ = true;
+      session = session_;
+      finish_now = !write_in_flight_;  // else OnWriteDone finishes
+      finish_sent_ = finish_now;
     }
-    Finish(status);
+    if (session != nullptr) session->detach(this);
+    if (finish_now) Finish(status);
   }
 
   void OnCancel() override { finish({grpc::StatusCode::CANCELLED, "the call was cancelled"}); }
 
   void OnDone() override {
-    if (session_ != nullptr) session_->detach(this);
+    if (std::shared_ptr<Session> session = attached_session()) session->detach(this);
     spdlog::debug("session={} event=stream_done scans={}", session_id_, scans_);
     ctx_.streams.remove(this);
     std::shared_ptr<LocalizeReactor> last =
@@ -106,8 +112,14 @@ class LocalizeReactor final : public LocalizeStreamReactor,
   }
 
  private:
+  std::shared_ptr<Session> attached_session() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return session_;
+  }
+
   grpc::Status accept(const v1::LocalizeRequest& request) {
-    if (session_ == nullptr) {
+    std::shared_ptr<Session> attached = attached_session();
+    if (attached == nullptr) {
       if (Status s = validate_session_id(request.session_id()); !s.ok()) {
         return {grpc::StatusCode::INVALID_ARGUMENT,
                 "the first LocalizeRequest must name the session: " + s.error()};
@@ -117,8 +129,9 @@ class LocalizeReactor final : public LocalizeStreamReactor,
         return {grpc::StatusCode::NOT_FOUND, "no session " + request.session_id()};
       }
       if (grpc::Status s = session->attach(shared_from_this()); !s.ok()) return s;
+      session_id_ = session->id();
+      std::lock_guard<std::mutex> lock(mutex_);
       session_ = std::move(session);
-      session_id_ = session_->id();
     } else if (!request.session_id().empty() && request.session_id() != session_id_) {
       return {grpc::StatusCode::INVALID_ARGUMENT,
               "session_id changed within the stream (attached to " + session_id_ + ")"};
@@ -134,19 +147,19 @@ class LocalizeReactor final : public LocalizeStreamReactor,
     if (!delta.ok()) return {grpc::StatusCode::INVALID_ARGUMENT, delta.error()};
     ++scans_;
     spdlog::debug("session={} event=scan seq={}", session_id_, request.sequence());
-    session_->submit(
+    attached_session()->submit(
         ScanRequest{request.sequence(), request.timestamp(), std::move(scan).value(), *delta});
     return grpc::Status::OK;
   }
 
   ServiceContext& ctx_;
   std::shared_ptr<LocalizeReactor> self_;
-  v1::LocalizeRequest request_;       // touched only by the read chain
-  std::shared_ptr<Session> session_;  // set by the first read, before any write
-  std::string session_id_;
+  v1::LocalizeRequest request_;  // touched only by the read chain
+  std::string session_id_;       // read chain only
   uint64_t scans_ = 0;
 
-  std::mutex mutex_;  // guards the write / finish state below
+  std::mutex mutex_;                  // guards the session and the write / finish state below
+  std::shared_ptr<Session> session_;  // set by the first read
   v1::PoseEstimate response_;
   bool write_in_flight_ = false;
   bool finish_requested_ = false;

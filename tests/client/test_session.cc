@@ -188,6 +188,11 @@ TEST_F(SessionTest, ReconnectsAfterABrokenStreamAndLosesNoMotion) {
   EXPECT_GE(stats.reconnects, 1U);
   EXPECT_EQ(session->state(), SessionState::kConnected);
   EXPECT_TRUE(states_.saw(SessionState::kReconnecting));
+  // The callback runs on the manager thread just after the state changes.
+  EXPECT_TRUE(eventually([&] {
+    std::lock_guard lock(states_.mutex);
+    return states_.states.size() >= 3 && states_.states.back() == SessionState::kConnected;
+  }));
   std::lock_guard lock(states_.mutex);
   // connected -> reconnecting (CANCELLED) -> ... -> connected again.
   ASSERT_GE(states_.states.size(), 3U);

@@ -38,7 +38,9 @@ int health_status(const std::shared_ptr<grpc::Channel>& channel, grpc::Status* s
   grpc::GenericStub stub(channel);
   grpc::ClientContext context;
   context.set_deadline(std::chrono::system_clock::now() + std::chrono::seconds(10));
-  grpc::ByteBuffer request, response;
+  grpc::Slice empty_message(std::string{});  // HealthCheckRequest{service: ""}
+  grpc::ByteBuffer request(&empty_message, 1);
+  grpc::ByteBuffer response;
   std::promise<grpc::Status> done;
   stub.UnaryCall(&context, "/grpc.health.v1.Health/Check", grpc::StubOptions(), &request, &response,
                  [&](grpc::Status s) { done.set_value(s); });

@@ -13,11 +13,15 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   psoloc::add_localize_command(app);
   psoloc::add_simulate_command(app);
+  psoloc::add_bench_command(app);
+  psoloc::add_render_command(app);
 #ifdef PSOLOC_WITH_NETWORK
   psoloc::add_map_command(app);
   psoloc::add_session_command(app);
   psoloc::add_replay_command(app);
 #endif
+  psoloc::add_map_build_command(app);  // after add_map_command: joins its `map` group
+  psoloc::add_eval_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -36,8 +36,8 @@ enum class SessionState {
 
 std::string_view to_string(SessionState state);
 
-// Called on the session's reader thread for each estimate. Keep it short; it may
-// call send() but must not destroy the Session.
+// Called on the session's reader thread for each estimate, before next_pose() can
+// return it. Keep it short; it may call send() but must not destroy the Session.
 using PoseCallback = std::function<void(const PoseEstimate&)>;
 // Called on the session's manager thread on every state change, in order. `why` is
 // the stream error behind kReconnecting / kFailed (OK otherwise).

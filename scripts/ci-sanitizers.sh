@@ -1,0 +1,72 @@
+#!/usr/bin/env bash
+# CI sanitizer stages (clang):
+#   asan  ASan + UBSan (+ LeakSanitizer): builds everything and runs the whole ctest
+#         suite. The same build directory also gets the libFuzzer targets
+#         (PSOLOC_BUILD_FUZZERS=ON), so scripts/ci-fuzz.sh reuses it instead of
+#         compiling the tree a third time.
+#   tsan  ThreadSanitizer: builds and runs only the server's concurrency tests.
+# Usage: scripts/ci-sanitizers.sh [asan|tsan|all]   (default all)
+#   PSOLOC_ASAN_BUILD_DIR (default build-asan), PSOLOC_TSAN_BUILD_DIR (default build-tsan)
+set -euo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+mode=${1:-all}
+jobs=$(nproc)
+export CC=${CC:-clang} CXX=${CXX:-clang++}
+
+run_asan() {
+  local build=${PSOLOC_ASAN_BUILD_DIR:-$root/build-asan}
+  # RelWithDebInfo: -O2 keeps the suite fast enough; -g gives symbolized reports.
+  cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPSOLOC_WERROR=ON \
+    -DPSOLOC_SANITIZE=address,undefined -DPSOLOC_BUILD_FUZZERS=ON \
+    -DPSOLOC_BUILD_BENCHMARKS=OFF >/dev/null
+  cmake --build "$build" -j"$jobs"
+  # abort_on_error / halt_on_error: any report fails its test.
+  ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1 \
+  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+    ctest --test-dir "$build" --output-on-failure -j"$jobs" --timeout 900
+}
+
+# The server's concurrency tests: sessions (coalescing, one stream at a time, close),
+# the session manager (caps, idle expiry), the Localize stream reactor
+# (backpressure, cancel/reattach, concurrent streams) and the whole server
+# (graceful shutdown with calls in flight, limits, expiry). The client SDK's session
+# (reconnect thread) rides along.
+tsan_tests=(
+  server_session_test_session
+  server_session_test_session_manager
+  server_handlers_test_localize_reactor
+  server_test_psoloc_server
+  client_test_session
+)
+
+run_tsan() {
+  local build=${PSOLOC_TSAN_BUILD_DIR:-$root/build-tsan}
+  cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPSOLOC_WERROR=ON \
+    -DPSOLOC_SANITIZE=thread -DPSOLOC_BUILD_BENCHMARKS=OFF >/dev/null
+  cmake --build "$build" -j"$jobs" --target "${tsan_tests[@]}"
+  local suppressions=""
+  if [[ -f "$root/tests/tsan.supp" ]]; then suppressions=":suppressions=$root/tests/tsan.supp"; fi
+  # The binaries run directly (one process per executable, the environment ctest
+  # would give them): ctest would also list the unbuilt executables of this tree.
+  local failed=0
+  for exe in "${tsan_tests[@]}"; do
+    local bin
+    bin=$(find "$build/tests" -type f -name "$exe" -perm -u+x | head -1)
+    if [[ -z "$bin" ]]; then echo "tsan: no test binary $exe" >&2; exit 1; fi
+    echo "--- tsan: $exe"
+    if ! PSOLOC_SHARED_DIR="${PSOLOC_SHARED_DIR:-$root/../shared}" PSOLOC_BINARY_DIR="$build" \
+      TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1${suppressions}" \
+      "$bin" --gtest_brief=1; then
+      echo "tsan: $exe FAILED" >&2
+      failed=1
+    fi
+  done
+  return $failed
+}
+
+case "$mode" in
+  asan) run_asan ;;
+  tsan) run_tsan ;;
+  all) run_asan; run_tsan ;;
+  *) echo "usage: $0 [asan|tsan|all]" >&2; exit 2 ;;
+esac

@@ -1,0 +1,17 @@
+#pragma once
+
+// The `psoloc bench` command group. add_bench_command (commands.h) creates
+// "bench" and calls every add_bench_*_subcommand below. To add a benchmark
+// (`bench latency`, `bench load`, `bench real`, ...): declare its
+// add_bench_<name>_subcommand here, define it in commands/bench_<name>.cc, and
+// call it from add_bench_command in commands/bench.cc.
+
+namespace CLI {
+class App;
+}
+
+namespace psoloc {
+
+void add_bench_paper_subcommand(CLI::App& bench);  // the paper's experiments side by side
+
+}  // namespace psoloc

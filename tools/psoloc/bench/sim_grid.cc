@@ -1,0 +1,122 @@
+// Figs. 6-10 and the section 3.2 sanity checks: M1..M7 under every pcL x pcc of
+// {1, 5, 10} %, Q_e of Eq. (6) per seed, then mean and spread over the seeds.
+
+#include <string>
+#include <vector>
+
+#include "core/eval/localization_metrics.h"
+#include "tools/psoloc/bench/bench_context.h"
+#include "tools/psoloc/bench/bench_runs.h"
+#include "tools/psoloc/render/scene.h"
+#include "tools/psoloc/run/progress.h"
+
+namespace psoloc {
+
+namespace {
+
+struct Cell {
+  double pcl = 0.0;
+  double pcc = 0.0;
+};
+
+std::string cell_key(const Cell& c) {
+  return "sim.qe.pcl" + fixed(c.pcl, 0) + "_pcc" + fixed(c.pcc, 0);
+}
+
+}  // namespace
+
+void run_simulation_grid(const BenchContext& context, ReportWriter& report) {
+  std::vector<Cell> cells;
+  if (context.options.quick) {
+    cells = {{5, 5}, {10, 10}};
+  } else {
+    for (const double pcl : {1.0, 5.0, 10.0}) {
+      for (const double pcc : {1.0, 5.0, 10.0}) cells.push_back({pcl, pcc});
+    }
+  }
+  report.heading(2, "1. Simulation grid (Figs. 6-10, section 3.2, Eq. 6)");
+  report.paragraph(
+      "The robot visits M1..M7 in the corner-perturbed workspace (Eq. 4, pcc) with perturbed "
+      "LIDAR readings (Eq. 5, pcL); exact odometry; ALM on (Algorithm 4 for the M1/M2 pair, "
+      "Algorithm 5 after). Per seed: Q_e of Eq. (6) over the seven poses (an estimate that "
+      "stayed UNVERIFIED after the capped reruns is still scored). Columns: mean |dx| [cm], "
+      "|dy| [cm], |dw| [deg] and repeated over all poses and seeds; Q_e as mean +- std "
+      "[min-max] over " +
+      std::to_string(context.seeds) +
+      " seeds; traps = poses > 15 cm or > 15 deg off; missing = poses with no estimate. The "
+      "paper states Q_e only for 5/5 and 10/10.");
+
+  ReportTable table{"sim_grid", {"pcL %", "pcc %", "paper Q_e"}, {}};
+  for (const BenchPreset& p : context.presets) {
+    for (const char* h : {"|dx| cm", "|dy| cm", "|dw| deg", "repeated", "Q_e mean", "Q_e std",
+                          "Q_e min-max", "traps", "missing", "vs paper"}) {
+      table.headers.push_back(p.name + ": " + h);
+    }
+  }
+  Progress progress("sim grid", cells.size() * context.presets.size() * context.seeds,
+                    context.options.progress);
+  std::vector<PathRunOutcome> figure_runs(context.presets.size());
+  for (size_t c = 0; c < cells.size(); ++c) {
+    const Cell& cell = cells[c];
+    const double paper_qe = context.paper(cell_key(cell));
+    std::vector<std::string> row = {fixed(cell.pcl, 0), fixed(cell.pcc, 0),
+                                    context.paper_cell(cell_key(cell), 2)};
+    for (size_t k = 0; k < context.presets.size(); ++k) {
+      std::vector<PoseError> all_errors;
+      std::vector<int> all_repeats;
+      std::vector<double> qe;
+      int missing = 0;
+      for (int s = 0; s < context.seeds; ++s) {
+        SimulationConfig sim;
+        sim.pcl_percent = cell.pcl;
+        sim.pcc_percent = cell.pcc;
+        sim.seed = context.trial_seed(1, c, static_cast<uint64_t>(s));
+        LocalizerConfig config = context.presets[k].config;
+        config.seed = sim.seed + 17;
+        Result<PathRunOutcome> run = run_path(config, sim);
+        progress.tick();
+        if (!run.ok()) {
+          report.paragraph("**ERROR** (" + context.presets[k].name + "): " + run.error());
+          continue;
+        }
+        missing += run->missing;
+        qe.push_back(summarize_errors(run->errors, run->repeats).quality_qe);
+        all_errors.insert(all_errors.end(), run->errors.begin(), run->errors.end());
+        all_repeats.insert(all_repeats.end(), run->repeats.begin(), run->repeats.end());
+        if (s == 0 && cell.pcl == 5.0 && cell.pcc == 5.0) figure_runs[k] = *run;
+      }
+      const ErrorSummary total = summarize_errors(all_errors, all_repeats);
+      const Spread q = spread(qe);
+      row.insert(row.end(),
+                 {fixed(total.mean_dx_cm, 2), fixed(total.mean_dy_cm, 2),
+                  fixed(total.mean_dtheta_deg, 2), fixed(total.mean_repeats, 2), fixed(q.mean, 2),
+                  fixed(q.stddev, 2), fixed(q.min, 2) + "-" + fixed(q.max, 2),
+                  std::to_string(total.traps) + "/" + std::to_string(total.count),
+                  std::to_string(missing), compare_to_paper(q.mean, paper_qe)});
+    }
+    table.rows.push_back(row);
+  }
+  progress.finish();
+  report.table(table);
+
+  for (size_t k = 0; k < context.presets.size(); ++k) {
+    const PathRunOutcome& run = figure_runs[k];
+    if (run.estimates.empty()) continue;
+    Scene scene;
+    scene.map = bundled_workspace();
+    scene.title = "pcL 5 %, pcc 5 %, first seed, " + context.presets[k].name +
+                  " preset: truth (green) and estimate (red)";
+    for (size_t i = 0; i < run.estimates.size(); ++i) {
+      const std::string label = "M" + std::to_string(run.pose_index[i] + 1);
+      scene.robots.push_back({run.truths[i], kTruthColor, label});
+      scene.robots.push_back({run.estimates[i], kEstimateColor, ""});
+    }
+    Result<std::string> svg = render_scene_svg(scene);
+    if (svg.ok()) {
+      report.figure("sim_grid_pcl5_pcc5_" + context.presets[k].name + ".svg",
+                    "M1..M7 at pcL 5 % / pcc 5 %, " + context.presets[k].name + " preset", *svg);
+    }
+  }
+}
+
+}  // namespace psoloc

@@ -1,0 +1,87 @@
+// `psoloc eval`: a TUM trajectory against reference poses (absolute errors) and
+// Kümmerle relations (relative errors), matched by timestamp.
+
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "core/eval/trajectory_eval.h"
+#include "tools/psoloc/commands/command_error.h"
+#include "tools/psoloc/commands/commands.h"
+
+namespace psoloc {
+namespace {
+
+struct EvalOptions {
+  std::string traj_path;
+  std::string reference_path;
+  std::string relations_path;
+  bool align = false;
+  double tolerance_s = 1e-5;  // scan times are µs-exact; intel has scans < 1 ms apart
+};
+
+void print_stats(const char* what, const ErrorStats& t, const ErrorStats& r) {
+  std::printf(
+      "%s: translation mean %.4f m, std %.4f m, rmse %.4f m, max %.4f m; "
+      "rotation mean %.3f deg, std %.3f deg, max %.3f deg\n",
+      what, t.mean, t.stddev, t.rmse, t.max, rad_to_deg(r.mean), rad_to_deg(r.stddev),
+      rad_to_deg(r.max));
+}
+
+void run_eval(const EvalOptions& options) {
+  if (options.reference_path.empty() && options.relations_path.empty()) {
+    throw CommandError("give --reference and/or --relations");
+  }
+  Result<Trajectory> estimate = read_tum_trajectory(options.traj_path);
+  if (!estimate.ok()) throw CommandError(estimate.error());
+  std::printf("trajectory: %zu poses\n", estimate->size());
+  if (!options.reference_path.empty()) {
+    Result<Trajectory> reference = read_reference_poses(options.reference_path);
+    if (!reference.ok()) throw CommandError(reference.error());
+    Result<AbsoluteErrors> errors =
+        absolute_errors(*estimate, *reference, options.align, options.tolerance_s);
+    if (!errors.ok()) throw CommandError(options.reference_path + ": " + errors.error());
+    std::printf("reference: %zu poses, %zu matched\n", errors->reference, errors->matched);
+    if (options.align) {
+      std::printf("aligned with SE(2) least squares: x %.4f m, y %.4f m, theta %.3f deg\n",
+                  errors->alignment.x, errors->alignment.y, rad_to_deg(errors->alignment.theta));
+    } else {
+      std::printf("not aligned: the estimate must be in the reference's frame (--align if not)\n");
+    }
+    print_stats("absolute", errors->translation_m, errors->rotation_rad);
+  }
+  if (!options.relations_path.empty()) {
+    Result<std::vector<Relation>> relations = read_relations(options.relations_path);
+    if (!relations.ok()) throw CommandError(relations.error());
+    const RelationErrors errors = relation_errors(*estimate, *relations, options.tolerance_s);
+    std::printf("relations: %zu pairs, %zu evaluated, coverage %.1f %%\n", errors.relations,
+                errors.evaluated, 100.0 * errors.coverage);
+    if (errors.evaluated > 0) print_stats("relative", errors.translation_m, errors.rotation_rad);
+  }
+}
+
+}  // namespace
+
+void add_eval_command(CLI::App& app) {
+  auto options = std::make_shared<EvalOptions>();
+  CLI::App* command = app.add_subcommand(
+      "eval", "Evaluate a TUM trajectory against reference poses and/or Kümmerle relations");
+  command->add_option("--traj", options->traj_path, "Estimated trajectory (TUM; t = scan time)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  command
+      ->add_option("--reference", options->reference_path,
+                   "Reference poses (reference_poses/<name>.gfs_reference.txt)")
+      ->check(CLI::ExistingFile);
+  command->add_option("--relations", options->relations_path, "Kümmerle <name>.relations")
+      ->check(CLI::ExistingFile);
+  command->add_flag("--align", options->align,
+                    "Fit the estimate onto the reference by SE(2) least squares first");
+  command->add_option("--tolerance", options->tolerance_s, "Timestamp matching tolerance, s")
+      ->capture_default_str();
+  command->callback([options] { run_eval(*options); });
+}
+
+}  // namespace psoloc
