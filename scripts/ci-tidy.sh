@@ -57,8 +57,9 @@ for f in "${changed[@]}"; do
     if [[ -n "${in_db[$pair]:-}" ]]; then
       selected["$pair"]=1
     else
+      folder="$root/${f%/*}"
       for c in "${compiled[@]}"; do
-        [[ "$(dirname "$c")" == "$root/$(dirname "$f")" ]] && selected["$c"]=1
+        if [[ "${c%/*}" == "$folder" ]]; then selected["$c"]=1; fi
       done
     fi
   fi

@@ -203,7 +203,9 @@ StatusOr<uint64_t> Session::Impl::fetch_received_scans() {
 }
 
 Status Session::Impl::prepare_locked(std::unique_lock<std::mutex>& lock) {
-  if (!need_baseline_ && resend_.empty()) return Status::Ok();
+  // Asked before every stream, not only when scans await a re-send: the server learns
+  // a stream's session only from its first message, so an idle re-attached stream
+  // would never hear that the session is gone (NOT_FOUND after a server restart).
   lock.unlock();
   StatusOr<uint64_t> received = fetch_received_scans();
   lock.lock();

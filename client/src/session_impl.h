@@ -51,8 +51,8 @@ class Session::Impl {
   };
 
   void run();  // manager thread: connect, write, back off
-  // Before a stream: learns the server's scan count (first time) and drops from
-  // resend_ what the server already received.
+  // Before every stream: checks the session exists, learns the server's scan count
+  // (first time) and drops from resend_ what the server already received.
   Status prepare_locked(std::unique_lock<std::mutex>& lock);
   // One stream from open to Finish(); returns its final status.
   Status stream_once(std::unique_lock<std::mutex>& lock, std::vector<StateChange>* changes);

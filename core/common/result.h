@@ -55,7 +55,7 @@ class [[nodiscard]] Status {
  public:
   Status() = default;
   Status(Error error) : error_(std::move(error.message)), ok_(false) {}  // NOLINT
-  static Status Ok() { return {}; }
+  static Status Ok() { return {}; }  // NOLINT(readability-identifier-naming): ok() is taken
   bool ok() const { return ok_; }
   explicit operator bool() const { return ok_; }
   const std::string& error() const { return error_; }

@@ -8,7 +8,7 @@
 namespace psoloc {
 namespace {
 
-constexpr double kMaxBuckets = 2.0e6;   // memory cap of the bucket grid
+constexpr double kMaxBuckets = 2.0e6;  // memory cap of the bucket grid
 constexpr double kMinBucketM = 1.0e-3;
 // Few long walls (a room) would give metre-sized buckets with every wall a candidate.
 constexpr double kMaxBucketM = 0.25;  // below this the float maps are the limit anyway

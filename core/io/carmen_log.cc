@@ -12,7 +12,7 @@ namespace psoloc {
 namespace {
 
 // TRUEPOS records attach to the scan whose timestamp is nearest, within this.
-constexpr double kTruePosTolerance_s = 1e-3;
+constexpr double kTruePosToleranceSeconds = 1e-3;
 
 // Message pieces built by appending (GCC 12 -Wrestrict misfires on "lit" + string).
 std::string quoted(std::string_view text) {
@@ -298,9 +298,9 @@ class Parser {
     const size_t base = 10 + n + n_rem;
     const Pose2 laser_pose = p.pose(base, "laser_");
     const Pose2 robot_pose = p.pose(base + 3, "robot_");
-    const char* const kTail[] = {"tv", "rv", "forward_safety_dist", "side_safety_dist",
-                                 "turn_axis"};
-    for (size_t i = 0; i < 5; ++i) p.number(base + 6 + i, kTail[i]);
+    const char* const tail_fields[] = {"tv", "rv", "forward_safety_dist", "side_safety_dist",
+                                       "turn_axis"};
+    for (size_t i = 0; i < 5; ++i) p.number(base + 6 + i, tail_fields[i]);
     const double timestamp = p.finite(base + 11, "ipc_timestamp");
     if (p.failed()) return fail(p);
 
@@ -356,7 +356,7 @@ class Parser {
           std::lower_bound(true_poses_.begin(), true_poses_.end(), scan.timestamp_s,
                            [](const TruePos& t, double ts) { return t.timestamp_s < ts; });
       const TruePos* best = nullptr;
-      double best_dt = kTruePosTolerance_s;
+      double best_dt = kTruePosToleranceSeconds;
       for (auto c = it == true_poses_.begin() ? it : std::prev(it);
            c != true_poses_.end() && c <= it; ++c) {
         const double dt = std::abs(c->timestamp_s - scan.timestamp_s);

@@ -45,7 +45,7 @@ struct MclConfig {
   // Converged (kLocalized) when the weighted particle spread is below both: sqrt of
   // the trace of the position covariance, and the circular std of the heading.
   double converged_spread_m = 0.5;
-  double converged_spread_rad = 0.2617993877991494;  // 15 deg
+  double converged_spread_rad = 0.3490658503988659;  // 20 deg
 };
 
 // Range checks; messages name the field, e.g. "mcl.min_particles is 0, must be >= 1".

@@ -42,6 +42,9 @@ class MonteCarloLocalizer final : public Localizer {
 
   const std::vector<Particle>& particles() const { return particles_; }
   int filter_updates() const { return updates_; }
+  // Weighted spread of the set at the last filter update (see MclConfig::converged_spread_m).
+  double spread_m() const { return spread_m_; }
+  double spread_rad() const { return spread_rad_; }
 
  private:
   void initialize();

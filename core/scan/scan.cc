@@ -12,6 +12,9 @@ bool Laser::is_return(size_t i) const {
 
 namespace {
 
+constexpr double kMaxMountOffsetM = 100.0;
+constexpr double kMaxRangeM = 1.0e5;  // far beyond any 2D LIDAR; keeps points in float range
+
 std::string laser_field(size_t index, const char* field) {
   return "scan.lasers[" + std::to_string(index) + "]." + field;
 }
@@ -26,6 +29,13 @@ Status validate(const Scan& scan) {
         !std::isfinite(laser.mount.theta)) {
       return make_error(laser_field(i, "mount") + " is not finite");
     }
+    // A laser is on the robot: a mount this far out is a unit or encoding error,
+    // and would overflow the float wall points (found by fuzz_proto_localize_request).
+    if (std::hypot(laser.mount.x, laser.mount.y) > kMaxMountOffsetM) {
+      return make_error(laser_field(i, "mount") + " is " +
+                        std::to_string(std::hypot(laser.mount.x, laser.mount.y)) +
+                        " m from the robot centre, must be <= " + std::to_string(kMaxMountOffsetM));
+    }
     if (!std::isfinite(laser.angle_min_rad)) {
       return make_error(laser_field(i, "angle_min") + " is not finite");
     }
@@ -37,9 +47,10 @@ Status validate(const Scan& scan) {
       return make_error(laser_field(i, "range_min") + " is " + std::to_string(laser.range_min_m) +
                         ", must be >= 0");
     }
-    if (!std::isfinite(laser.range_max_m) || laser.range_max_m <= laser.range_min_m) {
+    if (!std::isfinite(laser.range_max_m) || laser.range_max_m <= laser.range_min_m ||
+        laser.range_max_m > kMaxRangeM) {
       return make_error(laser_field(i, "range_max") + " is " + std::to_string(laser.range_max_m) +
-                        ", must be > range_min");
+                        ", must be > range_min and <= " + std::to_string(kMaxRangeM));
     }
     if (laser.ranges_m.empty()) return make_error(laser_field(i, "ranges") + " is empty");
   }

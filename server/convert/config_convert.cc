@@ -21,6 +21,8 @@ v1::OptimizerKind to_proto(OptimizerKind kind) {
       return v1::OPTIMIZER_GEO;
     case OptimizerKind::kOdometry:
       return v1::OPTIMIZER_ODOMETRY;
+    case OptimizerKind::kMcl:
+      return v1::OPTIMIZER_MCL;
   }
   return v1::OPTIMIZER_UNSPECIFIED;
 }
@@ -57,6 +59,7 @@ int selected_population(const OptimizerConfig& optimizer) {
       return optimizer.geo.population;
     case OptimizerKind::kPso:
     case OptimizerKind::kOdometry:
+    case OptimizerKind::kMcl:
       break;
   }
   return optimizer.pso.population;
@@ -189,6 +192,9 @@ Result<LocalizerConfig> from_proto(const v1::SessionConfig& p) {
       break;
     case v1::OPTIMIZER_ODOMETRY:
       opt.kind = OptimizerKind::kOdometry;
+      break;
+    case v1::OPTIMIZER_MCL:
+      opt.kind = OptimizerKind::kMcl;
       break;
     default:
       o.fail("config.optimizer is " + std::to_string(p.optimizer()) +

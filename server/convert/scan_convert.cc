@@ -87,6 +87,9 @@ Result<Scan> from_proto(const v1::Scan& scan, double timestamp_s, const std::str
     if (!laser.ok()) return make_error(laser.error());
     out.lasers.push_back(std::move(laser).value());
   }
+  // The core's own checks too (mount and range bounds), so nothing the core would
+  // refuse gets past the wire.
+  if (Status s = validate(out); !s.ok()) return make_error(s.error());
   return out;
 }
 

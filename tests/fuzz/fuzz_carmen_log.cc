@@ -13,6 +13,7 @@
 #include "core/scan/scan.h"
 #include "tests/fuzz/fuzz_check.h"
 
+// NOLINTNEXTLINE(readability-identifier-naming): the name libFuzzer calls.
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   using namespace psoloc;  // NOLINT(google-build-using-namespace)
   if (size == 0) return 0;

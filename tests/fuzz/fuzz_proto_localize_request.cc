@@ -17,6 +17,7 @@
 #include "server/handlers/limits.h"
 #include "tests/fuzz/fuzz_check.h"
 
+// NOLINTNEXTLINE(readability-identifier-naming): the name libFuzzer calls.
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   using namespace psoloc;  // NOLINT(google-build-using-namespace)
   v1::LocalizeRequest request;

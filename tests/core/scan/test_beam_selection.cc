@@ -82,6 +82,11 @@ TEST(ScanValidation, NamesTheField) {
   scan.lasers[1].range_max_m = 5.0;
   scan.lasers[0].ranges_m.clear();
   EXPECT_EQ(validate(scan).error(), "scan.lasers[0].ranges is empty");
+  // Regression (fuzz_proto_localize_request): a finite but absurd mount overflowed
+  // the float wall points.
+  scan.lasers[0].ranges_m.assign(3, 1.0f);
+  scan.lasers[0].mount.x = 7.3e133;
+  EXPECT_NE(validate(scan).error().find("scan.lasers[0].mount is"), std::string::npos);
 }
 
 }  // namespace

@@ -82,7 +82,9 @@ TEST_F(RemoteLocalizerTest, StreamedLogGivesTheSamePosesAsOffline) {
     SCOPED_TRACE("scan " + std::to_string(i));
     EXPECT_EQ(a.status, e.status);
     EXPECT_EQ(a.has_pose, e.has_pose);
-    if (e.has_pose) EXPECT_THAT(a.pose, PoseNear(e.pose, 1e-9, 1e-9));
+    if (e.has_pose) {
+      EXPECT_THAT(a.pose, PoseNear(e.pose, 1e-9, 1e-9));
+    }
     EXPECT_NEAR(a.fitness, e.fitness, 1e-9);
     EXPECT_EQ(a.repeats, e.repeats);
     EXPECT_EQ(a.evaluations, e.evaluations);

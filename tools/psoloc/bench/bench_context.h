@@ -16,7 +16,8 @@
 namespace psoloc {
 
 struct BenchPreset {
-  std::string name;    // "paper" or "default"
+  std::string name;    // "paper" or "default" (file names)
+  std::string label;   // column prefix: "paper_preset" or "default_preset"
   std::string column;  // report column header
   LocalizerConfig config;
 };

@@ -39,7 +39,7 @@ void run_obstacles(const BenchContext& context, ReportWriter& report) {
   for (const BenchPreset& p : context.presets) {
     for (const char* h :
          {"truncate m", "mean error cm", "mean |dw| deg", "traps", "Q_e", "vs no obstacle"}) {
-      table.headers.push_back(p.name + ": " + h);
+      table.headers.push_back(p.label + ": " + h);
     }
   }
   Progress progress("obstacles", cases.size() * context.presets.size() * context.seeds,

@@ -68,11 +68,12 @@ std::string now_utc() {
 
 Result<BenchPreset> preset_by_name(const std::string& name) {
   if (name == "paper") {
-    return BenchPreset{"paper", "psoloc, paper's optimizer + fitness (paper_preset)",
-                       paper_preset()};
+    return BenchPreset{"paper", "paper_preset",
+                       "psoloc, paper's optimizer + fitness (paper_preset)", paper_preset()};
   }
   if (name == "default") {
-    return BenchPreset{"default", "psoloc best (default_preset)", default_preset()};
+    return BenchPreset{"default", "default_preset", "psoloc best (default_preset)",
+                       default_preset()};
   }
   return make_error("--preset: unknown preset '" + name + "' (expected paper or default)");
 }

@@ -50,7 +50,7 @@ void run_simulation_grid(const BenchContext& context, ReportWriter& report) {
   for (const BenchPreset& p : context.presets) {
     for (const char* h : {"|dx| cm", "|dy| cm", "|dw| deg", "repeated", "Q_e mean", "Q_e std",
                           "Q_e min-max", "traps", "missing", "vs paper"}) {
-      table.headers.push_back(p.name + ": " + h);
+      table.headers.push_back(p.label + ": " + h);
     }
   }
   Progress progress("sim grid", cells.size() * context.presets.size() * context.seeds,

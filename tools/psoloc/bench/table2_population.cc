@@ -31,7 +31,7 @@ void run_population_sweep(const BenchContext& context, ReportWriter& report) {
   for (const BenchPreset& p : context.presets) {
     for (const char* h : {"|dx| cm", "|dy| cm", "|dw| deg", "repeated", "Q_eP1", "traps",
                           "CPU s/trial", "vs paper"}) {
-      table.headers.push_back(p.name + ": " + h);
+      table.headers.push_back(p.label + ": " + h);
     }
   }
   Progress progress("table 2",

@@ -27,7 +27,7 @@ void run_fov_sweep(const BenchContext& context, ReportWriter& report) {
       {}};
   for (const BenchPreset& p : context.presets) {
     for (const char* h : {"t_e s", "repeated", "Q_e", "t_o s", "traps", "vs paper (Q_e)"}) {
-      table.headers.push_back(p.name + ": " + h);
+      table.headers.push_back(p.label + ": " + h);
     }
   }
   Progress progress("table 3", beams.size() * context.presets.size() * context.seeds,

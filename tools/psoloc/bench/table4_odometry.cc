@@ -53,7 +53,7 @@ void run_odometry_comparison(const BenchContext& context, ReportWriter& report) 
                     {}};
   for (const BenchPreset& p : context.presets) {
     for (const char* h : {"|dx| cm", "|dy| cm", "|dw| deg", "vs paper"}) {
-      table.headers.push_back(p.name + " PSO-ALM: " + h);
+      table.headers.push_back(p.label + " PSO-ALM: " + h);
     }
   }
   Progress progress("table 4", (1 + context.presets.size()) * context.seeds,

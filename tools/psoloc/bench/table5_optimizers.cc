@@ -42,7 +42,7 @@ void run_optimizer_comparison(const BenchContext& context, ReportWriter& report)
   for (const BenchPreset& p : context.presets) {
     for (const char* h : {"LM %", "unverified", "best |dx| cm", "best |dy| cm", "best |dw| deg",
                           "CPU s min", "CPU s max", "vs paper (LM %)"}) {
-      table.headers.push_back(p.name + ": " + h);
+      table.headers.push_back(p.label + ": " + h);
     }
   }
   Progress progress("table 5", variants.size() * context.presets.size() * trials,

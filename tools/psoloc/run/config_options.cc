@@ -12,7 +12,7 @@ void add_config_options(CLI::App& command, ConfigOptions& options) {
   command.add_option("--config", options.config_path, "Config YAML; overrides the preset")
       ->check(CLI::ExistingFile);
   command.add_option("--optimizer", options.optimizer, "Optimizer")
-      ->check(CLI::IsMember({"pso", "ga", "geo", "odometry"}));
+      ->check(CLI::IsMember({"pso", "ga", "geo", "odometry", "mcl"}));
   command.add_flag("--no-alm", options.no_alm, "Disable the ALM integrity check (vanilla runs)");
   command.add_option("--seed", options.seed, "Random seed (same seed, same poses)");
 }

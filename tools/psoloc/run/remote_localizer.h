@@ -12,9 +12,9 @@
 #include <memory>
 #include <string>
 
-#include "psoloc/client/client.h"
 #include "core/common/result.h"
 #include "core/localize/localizer.h"
+#include "psoloc/client/client.h"
 #include "psoloc/v1/session_service.pb.h"
 
 namespace psoloc {
