@@ -11,8 +11,9 @@ services:
     volumes:
       - psoloc-maps:/var/lib/psoloc
     healthcheck:
-      # `psoloc health` asks grpc.health.v1.Health on the server.
-      test: ["CMD", "psoloc", "health", "--server", "127.0.0.1:50051"]
+      # A real MapService round trip. (A grpc.health.v1 probe would not need the
+      # token; the server serves that service too, for grpcurl or a k8s probe.)
+      test: ["CMD", "psoloc", "map", "ls", "--server", "127.0.0.1:50051"]
       interval: 10s
       timeout: 3s
       retries: 3

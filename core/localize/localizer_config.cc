@@ -1,5 +1,7 @@
 #include "core/localize/localizer_config.h"
 
+#include "core/common/field_rule.h"
+
 #include <cmath>
 #include <string>
 
@@ -50,10 +52,8 @@ std::string to_string(AlmCheck check) { return check == AlmCheck::kSe2 ? "se2" :
 
 namespace {
 
-// Small helpers so every message has the same "<field> is <value>, must be <rule>" shape.
 Status require(bool ok, const std::string& field, double value, const std::string& rule) {
-  if (ok) return Status::Ok();
-  return make_error(field + " is " + std::to_string(value) + ", must be " + rule);
+  return require_rule(ok, field, value, rule);
 }
 
 Status check_all(std::initializer_list<Status> checks) {

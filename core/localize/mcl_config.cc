@@ -1,5 +1,7 @@
 #include "core/localize/mcl_config.h"
 
+#include "core/common/field_rule.h"
+
 #include <cmath>
 #include <string>
 
@@ -7,10 +9,7 @@ namespace psoloc {
 namespace {
 
 Status require(bool ok, const char* field, double value, const char* rule) {
-  if (ok) return Status::Ok();
-  std::string text = "mcl.";
-  text.append(field).append(" is ").append(std::to_string(value)).append(", must be ").append(rule);
-  return make_error(std::move(text));
+  return require_rule(ok, std::string("mcl.") + field, value, rule);
 }
 
 bool positive(double v) { return std::isfinite(v) && v > 0.0; }

@@ -1,5 +1,7 @@
 #include "core/mapping/line_extraction.h"
 
+#include "core/common/field_rule.h"
+
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
@@ -13,10 +15,7 @@ namespace psoloc {
 namespace {
 
 Status require(bool ok, const char* field, double value, const char* rule) {
-  if (ok) return Status::Ok();
-  std::string text = "walls.";
-  text.append(field).append(" is ").append(std::to_string(value)).append(", must be ").append(rule);
-  return make_error(std::move(text));
+  return require_rule(ok, std::string("walls.") + field, value, rule);
 }
 
 struct Line {

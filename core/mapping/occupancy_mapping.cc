@@ -1,5 +1,7 @@
 #include "core/mapping/occupancy_mapping.h"
 
+#include "core/common/field_rule.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -10,10 +12,7 @@ namespace psoloc {
 namespace {
 
 Status require(bool ok, const char* field, double value, const char* rule) {
-  if (ok) return Status::Ok();
-  std::string text = "mapping.";
-  text.append(field).append(" is ").append(std::to_string(value)).append(", must be ").append(rule);
-  return make_error(std::move(text));
+  return require_rule(ok, std::string("mapping.") + field, value, rule);
 }
 
 double logit(double p) { return std::log(p / (1.0 - p)); }
