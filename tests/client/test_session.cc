@@ -216,8 +216,12 @@ TEST_F(SessionTest, ReattachesAfterAServerRestartAndFailsOnceTheSessionIsGone) {
   EXPECT_EQ(none.status().code, StatusCode::kNotFound) << none.status().to_string();
   EXPECT_EQ(session->state(), SessionState::kFailed);
   EXPECT_EQ(session->send(sdk_scan(2.0), OdometryDelta{}).status().code, StatusCode::kNotFound);
+  // The callback runs on the manager thread just after the state changes.
+  EXPECT_TRUE(eventually([&] {
+    std::lock_guard lock(states_.mutex);
+    return !states_.states.empty() && states_.states.back() == SessionState::kFailed;
+  }));
   std::lock_guard lock(states_.mutex);
-  EXPECT_EQ(states_.states.back(), SessionState::kFailed);
   EXPECT_EQ(states_.reasons.back().code, StatusCode::kNotFound);
 }
 

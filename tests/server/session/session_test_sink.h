@@ -51,4 +51,18 @@ class RecordingSink : public EstimateSink {
   std::optional<grpc::Status> finished_;
 };
 
+// Blocks until the session has no scan computing or pending (or 20 s pass).
+inline bool wait_until_idle(Session& session) {
+  std::mutex mutex;
+  std::condition_variable cv;
+  bool idle = false;
+  session.when_idle([&] {
+    std::lock_guard<std::mutex> lock(mutex);
+    idle = true;
+    cv.notify_all();
+  });
+  std::unique_lock<std::mutex> lock(mutex);
+  return cv.wait_for(lock, std::chrono::seconds(20), [&] { return idle; });
+}
+
 }  // namespace psoloc::testing

@@ -50,7 +50,8 @@ TEST_F(SessionTest, CoalescesPendingScansAndComposesOdometry) {
   session->submit(scan(4, d4));            // replaces 3
   gate->open();
   ASSERT_TRUE(sink->wait_for(2));
-  session->when_idle([] {});
+  // The sink records an estimate before acknowledging it: wait for the last acknowledgement.
+  ASSERT_TRUE(testing::wait_until_idle(*session));
 
   const std::vector<Estimate> estimates = sink->estimates();
   ASSERT_EQ(estimates.size(), 2U);
@@ -77,18 +78,7 @@ TEST_F(SessionTest, CoalescesPendingScansAndComposesOdometry) {
 TEST_F(SessionTest, EstimatesWithoutAStreamAreCountedInTheNextOne) {
   auto session = make_session();
   session->submit(scan(1, Pose2()));
-  bool idle = false;
-  std::mutex m;
-  std::condition_variable cv;
-  session->when_idle([&] {
-    std::lock_guard<std::mutex> lock(m);
-    idle = true;
-    cv.notify_all();
-  });
-  {
-    std::unique_lock<std::mutex> lock(m);
-    ASSERT_TRUE(cv.wait_for(lock, std::chrono::seconds(20), [&] { return idle; }));
-  }
+  ASSERT_TRUE(testing::wait_until_idle(*session));
   auto sink = std::make_shared<RecordingSink>();
   sink->bind(session);
   ASSERT_TRUE(session->attach(sink).ok());
