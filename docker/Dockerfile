@@ -13,11 +13,12 @@ RUN cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release \
  && cmake --install build --prefix /opt/psoloc
 
 FROM debian:bookworm-slim AS runtime
-# Runtime libraries only: the shared objects psoloc-server and psoloc link.
+# Runtime libraries only: the shared objects psoloc-server and psoloc link
+# (librsvg2-2 + libcairo2 for psoloc render --png).
 RUN apt-get update -qq \
  && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends \
       libgrpc++1.51 libprotobuf32 libspdlog1.10 libfmt9 libyaml-cpp0.7 libpng16-16 \
-      libboost-iostreams1.74.0 ca-certificates \
+      libboost-iostreams1.74.0 librsvg2-2 libcairo2 ca-certificates \
  && rm -rf /var/lib/apt/lists/*
 COPY --from=build /opt/psoloc /opt/psoloc
 ENV PATH=/opt/psoloc/bin:$PATH

@@ -5,7 +5,8 @@
 #         (PSOLOC_BUILD_FUZZERS=ON), so scripts/ci-fuzz.sh reuses it instead of
 #         compiling the tree a third time.
 #   tsan  ThreadSanitizer: builds and runs only the server's concurrency tests.
-# Usage: scripts/ci-sanitizers.sh [asan|tsan|all]   (default all)
+# Usage: scripts/ci-sanitizers.sh [asan|tsan|all|configure-asan]   (default all;
+#        configure-asan only configures the ASan tree, for scripts/ci-fuzz.sh)
 #   PSOLOC_ASAN_BUILD_DIR (default build-asan), PSOLOC_TSAN_BUILD_DIR (default build-tsan)
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -13,12 +14,20 @@ mode=${1:-all}
 jobs=$(nproc)
 export CC=${CC:-clang} CXX=${CXX:-clang++}
 
+# -O1 -gline-tables-only: the sanitizer builds compile faster than at -O2 and the
+# line tables are enough for symbolized reports. Benchmarks are not built here.
+sanitizer_flags=(-DCMAKE_BUILD_TYPE=RelWithDebInfo
+  "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -gline-tables-only -DNDEBUG"
+  -DPSOLOC_WERROR=ON -DPSOLOC_BUILD_BENCHMARKS=OFF)
+
+configure_asan() {
+  cmake -S "$root" -B "$1" -G Ninja "${sanitizer_flags[@]}" \
+    -DPSOLOC_SANITIZE=address,undefined -DPSOLOC_BUILD_FUZZERS=ON >/dev/null
+}
+
 run_asan() {
   local build=${PSOLOC_ASAN_BUILD_DIR:-$root/build-asan}
-  # RelWithDebInfo: -O2 keeps the suite fast enough; -g gives symbolized reports.
-  cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPSOLOC_WERROR=ON \
-    -DPSOLOC_SANITIZE=address,undefined -DPSOLOC_BUILD_FUZZERS=ON \
-    -DPSOLOC_BUILD_BENCHMARKS=OFF >/dev/null
+  configure_asan "$build"
   cmake --build "$build" -j"$jobs"
   # abort_on_error / halt_on_error: any report fails its test.
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1 \
@@ -41,8 +50,7 @@ tsan_tests=(
 
 run_tsan() {
   local build=${PSOLOC_TSAN_BUILD_DIR:-$root/build-tsan}
-  cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPSOLOC_WERROR=ON \
-    -DPSOLOC_SANITIZE=thread -DPSOLOC_BUILD_BENCHMARKS=OFF >/dev/null
+  cmake -S "$root" -B "$build" -G Ninja "${sanitizer_flags[@]}" -DPSOLOC_SANITIZE=thread >/dev/null
   cmake --build "$build" -j"$jobs" --target "${tsan_tests[@]}"
   local suppressions=""
   if [[ -f "$root/tests/tsan.supp" ]]; then suppressions=":suppressions=$root/tests/tsan.supp"; fi
@@ -68,5 +76,6 @@ case "$mode" in
   asan) run_asan ;;
   tsan) run_tsan ;;
   all) run_asan; run_tsan ;;
+  configure-asan) configure_asan "${PSOLOC_ASAN_BUILD_DIR:-$root/build-asan}" ;;
   *) echo "usage: $0 [asan|tsan|all]" >&2; exit 2 ;;
 esac

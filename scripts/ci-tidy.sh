@@ -1,17 +1,22 @@
 #!/usr/bin/env bash
 # CI static checks: clang-tidy with the repo's .clang-tidy on the C++ files that
-# changed (vs the merge base with origin/main when there is one, else vs HEAD~1,
-# else every file), using a build's compile_commands.json. Headers are checked
-# through the sources that include them (HeaderFilterRegex in .clang-tidy), and a
-# changed header pulls in the sources of its own folder. Fails on any warning.
-#   PSOLOC_TIDY_BUILD_DIR  build with compile_commands.json (default: build, else build-asan)
+# changed, using a build's compile_commands.json. Fails on any warning.
+# "Changed" is defined so that a fresh clone gives a well-defined set:
+#   - the files changed by the last commit (git diff HEAD~1), which is what CI lands,
+#   - plus uncommitted and untracked files (none on a fresh clone; they matter locally),
+#   - every file when HEAD has no parent (first commit, or a --depth 1 clone).
+# Headers are checked through the sources that include them (HeaderFilterRegex in
+# .clang-tidy); a changed header pulls in its .cc pair, else its folder's sources.
+#   PSOLOC_TIDY_BUILD_DIR  build with compile_commands.json (default: build-asan, else
+#                          build; the tree must be built: server code includes *.pb.h)
+#   PSOLOC_TIDY_BASE=REV   diff against REV instead of HEAD~1 (e.g. origin/main for a branch)
 #   PSOLOC_TIDY_ALL=1      check every file
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$root"
 build=${PSOLOC_TIDY_BUILD_DIR:-}
 if [[ -z "$build" ]]; then
-  for candidate in build build-asan; do
+  for candidate in build-asan build; do
     if [[ -f "$root/$candidate/compile_commands.json" ]]; then build=$root/$candidate; break; fi
   done
 fi
@@ -22,10 +27,11 @@ fi
 
 base=""
 if [[ "${PSOLOC_TIDY_ALL:-0}" != "1" ]]; then
-  if git rev-parse -q --verify origin/main >/dev/null; then
-    base=$(git merge-base HEAD origin/main)
-  elif git rev-parse -q --verify HEAD~1 >/dev/null; then
-    base=HEAD~1
+  if [[ -n "${PSOLOC_TIDY_BASE:-}" ]]; then
+    base=$(git rev-parse -q --verify "$PSOLOC_TIDY_BASE^{commit}") ||
+      { echo "tidy: PSOLOC_TIDY_BASE=$PSOLOC_TIDY_BASE is not a commit" >&2; exit 1; }
+  elif git rev-parse -q --verify 'HEAD~1^{commit}' >/dev/null; then
+    base=$(git rev-parse HEAD~1)
   fi
 fi
 if [[ -n "$base" ]]; then

@@ -10,8 +10,8 @@ packages=(
   libeigen3-dev libspdlog-dev libfmt-dev
   # core io: YAML maps and configs, PNG grids, compressed (.gz/.xz) logs
   libyaml-cpp-dev libpng-dev libboost-dev libboost-iostreams-dev zlib1g-dev liblzma-dev
-  # command line tool
-  libcli11-dev
+  # command line tool; librsvg + cairo rasterize its SVG figures (psoloc render --png)
+  libcli11-dev librsvg2-dev libcairo2-dev
   # network: gRPC + Protobuf (server, client SDK)
   libgrpc++-dev libprotobuf-dev protobuf-compiler protobuf-compiler-grpc
   # tests and benchmarks

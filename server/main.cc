@@ -1,9 +1,14 @@
 // psoloc-server: serves MapService and SessionService until SIGINT / SIGTERM.
 
+#include <algorithm>
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/signal_set.hpp>
+#include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
+#include <future>
+#include <thread>
 
 #include <spdlog/spdlog.h>
 #include <CLI/CLI.hpp>
@@ -49,8 +54,15 @@ int main(int argc, char** argv) {
   app.add_option("--max-iterations", options.limits.max_iterations,
                  "largest SessionConfig.iterations accepted")
       ->capture_default_str();
+  app.add_option("--max-concurrent-localize-once", options.limits.max_concurrent_localize_once,
+                 "LocalizeOnce calls computing or queued at once")
+      ->capture_default_str();
   app.add_option("--shutdown-deadline", options.shutdown_deadline_s,
                  "s granted to in-flight calls at shutdown")
+      ->capture_default_str();
+  double shutdown_grace_s = 2.0;
+  app.add_option("--shutdown-grace", shutdown_grace_s,
+                 "s after the deadline to let running computations end before exiting anyway")
       ->capture_default_str();
   app.add_option("--log-level", log_level, "trace, debug, info, warn, error")
       ->capture_default_str();
@@ -86,7 +98,28 @@ int main(int argc, char** argv) {
 
   io.run();  // until a signal arrives
   spdlog::info("psoloc-server: received signal {}", received);
-  server.shutdown();
+  // A computation cannot be interrupted (the core's optimizers have no cancel), and
+  // a LocalizeOnce with a huge config may run for minutes: shutdown waits for the
+  // pool only so long. Exiting then loses nothing acknowledged, as every stored map
+  // is already durable (map_store.h) and the calls were cancelled.
+  std::promise<void> stopped;
+  std::future<void> stopped_future = stopped.get_future();
+  std::thread stopper([&] {
+    server.shutdown();
+    stopped.set_value();
+  });
+  const double bound_s =
+      std::max(0.0, options.shutdown_deadline_s) + std::max(0.0, shutdown_grace_s);
+  if (stopped_future.wait_for(std::chrono::duration<double>(bound_s)) !=
+      std::future_status::ready) {
+    spdlog::warn(
+        "psoloc-server: computations still running {} s after the signal; exiting without "
+        "waiting for them",
+        bound_s);
+    spdlog::default_logger()->flush();
+    std::_Exit(0);
+  }
+  stopper.join();
   spdlog::default_logger()->flush();
   return 0;
 }

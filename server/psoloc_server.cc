@@ -62,6 +62,9 @@ Result<int> PsolocServer::start(const ServerOptions& options) {
   if (options_.limits.max_message_bytes <= 0) {
     return make_error("max message size must be > 0 bytes");
   }
+  if (options_.limits.max_concurrent_localize_once == 0) {
+    return make_error("max_concurrent_localize_once must be >= 1");
+  }
   Result<std::shared_ptr<grpc::ServerCredentials>> credentials = make_credentials(options_);
   if (!credentials.ok()) return make_error(credentials.error());
 
@@ -85,7 +88,8 @@ Result<int> PsolocServer::start(const ServerOptions& options) {
                                 options_.limits,
                                 std::move(factory),
                                 TokenAuth(options_.token),
-                                {}});
+                                {},
+                                {0}});
   map_service_ = std::make_unique<MapServiceImpl>(*ctx_);
   session_service_ = std::make_unique<SessionServiceImpl>(*ctx_);
 
@@ -115,10 +119,17 @@ Result<int> PsolocServer::start(const ServerOptions& options) {
   port_ = selected_port;
   address_ = with_port(options_.listen, port_);
   running_ = true;
-  spdlog::info("psoloc-server: maps={} threads={} max_sessions={} idle_timeout_s={} tls={} auth={}",
-               maps_->size(), threads, options_.limits.max_sessions, options_.idle_timeout_s,
-               !options_.tls_cert_file.empty(), ctx_->auth.enabled());
+  spdlog::info(
+      "psoloc-server: maps={} threads={} max_sessions={} max_concurrent_localize_once={} "
+      "idle_timeout_s={} tls={} auth={}",
+      maps_->size(), threads, options_.limits.max_sessions,
+      options_.limits.max_concurrent_localize_once, options_.idle_timeout_s,
+      !options_.tls_cert_file.empty(), ctx_->auth.enabled());
   return port_;
+}
+
+bool PsolocServer::on_worker_pool() const {
+  return pool_ != nullptr && pool_->get_executor().running_in_this_thread();
 }
 
 void PsolocServer::shutdown() {

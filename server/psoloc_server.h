@@ -42,6 +42,10 @@ class PsolocServer {
   // options.listen with the bound port, e.g. "127.0.0.1:50051".
   const std::string& address() const { return address_; }
 
+  // True on one of the worker pool's threads (tests check no compute runs on a
+  // gRPC thread).
+  bool on_worker_pool() const;
+
   // For tests and main: the running server's parts (null before start).
   MapStore* maps() { return maps_.get(); }
   SessionManager* sessions() { return sessions_.get(); }

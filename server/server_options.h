@@ -26,6 +26,9 @@ struct ServerLimits {
   int max_message_bytes = 64 << 20;       // bytes, gRPC receive limit
   uint32_t max_population = 10'000;       // SessionConfig.population
   uint32_t max_iterations = 100'000;      // SessionConfig.iterations
+  // LocalizeOnce calls admitted at once (queued or computing on the pool); more get
+  // RESOURCE_EXHAUSTED, so scripts cannot starve the streaming sessions.
+  size_t max_concurrent_localize_once = 4;
 };
 
 using LocalizerFactory =

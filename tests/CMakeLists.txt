@@ -4,10 +4,22 @@ include(GoogleTest)
 
 add_subdirectory(support)
 
-# psoloc_add_tests(<folder> LIBS <libs...>)
+# psoloc_add_tests(<folder> LIBS <libs...> [EXCLUDE <subfolders...>] [LABEL <label>]
+#                  [DEPENDS <targets...>])
+# EXCLUDE skips subfolders (given relative to tests/) that get their own call;
+# LABEL is the ctest label of every test (one: gtest_discover_tests would need a
+# list escaped); DEPENDS are built before the tests
+# (e.g. the psoloc-server binary the process tests launch).
 function(psoloc_add_tests folder)
-  cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "LABEL" "LIBS;EXCLUDE;DEPENDS" ${ARGN})
   file(GLOB_RECURSE test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/test_*.cc)
+  foreach(excluded IN LISTS ARG_EXCLUDE)
+    list(FILTER test_sources EXCLUDE REGEX "^${CMAKE_CURRENT_SOURCE_DIR}/${excluded}/")
+  endforeach()
+  set(labels "")
+  if(ARG_LABEL)
+    set(labels LABELS ${ARG_LABEL})
+  endif()
   foreach(source IN LISTS test_sources)
     file(RELATIVE_PATH rel ${CMAKE_CURRENT_SOURCE_DIR} ${source})
     string(REGEX REPLACE "\\.cc$" "" name ${rel})
@@ -15,8 +27,14 @@ function(psoloc_add_tests folder)
     add_executable(${name} ${source})
     target_link_libraries(${name} PRIVATE ${ARG_LIBS} psoloc::test_support GTest::gtest GTest::gmock
                           GTest::gtest_main psoloc::warnings)
+    if(ARG_DEPENDS)
+      add_dependencies(${name} ${ARG_DEPENDS})
+    endif()
+    # One variable per property: gtest_discover_tests splits a list value at its ';'.
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
-      PROPERTIES ENVIRONMENT "PSOLOC_SHARED_DIR=${PSOLOC_SHARED_DIR};PSOLOC_BINARY_DIR=${PROJECT_BINARY_DIR}")
+      PROPERTIES ${labels}
+                 ENVIRONMENT "PSOLOC_SHARED_DIR=${PSOLOC_SHARED_DIR}"
+                 ENVIRONMENT_MODIFICATION "PSOLOC_BINARY_DIR=set:${PROJECT_BINARY_DIR}")
   endforeach()
 endfunction()
 
@@ -25,9 +43,24 @@ get_filename_component(default_shared "${PROJECT_SOURCE_DIR}/../shared" ABSOLUTE
 set(PSOLOC_SHARED_DIR "${default_shared}" CACHE PATH "The shared/ folder with the public datasets")
 
 psoloc_add_tests(core LIBS psoloc::core psoloc::core_io)
-psoloc_add_tests(tools LIBS psoloc::core psoloc::core_io psoloc::cli)
+# tools/psoloc/load: the network benchmarks (need the server); its soak/ is the
+# CI-sized soak, about 65 s: ctest -L soak (or -LE soak to skip it).
+psoloc_add_tests(tools LIBS psoloc::core psoloc::core_io psoloc::cli EXCLUDE tools/psoloc/load)
 if(PSOLOC_BUILD_NETWORK)
-  psoloc_add_tests(server LIBS psoloc::server psoloc::client psoloc::core_io)
+  psoloc_add_tests(tools/psoloc/load LIBS psoloc::core psoloc::core_io psoloc::cli
+    EXCLUDE tools/psoloc/load/soak)
+  psoloc_add_tests(tools/psoloc/load/soak LIBS psoloc::core psoloc::core_io psoloc::cli LABEL soak)
+endif()
+if(PSOLOC_BUILD_NETWORK)
+  psoloc_add_tests(server LIBS psoloc::server psoloc::client psoloc::core_io EXCLUDE server/process)
+  # The process-level fault tests launch the real psoloc-server binary (and a tiny
+  # SDK streaming client they can SIGKILL): ctest -L fault.
+  add_executable(psoloc_test_stream_client server/process/stream_client_main.cc)
+  target_link_libraries(psoloc_test_stream_client PRIVATE psoloc::client psoloc::warnings)
+  psoloc_add_tests(server/process
+    LIBS psoloc::server psoloc::client psoloc::test_process
+    LABEL fault
+    DEPENDS psoloc-server psoloc_test_stream_client)
   psoloc_add_tests(client LIBS psoloc::server psoloc::client psoloc::core_io)
 endif()
 

@@ -12,7 +12,10 @@
 // is clamped to the field's box and the distance to the box is added.
 //
 // This is the fitness hot path: distances() is one inlined loop, no virtual call
-// per point (see tests/bench/bench_distance.cc).
+// per point (see tests/bench/bench_distance.cc). transformed_sum() reads each
+// cell's two corner pairs as two 8-byte loads instead of four scalar gathers, at no
+// memory cost. (A cell-packed copy, one 16-byte load per point, needed 5x the
+// memory: 1.25 MB for the bundled workspace, past a 512 KB L2, and was no faster.)
 
 #include <Eigen/Core>
 #include <cmath>
@@ -29,12 +32,17 @@ namespace psoloc {
 class DistanceField final : public NearestWallDistance {
  public:
   static constexpr size_t kDefaultMaxNodes = 50'000'000;  // 200 MB of floats
+  // The paired loads compute the node index in float, exact below 2^24; larger
+  // fields use four scalar gathers per point.
+  static constexpr size_t kMaxPairedNodes = size_t{1} << 24;
 
   // Covers the map's bounds plus config.field_margin_m at config.field_resolution_m.
   // Fails on an invalid map, a map without walls, bad parameters, or a field of
-  // more than max_nodes nodes.
+  // more than max_nodes nodes. transformed_sum() uses paired loads when the field
+  // has at most max_paired_nodes nodes (capped at kMaxPairedNodes; 0: never, for tests).
   static Result<DistanceField> build(const Map& map, const DistanceConfig& config,
-                                     size_t max_nodes = kDefaultMaxNodes);
+                                     size_t max_nodes = kDefaultMaxNodes,
+                                     size_t max_paired_nodes = kMaxPairedNodes);
 
   double distance(const Eigen::Vector2d& p) const override {
     return lookup(static_cast<float>(p.x()), static_cast<float>(p.y()));
@@ -68,6 +76,8 @@ class DistanceField final : public NearestWallDistance {
   int width() const { return width_; }    // nodes along the field's x
   int height() const { return height_; }  // nodes along the field's y
   double resolution_m() const { return resolution_; }
+  bool paired_loads() const { return paired_; }
+  size_t memory_bytes() const { return values_.size() * sizeof(float); }  // heap
   // Node (i, j) in the field frame: the map frame, except for a grid with a rotated
   // origin, where it is the grid's origin frame.
   Eigen::Vector2d node_position(int i, int j) const {
@@ -97,6 +107,10 @@ class DistanceField final : public NearestWallDistance {
     int height = 0;
     float x0 = 0.0f, y0 = 0.0f, inv_res = 0.0f, res = 0.0f;
     float max_fx = 0.0f, max_fy = 0.0f;  // width - 1, height - 1
+    // Just below max_fx, max_fy: clamping there keeps the cell index <= size - 2
+    // without an integer min (SSE2 has none); the lost interpolation weight is
+    // < 1e-3 of a cell.
+    float hi_fx = 0.0f, hi_fy = 0.0f;
 
     float operator()(float lx, float ly) const {
       const float fx = (lx - x0) * inv_res;
@@ -126,6 +140,9 @@ class DistanceField final : public NearestWallDistance {
   };
 
   float lookup_local(float lx, float ly) const { return kernel_(lx, ly); }
+  template <bool kPaired>
+  double transformed_sum_impl(double pose_x, double pose_y, double pose_theta,
+                              const BlockedPoints& points, float cap) const;
 
   std::vector<float> values_;  // row-major, height_ rows of width_
   int width_ = 0;
@@ -133,6 +150,7 @@ class DistanceField final : public NearestWallDistance {
   double x0_ = 0.0, y0_ = 0.0, resolution_ = 0.0;  // node (0, 0) in the field frame, m
   Kernel kernel_;         // points into values_: rebuilt by every copy and move
   bool rotated_ = false;  // field frame != map frame
+  bool paired_ = false;   // transformed_sum() with paired loads
   float frame_x_ = 0.0f, frame_y_ = 0.0f, cos_ = 1.0f, sin_ = 0.0f;
 };
 

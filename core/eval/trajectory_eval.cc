@@ -211,6 +211,11 @@ RelationErrors relation_errors(const Trajectory& estimate, const std::vector<Rel
   out.relations = relations.size();
   std::vector<double> dt, dr;
   for (const Relation& relation : relations) {
+    if (!estimate.empty() &&
+        std::min(relation.t1_s, relation.t2_s) >= estimate.front().timestamp_s - tolerance_s &&
+        std::max(relation.t1_s, relation.t2_s) <= estimate.back().timestamp_s + tolerance_s) {
+      ++out.within_span;
+    }
     const std::optional<Pose2> a = find_pose(estimate, relation.t1_s, tolerance_s);
     const std::optional<Pose2> b = find_pose(estimate, relation.t2_s, tolerance_s);
     if (!a || !b) continue;
@@ -220,8 +225,20 @@ RelationErrors relation_errors(const Trajectory& estimate, const std::vector<Rel
   }
   out.evaluated = dt.size();
   out.coverage = relations.empty() ? 0.0 : static_cast<double>(dt.size()) / relations.size();
+  out.span_coverage = out.within_span == 0 ? 0.0 : static_cast<double>(dt.size()) / out.within_span;
   out.translation_m = error_stats(dt);
   out.rotation_rad = error_stats(dr);
+  return out;
+}
+
+ScanCoverage scan_coverage(const Trajectory& estimate, const std::vector<double>& scan_times_s,
+                           double tolerance_s) {
+  ScanCoverage out;
+  out.scans = scan_times_s.size();
+  for (double t : scan_times_s) {
+    if (find_pose(estimate, t, tolerance_s)) ++out.with_pose;
+  }
+  out.coverage = out.scans == 0 ? 0.0 : static_cast<double>(out.with_pose) / out.scans;
   return out;
 }
 

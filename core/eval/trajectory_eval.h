@@ -81,11 +81,15 @@ Result<Pose2> fit_se2(const std::vector<Eigen::Vector2d>& from,
                       const std::vector<Eigen::Vector2d>& to);
 
 struct RelationErrors {
-  size_t relations = 0;      // pairs in the file
-  size_t evaluated = 0;      // pairs where both scans have an estimated pose
-  double coverage = 0.0;     // evaluated / relations
-  ErrorStats translation_m;  // | t(est_rel) - t(ref_rel) | per pair
-  ErrorStats rotation_rad;   // | yaw(est_rel) - yaw(ref_rel) | per pair
+  size_t relations = 0;   // pairs in the file
+  size_t evaluated = 0;   // pairs where both scans have an estimated pose
+  double coverage = 0.0;  // evaluated / relations
+  // Pairs with both times inside the estimate's [first, last] timestamps. A run on a
+  // slice of a log can only cover these: 3000 Intel scans span 541 of its 2984 pairs.
+  size_t within_span = 0;
+  double span_coverage = 0.0;  // evaluated / within_span
+  ErrorStats translation_m;    // | t(est_rel) - t(ref_rel) | per pair
+  ErrorStats rotation_rad;     // | yaw(est_rel) - yaw(ref_rel) | per pair
 };
 
 // Kümmerle's metric: for each relation whose two timestamps both have a pose
@@ -95,5 +99,14 @@ struct RelationErrors {
 // alignment is needed.
 RelationErrors relation_errors(const Trajectory& estimate, const std::vector<Relation>& relations,
                                double tolerance_s = 1e-5);
+
+// How many of a log's scans have a pose: the target's "coverage of the scans".
+struct ScanCoverage {
+  size_t scans = 0;      // scan times given
+  size_t with_pose = 0;  // of those, with a pose in the estimate (within tolerance_s)
+  double coverage = 0.0;
+};
+ScanCoverage scan_coverage(const Trajectory& estimate, const std::vector<double>& scan_times_s,
+                           double tolerance_s = 1e-5);
 
 }  // namespace psoloc

@@ -145,8 +145,23 @@ const std::map<std::string, Field>& fields() {
        real([](C& c) -> double& { return c.alm.hypothesis_separation_rad; }, kDeg)},
       {"alm.hypothesis_fitness_margin_m",
        real([](C& c) -> double& { return c.alm.hypothesis_fitness_margin_m; })},
+      {"alm.pair_fitness_gate_m", real([](C& c) -> double& { return c.alm.pair_fitness_gate_m; })},
+      {"alm.gate_repeats", integer([](C& c) -> int& { return c.alm.gate_repeats; })},
+      {"alm.pool_hypotheses", flag([](C& c) -> bool& { return c.alm.pool_hypotheses; })},
+      {"alm.pool_capacity", integer([](C& c) -> int& { return c.alm.pool_capacity; })},
       {"tracking.window_m", real([](C& c) -> double& { return c.tracking.window_m; })},
       {"tracking.window_deg", real([](C& c) -> double& { return c.tracking.window_rad; }, kDeg)},
+      {"tracking.continuous", flag([](C& c) -> bool& { return c.tracking.continuous; })},
+      {"tracking.lost_after_reanchors",
+       integer([](C& c) -> int& { return c.tracking.lost_after_reanchors; })},
+      {"tracking.lost_fitness_m", real([](C& c) -> double& { return c.tracking.lost_fitness_m; })},
+      {"tracking.max_repeats", integer([](C& c) -> int& { return c.tracking.max_repeats; })},
+      {"tracking.prior_weight_m", real([](C& c) -> double& { return c.tracking.prior_weight_m; })},
+      {"tracking.prior_sigma_m", real([](C& c) -> double& { return c.tracking.prior_sigma_m; })},
+      {"tracking.prior_sigma_deg",
+       real([](C& c) -> double& { return c.tracking.prior_sigma_rad; }, kDeg)},
+      {"tracking.start_from_initial_pose",
+       flag([](C& c) -> bool& { return c.tracking.start_from_initial_pose; })},
       {"refinement.iterations", integer([](C& c) -> int& { return c.refinement.iterations; })},
       {"refinement.initial_step_m",
        real([](C& c) -> double& { return c.refinement.initial_step_m; })},
@@ -195,6 +210,41 @@ const std::map<std::string, Field>& fields() {
       {"mcl.converged_spread_deg",
        real([](C& c) -> double& { return c.mcl.converged_spread_rad; }, kDeg)},
       {"mcl.global_localization", flag([](C& c) -> bool& { return c.mcl.global_localization; })},
+      {"global.enabled", flag([](C& c) -> bool& { return c.global.enabled; })},
+      {"global.tracker", enumeration<GlobalTracker>(
+                             [](C& c) -> GlobalTracker& { return c.global.tracker; },
+                             parse_global_tracker, [](GlobalTracker k) { return to_string(k); })},
+      {"global.seed_samples", integer([](C& c) -> int& { return c.global.seed_samples; })},
+      {"global.seeds", integer([](C& c) -> int& { return c.global.seeds; })},
+      {"global.copies_per_seed", integer([](C& c) -> int& { return c.global.copies_per_seed; })},
+      {"global.iterations", integer([](C& c) -> int& { return c.global.iterations; })},
+      {"global.beams", integer([](C& c) -> int& { return c.global.beams; })},
+      {"global.search_every_scans",
+       integer([](C& c) -> int& { return c.global.search_every_scans; })},
+      {"global.new_hypotheses_per_search",
+       integer([](C& c) -> int& { return c.global.new_hypotheses_per_search; })},
+      {"global.max_hypotheses", integer([](C& c) -> int& { return c.global.max_hypotheses; })},
+      {"global.refine_iterations",
+       integer([](C& c) -> int& { return c.global.refine_iterations; })},
+      {"global.min_scans", integer([](C& c) -> int& { return c.global.min_scans; })},
+      {"global.min_searches", integer([](C& c) -> int& { return c.global.min_searches; })},
+      {"global.seed_jitter_m", real([](C& c) -> double& { return c.global.seed_jitter_m; })},
+      {"global.max_velocity_m", real([](C& c) -> double& { return c.global.max_velocity_m; })},
+      {"global.search_truncate_m",
+       real([](C& c) -> double& { return c.global.search_truncate_m; })},
+      {"global.separation_m", real([](C& c) -> double& { return c.global.separation_m; })},
+      {"global.score_smoothing", real([](C& c) -> double& { return c.global.score_smoothing; })},
+      {"global.drop_ratio", real([](C& c) -> double& { return c.global.drop_ratio; })},
+      {"global.min_travel_m", real([](C& c) -> double& { return c.global.min_travel_m; })},
+      {"global.ambiguity_ratio", real([](C& c) -> double& { return c.global.ambiguity_ratio; })},
+      {"global.max_fix_fitness_m",
+       real([](C& c) -> double& { return c.global.max_fix_fitness_m; })},
+      {"global.seed_jitter_deg",
+       real([](C& c) -> double& { return c.global.seed_jitter_rad; }, kDeg)},
+      {"global.separation_deg",
+       real([](C& c) -> double& { return c.global.separation_rad; }, kDeg)},
+      {"global.min_rotation_deg",
+       real([](C& c) -> double& { return c.global.min_rotation_rad; }, kDeg)},
   };
   return table;
 }
@@ -272,9 +322,11 @@ Result<LocalizerConfig> parse_localizer_config(const std::string& yaml_text,
         config = paper_preset();
       } else if (name == "default") {
         config = default_preset();
+      } else if (name == "building") {
+        config = building_preset();
       } else {
         return make_error(source_name + ": preset: unknown preset '" + name +
-                          "' (expected paper or default)");
+                          "' (expected paper, default or building)");
       }
     }
     if (Status s = apply_node(root, "", config); !s.ok()) {

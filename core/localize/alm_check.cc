@@ -23,3 +23,31 @@ AlmCheckResult check_motion(const Pose2& previous, const Pose2& current, const P
 }
 
 }  // namespace psoloc
+
+namespace psoloc {
+
+std::optional<PosePair> best_consistent_pair(const std::vector<Hypothesis>& first,
+                                             const std::vector<Hypothesis>& second,
+                                             const Pose2& odometry, const AlmConfig& config) {
+  std::optional<PosePair> best;
+  for (const Hypothesis& a : first) {
+    for (const Hypothesis& b : second) {
+      const PosePair candidate{a, b};
+      if (best && candidate.mean_fitness() >= best->mean_fitness()) continue;
+      if (check_motion(a.pose, b.pose, odometry, config).passed) best = candidate;
+    }
+  }
+  return best;
+}
+
+std::optional<PosePair> PairAcceptance::offer(const std::optional<PosePair>& pair) {
+  const double gate = config_.pair_fitness_gate_m;
+  if (gate <= 0.0) return pair;  // the paper: consistency alone
+  if (pair && pair->mean_fitness() <= gate) return pair;
+  if (held_) ++repeats_since_held_;
+  if (pair && (!held_ || pair->mean_fitness() < held_->mean_fitness())) held_ = pair;
+  if (held_ && repeats_since_held_ >= config_.gate_repeats) return held_;
+  return std::nullopt;
+}
+
+}  // namespace psoloc

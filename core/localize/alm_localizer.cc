@@ -4,6 +4,8 @@
 #include <limits>
 
 #include "core/localize/alm_check.h"
+#include "core/localize/local_refinement.h"
+#include "core/localize/motion_prior.h"
 #include "core/scan/beam_selection.h"
 
 namespace psoloc {
@@ -37,11 +39,28 @@ void AlmLocalizer::reset() {
   motion_since_verified_ = Pose2();
   consecutive_unverified_ = 0;
   first_scan_ = true;
+  track_ = Pose2();
+  reanchored_ = false;
+  reanchors_ = 0;
+}
+
+void AlmLocalizer::start_tracking(const Pose2& pose) {
+  localized_ = true;
+  anchor_.reset();
+  last_verified_ = pose;
+  motion_since_verified_ = Pose2();
+  consecutive_unverified_ = 0;
+  first_scan_ = false;
+  track_ = pose;
+  reanchored_ = false;
+  reanchors_ = 0;
 }
 
 LocalizationResult AlmLocalizer::process(const Scan& scan, const Pose2& odometry_delta) {
   const auto start = std::chrono::steady_clock::now();
-  const Pose2 delta = first_scan_ ? Pose2() : odometry_delta;
+  const bool first = first_scan_;
+  if (first && config_.tracking.start_from_initial_pose) start_tracking(config_.initial_pose);
+  const Pose2 delta = first ? Pose2() : odometry_delta;
   first_scan_ = false;
   if (anchor_) anchor_->motion_since = anchor_->motion_since * delta;
   motion_since_verified_ = motion_since_verified_ * delta;
@@ -52,7 +71,14 @@ LocalizationResult AlmLocalizer::process(const Scan& scan, const Pose2& odometry
 
   if (fitness.point_count() < kMinWallPoints) {
     // Nothing to match: carry the motion forward and say so.
-    if (localized_) {
+    if (localized_ && config_.tracking.continuous) {
+      // Dead reckoning through the gap; nothing was checked, nothing failed.
+      track_ = track_ * delta;
+      result.status = LocalizationStatus::kUnverified;
+      result.has_pose = true;
+      result.pose = track_;
+      result.fitness = std::numeric_limits<double>::infinity();
+    } else if (localized_) {
       result.has_pose = true;
       result.pose = last_verified_ * motion_since_verified_;
       result.fitness = std::numeric_limits<double>::infinity();
@@ -62,6 +88,8 @@ LocalizationResult AlmLocalizer::process(const Scan& scan, const Pose2& odometry
     }
   } else if (!config_.alm.enabled) {
     process_plain(fitness, &result);
+  } else if (localized_ && config_.tracking.continuous) {
+    process_continuous(fitness, delta, &result);
   } else if (localized_) {
     process_tracking(fitness, &result);
   } else {
@@ -96,6 +124,9 @@ void AlmLocalizer::process_initial(const ScanFitness& fitness, double timestamp_
   ScanFitness anchor_fitness(*distance_, space_.get(), config_.fitness);
   anchor_fitness.set_points(anchor_->points);
   std::optional<Hypothesis> best_second;
+  std::vector<Hypothesis> first_pool;
+  std::vector<Hypothesis> second_pool;
+  PairAcceptance acceptance(config_.alm);
   for (int repeat = 0; repeat <= config_.alm.max_repeats; ++repeat) {
     const PoseSearchResult first = search_.search(anchor_fitness, std::nullopt, rng_.derive_seed());
     const PoseSearchResult second = search_.search(fitness, std::nullopt, rng_.derive_seed());
@@ -104,21 +135,24 @@ void AlmLocalizer::process_initial(const ScanFitness& fitness, double timestamp_
     if (!best_second || second.hypotheses.front().fitness < best_second->fitness) {
       best_second = second.hypotheses.front();
     }
-    // Multi-hypothesis: the best consistent pair among the distinct minima.
-    const Hypothesis* accepted_first = nullptr;
-    const Hypothesis* accepted_second = nullptr;
-    double best_sum = std::numeric_limits<double>::infinity();
-    for (const Hypothesis& a : first.hypotheses) {
-      for (const Hypothesis& b : second.hypotheses) {
-        if (a.fitness + b.fitness >= best_sum) continue;
-        if (check_motion(a.pose, b.pose, anchor_->motion_since, config_.alm).passed) {
-          accepted_first = &a;
-          accepted_second = &b;
-          best_sum = a.fitness + b.fitness;
-        }
-      }
+    // Multi-hypothesis: the best consistent pair among the distinct minima (of this
+    // repeat, or pooled over the repeats); the twin gate may hold it (alm_check.h).
+    if (config_.alm.pool_hypotheses) {
+      merge_hypotheses(&first_pool, first.hypotheses, config_.alm.pool_capacity,
+                       config_.alm.hypothesis_separation_m, config_.alm.hypothesis_separation_rad);
+      merge_hypotheses(&second_pool, second.hypotheses, config_.alm.pool_capacity,
+                       config_.alm.hypothesis_separation_m, config_.alm.hypothesis_separation_rad);
+    } else {
+      first_pool = first.hypotheses;
+      second_pool = second.hypotheses;
     }
-    if (accepted_second != nullptr) {
+    std::optional<PosePair> accepted = acceptance.offer(
+        best_consistent_pair(first_pool, second_pool, anchor_->motion_since, config_.alm));
+    // Out of repeats: the best consistent pair the gate held is still verified.
+    if (!accepted && repeat == config_.alm.max_repeats) accepted = acceptance.held();
+    if (accepted) {
+      const Hypothesis* accepted_first = &accepted->first;
+      const Hypothesis* accepted_second = &accepted->second;
       result->status = LocalizationStatus::kLocalized;
       result->has_pose = true;
       result->pose = accepted_second->pose;
@@ -126,6 +160,9 @@ void AlmLocalizer::process_initial(const ScanFitness& fitness, double timestamp_
       result->anchor = AnchorEstimate{anchor_->timestamp_s, accepted_first->pose};
       localized_ = true;
       last_verified_ = accepted_second->pose;
+      track_ = accepted_second->pose;
+      reanchored_ = false;
+      reanchors_ = 0;
       motion_since_verified_ = Pose2();
       consecutive_unverified_ = 0;
       anchor_.reset();
@@ -171,6 +208,91 @@ void AlmLocalizer::process_tracking(const ScanFitness& fitness, LocalizationResu
   result->pose = best->pose;
   result->fitness = best->fitness;
   count_unverified(result);
+}
+
+void AlmLocalizer::process_continuous(const ScanFitness& fitness, const Pose2& delta,
+                                      LocalizationResult* result) {
+  const TrackingConfig& tracking = config_.tracking;
+  const Pose2 prediction = track_ * delta;
+  const MotionPrior prior{prediction, tracking.prior_weight_m, tracking.prior_sigma_m,
+                          tracking.prior_sigma_rad};
+  const MotionPrior* prior_ptr = tracking.prior_weight_m > 0.0 ? &prior : nullptr;
+  // From a verified pose every scan is checked against the odometry accumulated
+  // since it (Algorithm 5). From a re-anchored, unverified pose the check is an
+  // Algorithm 4 pair and needs as much motion as one.
+  const bool can_verify = !reanchored_ || enough_motion(motion_since_verified_);
+
+  // The basin nearest the prediction, found by descending from it: on a flat
+  // corridor it is the one the robot is in, whatever the window's best says.
+  Hypothesis best{prediction, fitness.evaluate(prediction) + prior.penalty(prediction)};
+  ++result->evaluations;
+  best = refine_pose(fitness, best, config_.refinement, &result->evaluations, prior_ptr);
+  std::vector<Hypothesis> candidates{best};
+  for (int repeat = 0; repeat <= tracking.max_repeats; ++repeat) {
+    const PoseSearchResult search =
+        search_.search(fitness, tracking_window(prediction), rng_.derive_seed(), prior_ptr);
+    record(search, result);
+    candidates.insert(candidates.end(), search.hypotheses.begin(), search.hypotheses.end());
+    std::stable_sort(
+        candidates.begin(), candidates.end(),
+        [](const Hypothesis& a, const Hypothesis& b) { return a.fitness < b.fitness; });
+    best = candidates.front();
+    if (!can_verify) break;
+    for (const Hypothesis& h : candidates) {
+      if (h.fitness > best.fitness + config_.alm.hypothesis_fitness_margin_m) break;
+      // A window always holds a pose near the prediction; it verifies nothing when
+      // the scan does not fit there (a kidnapped robot).
+      if (tracking.lost_fitness_m > 0.0 && fitness.evaluate(h.pose) > tracking.lost_fitness_m) {
+        continue;
+      }
+      if (check_motion(last_verified_, h.pose, motion_since_verified_, config_.alm).passed) {
+        accept_verified(h, fitness, result);
+        return;
+      }
+    }
+    if (repeat < tracking.max_repeats) ++result->repeats;
+  }
+  track_ = best.pose;
+  result->status = LocalizationStatus::kUnverified;
+  result->has_pose = true;
+  result->pose = best.pose;
+  result->fitness = fitness.evaluate(best.pose);  // Eq. (3), without the prior
+  ++result->evaluations;
+  if (!can_verify) return;  // waiting for motion since the re-anchor: nothing failed
+  ++consecutive_unverified_;
+  const bool misfit = tracking.lost_fitness_m > 0.0 && result->fitness > tracking.lost_fitness_m;
+  if (consecutive_unverified_ < config_.alm.lost_after_unverified) return;
+  consecutive_unverified_ = 0;
+  if (misfit || ++reanchors_ > tracking.lost_after_reanchors) {
+    // The scans no longer fit near the track, or it never re-verifies: kidnapped or
+    // badly slipped. Global Algorithm 4 again.
+    result->status = LocalizationStatus::kLost;
+    localized_ = false;
+    anchor_.reset();
+    reanchored_ = false;
+    reanchors_ = 0;
+    return;
+  }
+  // The odometry since the last verified pose has drifted past the margins (or the
+  // track slid). Re-anchor on the track; it must verify again as a pair.
+  last_verified_ = track_;
+  motion_since_verified_ = Pose2();
+  reanchored_ = true;
+}
+
+void AlmLocalizer::accept_verified(const Hypothesis& h, const ScanFitness& fitness,
+                                   LocalizationResult* result) {
+  result->status = LocalizationStatus::kLocalized;
+  result->has_pose = true;
+  result->pose = h.pose;
+  result->fitness = fitness.evaluate(h.pose);  // Eq. (3), without the prior
+  ++result->evaluations;
+  last_verified_ = h.pose;
+  track_ = h.pose;
+  motion_since_verified_ = Pose2();
+  consecutive_unverified_ = 0;
+  reanchored_ = false;
+  reanchors_ = 0;
 }
 
 void AlmLocalizer::count_unverified(LocalizationResult* result) {

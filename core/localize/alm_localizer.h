@@ -10,6 +10,11 @@
 //    verified pose composed with the odometry since.
 //  - `lost_after_unverified` consecutive failures: kLost, restart from Algorithm 4
 //    (kidnapped-robot recovery).
+//  - TrackingConfig::continuous (building-scale logs): every scan after the fix gets
+//    a pose from a windowed search around the last tracked pose * odometry, with a
+//    motion prior; it is kLocalized only when it passes the check against the last
+//    verified pose and the odometry accumulated since. Failures give kUnverified and
+//    tracking goes on; see TrackingConfig for re-anchoring and kLost.
 // With ALM disabled every scan gets one plain run (the paper's vanilla baselines).
 
 #include <memory>
@@ -34,6 +39,9 @@ class AlmLocalizer final : public Localizer {
 
   LocalizationResult process(const Scan& scan, const Pose2& odometry_delta) override;
   void reset() override;
+  // Hook for GlobalLocalizer: track from a pose verified elsewhere (Algorithm 5
+  // from `pose`; the next scan's odometry delta moves on from it).
+  void start_tracking(const Pose2& pose);
 
  private:
   struct Anchor {
@@ -45,6 +53,9 @@ class AlmLocalizer final : public Localizer {
   void process_plain(const ScanFitness& fitness, LocalizationResult* result);
   void process_initial(const ScanFitness& fitness, double timestamp_s, LocalizationResult* result);
   void process_tracking(const ScanFitness& fitness, LocalizationResult* result);
+  void process_continuous(const ScanFitness& fitness, const Pose2& delta,
+                          LocalizationResult* result);
+  void accept_verified(const Hypothesis& h, const ScanFitness& fitness, LocalizationResult* result);
   void record(const PoseSearchResult& search, LocalizationResult* result) const;
   void count_unverified(LocalizationResult* result);
   bool enough_motion(const Pose2& motion) const;
@@ -63,6 +74,11 @@ class AlmLocalizer final : public Localizer {
   Pose2 motion_since_verified_;
   int consecutive_unverified_ = 0;
   bool first_scan_ = true;
+  // Continuous tracking: the last reported pose, and whether last_verified_ is a
+  // re-anchored (unverified) pose that must be confirmed like an Algorithm 4 pair.
+  Pose2 track_;
+  bool reanchored_ = false;
+  int reanchors_ = 0;  // re-anchors since the last verified pose
 };
 
 }  // namespace psoloc

@@ -10,12 +10,15 @@ namespace {
 
 Pose2 to_pose(const Eigen::VectorXd& v) { return {v(0), v(1), normalize_angle(v(2))}; }
 
+bool same_basin(const Pose2& a, const Pose2& b, double separation_m, double separation_rad) {
+  return std::hypot(a.x - b.x, a.y - b.y) < separation_m &&
+         std::abs(angle_diff(a.theta, b.theta)) < separation_rad;
+}
+
 bool is_distinct(const Pose2& pose, const std::vector<Hypothesis>& picked, double separation_m,
                  double separation_rad) {
   for (const Hypothesis& h : picked) {
-    const double dp = std::hypot(pose.x - h.pose.x, pose.y - h.pose.y);
-    const double dw = std::abs(angle_diff(pose.theta, h.pose.theta));
-    if (dp < separation_m && dw < separation_rad) return false;
+    if (same_basin(pose, h.pose, separation_m, separation_rad)) return false;
   }
   return true;
 }
@@ -43,6 +46,19 @@ std::vector<Hypothesis> distinct_minima(const OptimizationResult& run, int count
     }
   }
   return picked;
+}
+
+void merge_hypotheses(std::vector<Hypothesis>* pool, const std::vector<Hypothesis>& found,
+                      int capacity, double separation_m, double separation_rad) {
+  std::vector<Hypothesis> all = *pool;
+  all.insert(all.end(), found.begin(), found.end());
+  std::stable_sort(all.begin(), all.end(),
+                   [](const Hypothesis& a, const Hypothesis& b) { return a.fitness < b.fitness; });
+  pool->clear();
+  for (const Hypothesis& h : all) {
+    if (static_cast<int>(pool->size()) >= capacity) break;
+    if (is_distinct(h.pose, *pool, separation_m, separation_rad)) pool->push_back(h);
+  }
 }
 
 }  // namespace psoloc

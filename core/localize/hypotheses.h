@@ -23,4 +23,10 @@ std::vector<Hypothesis> distinct_minima(const OptimizationResult& run, int count
                                         double separation_m, double separation_rad,
                                         double fitness_margin_m);
 
+// Adds `found` to `pool` (best first): a hypothesis within separation_m and
+// separation_rad of a pooled one is the same basin and only the better of the two
+// is kept; then the pool is cut to `capacity`. O((|pool| + |found|)^2).
+void merge_hypotheses(std::vector<Hypothesis>* pool, const std::vector<Hypothesis>& found,
+                      int capacity, double separation_m, double separation_rad);
+
 }  // namespace psoloc

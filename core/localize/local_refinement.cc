@@ -3,7 +3,8 @@
 namespace psoloc {
 
 Hypothesis refine_pose(const ScanFitness& fitness, const Hypothesis& start,
-                       const RefinementConfig& config, int64_t* evaluations) {
+                       const RefinementConfig& config, int64_t* evaluations,
+                       const MotionPrior* prior) {
   Hypothesis best = start;
   double step_m = config.initial_step_m;
   double step_rad = config.initial_step_rad;
@@ -14,7 +15,8 @@ Hypothesis refine_pose(const ScanFitness& fitness, const Hypothesis& start,
     for (const Pose2& move : moves) {
       const Pose2 candidate(best.pose.x + move.x, best.pose.y + move.y,
                             normalize_angle(best.pose.theta + move.theta));
-      const double f = fitness.evaluate(candidate);
+      const double f =
+          fitness.evaluate(candidate) + (prior != nullptr ? prior->penalty(candidate) : 0.0);
       ++*evaluations;
       if (f < best.fitness) {
         best = {candidate, f};

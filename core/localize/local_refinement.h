@@ -9,11 +9,14 @@
 #include "core/fitness/fitness.h"
 #include "core/localize/hypotheses.h"
 #include "core/localize/localizer_config.h"
+#include "core/localize/motion_prior.h"
 
 namespace psoloc {
 
-// Returns the refined pose and its fitness; adds the evaluations used.
+// Returns the refined pose and its fitness; adds the evaluations used. With a
+// prior, the objective (and the returned fitness) is Eq. (3) + prior->penalty.
 Hypothesis refine_pose(const ScanFitness& fitness, const Hypothesis& start,
-                       const RefinementConfig& config, int64_t* evaluations);
+                       const RefinementConfig& config, int64_t* evaluations,
+                       const MotionPrior* prior = nullptr);
 
 }  // namespace psoloc

@@ -34,11 +34,46 @@ LocalizerConfig default_preset() {
   config.alm.check = AlmCheck::kSe2;
   // Checking a few distinct minima of the same swarm avoids most reruns.
   config.alm.hypotheses = 3;
+  // Twin gate (alm_check.h): at P1 the truth scores ~0.018 m at +-5 % LIDAR noise
+  // and ~0.036 m at +-10 %, its half-turn twin 0.057-0.068 m; 0.05 m lets the truth
+  // through at once and holds the twin. With the minima pooled over the repeats,
+  // 40 P1 trials: GA-ALM 45 % -> 5 % trapped, GEO-ALM 22.5 % -> 0 %. The cost: at
+  // pcL 10 % a true pair is sometimes held too (sim grid 10/1: Q_e 1.45 -> 1.55).
+  config.alm.pair_fitness_gate_m = 0.05;
+  config.alm.gate_repeats = 3;
+  config.alm.pool_hypotheses = true;
+  // Reruns that keep failing the check (a map off by more than the margin) rarely
+  // succeed after the fifth: at pcL/pcc 10 % Table 1's 20 raised the mean repeats
+  // from 0.9 to 3.8 with the same errors (Q_e 5.62 -> 4.90).
+  config.alm.max_repeats = 5;
   config.beams.max_beams_per_laser = 90;
   // Robust fitness: clutter costs at most 0.5 m per point instead of dominating.
   config.fitness.truncate_m = 0.5;
   config.distance.mode = DistanceMode::kDistanceField;
   config.refinement.iterations = 12;
+  return config;
+}
+
+LocalizerConfig building_preset() {
+  LocalizerConfig config = default_preset();
+  config.global.enabled = true;
+  // A whole-building Algorithm 5 per scan would redo the global search; the
+  // odometry moves < 0.3 m between scans, so search a window around it.
+  config.tracking.window_m = 0.3;
+  config.tracking.window_rad = 0.2;
+  config.optimizer.pso.population = 40;
+  config.optimizer.stopping.max_iterations = 30;
+  config.beams.max_beams_per_laser = 60;
+  // Continuous tracking with a motion prior: every scan after the fix gets a pose,
+  // and a corridor cannot slide the track off (full Intel: relation error 2.5 cm,
+  // 0.35 deg at 100 % coverage, against 3.5 cm +- 28 cm with the per-scan Algorithm 5,
+  // whose kLost restarts led to wrong fixes; see docs/results/real_tracking.md).
+  config.tracking.continuous = true;
+  config.tracking.prior_weight_m = 0.003;
+  config.tracking.lost_fitness_m = 0.3;  // full Intel / aces tracks: 99.9 % below 0.15
+  // Hybrid (global.tracker mcl): start the filter tight around the verified fix.
+  config.mcl.initial_std_m = 0.1;
+  config.mcl.initial_std_rad = 0.05;
   return config;
 }
 
@@ -69,6 +104,9 @@ Status validate(const LocalizerConfig& c) {
   const auto finite_pos = [](double v) { return std::isfinite(v) && v > 0.0; };
   const auto finite_nonneg = [](double v) { return std::isfinite(v) && v >= 0.0; };
   const OptimizerConfig& o = c.optimizer;
+  if (c.global.enabled) {
+    if (Status s = validate(c.global); !s.ok()) return s;
+  }
   return check_all({
       require(o.stopping.max_iterations >= 1, "optimizer.iterations", o.stopping.max_iterations,
               ">= 1"),
@@ -103,6 +141,12 @@ Status validate(const LocalizerConfig& c) {
               "in [1, 64]"),
       require(finite_nonneg(c.alm.hypothesis_fitness_margin_m), "alm.hypothesis_fitness_margin_m",
               c.alm.hypothesis_fitness_margin_m, ">= 0"),
+      require(finite_nonneg(c.alm.pair_fitness_gate_m), "alm.pair_fitness_gate_m",
+              c.alm.pair_fitness_gate_m, ">= 0"),
+      require(c.alm.gate_repeats >= 0 && c.alm.gate_repeats <= 1000, "alm.gate_repeats",
+              c.alm.gate_repeats, "in [0, 1000]"),
+      require(c.alm.pool_capacity >= 1 && c.alm.pool_capacity <= 1024, "alm.pool_capacity",
+              c.alm.pool_capacity, "in [1, 1024]"),
       require(finite_nonneg(c.alm.min_pair_translation_m), "alm.min_pair_translation_m",
               c.alm.min_pair_translation_m, ">= 0"),
       require(finite_nonneg(c.alm.min_pair_rotation_rad), "alm.min_pair_rotation_rad",
@@ -110,6 +154,18 @@ Status validate(const LocalizerConfig& c) {
       require(finite_nonneg(c.tracking.window_m), "tracking.window_m", c.tracking.window_m, ">= 0"),
       require(finite_nonneg(c.tracking.window_rad), "tracking.window_rad", c.tracking.window_rad,
               ">= 0"),
+      require(c.tracking.lost_after_reanchors >= 0, "tracking.lost_after_reanchors",
+              c.tracking.lost_after_reanchors, ">= 0"),
+      require(finite_nonneg(c.tracking.lost_fitness_m), "tracking.lost_fitness_m",
+              c.tracking.lost_fitness_m, ">= 0"),
+      require(c.tracking.max_repeats >= 0 && c.tracking.max_repeats <= 1000, "tracking.max_repeats",
+              c.tracking.max_repeats, "in [0, 1000]"),
+      require(finite_nonneg(c.tracking.prior_weight_m), "tracking.prior_weight_m",
+              c.tracking.prior_weight_m, ">= 0"),
+      require(finite_pos(c.tracking.prior_sigma_m), "tracking.prior_sigma_m",
+              c.tracking.prior_sigma_m, "> 0"),
+      require(finite_pos(c.tracking.prior_sigma_rad), "tracking.prior_sigma_rad",
+              c.tracking.prior_sigma_rad, "> 0"),
       require(c.refinement.iterations >= 0 && c.refinement.iterations <= 10000,
               "refinement.iterations", c.refinement.iterations, "in [0, 10000]"),
       require(c.beams.central_beams >= 0, "beams.central_beams", c.beams.central_beams, ">= 0"),

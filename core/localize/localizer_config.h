@@ -10,6 +10,7 @@
 #include "core/distance/nearest_wall_distance.h"
 #include "core/fitness/fitness.h"
 #include "core/geometry/pose2.h"
+#include "core/localize/global_config.h"
 #include "core/localize/mcl_config.h"
 #include "core/optimize/optimizer_config.h"
 #include "core/scan/beam_selection.h"
@@ -43,6 +44,20 @@ struct AlmConfig {
   // check must pick among good explanations of the scan, never accept a poor one
   // just because it agrees with the odometry (a kidnapped robot would pass).
   double hypothesis_fitness_margin_m = 0.02;
+  // Twin gate for Algorithm 4 (non-paper; 0 = off). Agreeing with the odometry is
+  // no proof: where the room has a half-turn look-alike both scans of a pair can
+  // land on the twin, and the twin pair's relative motion matches the odometry
+  // exactly. Only fitness tells them apart. A consistent pair whose mean fitness
+  // is above pair_fitness_gate_m is held while the pair is searched again, at most
+  // gate_repeats more times (each a counted repeat), and the best-fitting
+  // consistent pair seen is accepted.
+  double pair_fitness_gate_m = 0.0;
+  int gate_repeats = 3;
+  // Algorithm 4 reruns both scans from scratch; with pooling, the distinct minima
+  // of earlier repeats of the same pair stay candidates (at most pool_capacity per
+  // scan), so a basin found once is not lost to the next run's randomness.
+  bool pool_hypotheses = false;
+  int pool_capacity = 16;
 };
 
 struct TrackingConfig {
@@ -50,6 +65,25 @@ struct TrackingConfig {
   // only +- window_m / window_rad around the odometry prediction, for large maps.
   double window_m = 0.0;
   double window_rad = 0.0;
+  // Continuous tracking (off = the paper's Algorithm 5 with kLost after
+  // alm.lost_after_unverified failures). On: every scan after the first fix gets a
+  // pose, predicted from the last *tracked* pose; a failed ALM check gives
+  // kUnverified and tracking goes on. After alm.lost_after_unverified failures the
+  // track re-anchors on itself and is verified again like an Algorithm 4 pair (once
+  // alm.min_pair_* motion has accumulated); only lost_after_reanchors re-anchors
+  // without a verification in between, or a fitness above lost_fitness_m, give kLost.
+  bool continuous = false;
+  int lost_after_reanchors = 3;
+  // Eq. (3) above this never verifies, and such failures give kLost; 0 = no limit.
+  double lost_fitness_m = 0.0;
+  int max_repeats = 1;  // continuous: reruns per scan (alm.max_repeats is for Algorithm 4)
+  // Motion prior (motion_prior.h) in the tracking objective; weight 0 = off.
+  double prior_weight_m = 0.0;
+  double prior_sigma_m = 0.05;
+  double prior_sigma_rad = 0.05;
+  // Start from LocalizerConfig::initial_pose as if verified (a known start pose,
+  // like amcl's initial pose) instead of global Algorithm 4.
+  bool start_from_initial_pose = false;
 };
 
 struct RefinementConfig {
@@ -68,6 +102,8 @@ struct LocalizerConfig {
   FitnessConfig fitness;
   DistanceConfig distance;
   MclConfig mcl;  // OptimizerKind::kMcl only
+  // Building-scale global search (GlobalLocalizer) for PSO / GA / GEO; off by default.
+  GlobalSearchConfig global;
   uint64_t seed = 1;
   // Dead reckoning (OptimizerKind::kOdometry) starts here; the paper recalibrates
   // its odometry at M1.
@@ -81,6 +117,9 @@ struct LocalizerConfig {
 LocalizerConfig paper_preset();
 // psoloc's best measured configuration for the bundled workspace.
 LocalizerConfig default_preset();
+// default_preset() for building-scale maps (the public datasets, docs/results/real.md):
+// the global search on, a windowed Algorithm 5 for tracking, 60 beams.
+LocalizerConfig building_preset();
 
 Result<AlmCheck> parse_alm_check(const std::string& name);
 std::string to_string(AlmCheck check);

@@ -11,8 +11,8 @@ PoseSearch::PoseSearch(const Optimizer& optimizer, const SearchSpace& space,
     : optimizer_(optimizer), space_(space), config_(config) {}
 
 PoseSearchResult PoseSearch::search(const ScanFitness& fitness,
-                                    const std::optional<SearchWindow>& window,
-                                    uint64_t seed) const {
+                                    const std::optional<SearchWindow>& window, uint64_t seed,
+                                    const MotionPrior* prior) const {
   const auto [lo, hi] = space_.bounds();
   OptimizationProblem problem;
   problem.box.lower = Eigen::Vector3d(lo.x(), lo.y(), -kPi);
@@ -47,11 +47,12 @@ PoseSearchResult PoseSearch::search(const ScanFitness& fitness,
       position(2) = rng.uniform(-kPi, kPi);
     };
   }
-  problem.objective = [&fitness](const Eigen::Ref<const Eigen::MatrixXd>& positions,
-                                 std::span<double> out) {
+  problem.objective = [&fitness, prior](const Eigen::Ref<const Eigen::MatrixXd>& positions,
+                                        std::span<double> out) {
     for (Eigen::Index k = 0; k < positions.cols(); ++k) {
+      const Pose2 pose(positions(0, k), positions(1, k), positions(2, k));
       out[static_cast<size_t>(k)] =
-          fitness.evaluate(Pose2(positions(0, k), positions(1, k), positions(2, k)));
+          fitness.evaluate(pose) + (prior != nullptr ? prior->penalty(pose) : 0.0);
     }
   };
 
@@ -63,7 +64,7 @@ PoseSearchResult PoseSearch::search(const ScanFitness& fitness,
       config_.alm.hypothesis_separation_rad, config_.alm.hypothesis_fitness_margin_m);
   if (config_.refinement.iterations > 0) {
     for (Hypothesis& h : result.hypotheses) {
-      h = refine_pose(fitness, h, config_.refinement, &result.evaluations);
+      h = refine_pose(fitness, h, config_.refinement, &result.evaluations, prior);
     }
     std::stable_sort(
         result.hypotheses.begin(), result.hypotheses.end(),

@@ -11,6 +11,7 @@
 #include "core/fitness/fitness.h"
 #include "core/localize/hypotheses.h"
 #include "core/localize/localizer_config.h"
+#include "core/localize/motion_prior.h"
 #include "core/map/search_space.h"
 #include "core/optimize/optimizer.h"
 
@@ -34,8 +35,10 @@ class PoseSearch {
   // All references must outlive this object.
   PoseSearch(const Optimizer& optimizer, const SearchSpace& space, const LocalizerConfig& config);
 
+  // With a prior, the optimizer and the refinement minimize Eq. (3) + prior->penalty
+  // (tracking), and the hypotheses' fitness is that sum.
   PoseSearchResult search(const ScanFitness& fitness, const std::optional<SearchWindow>& window,
-                          uint64_t seed) const;
+                          uint64_t seed, const MotionPrior* prior = nullptr) const;
 
  private:
   const Optimizer& optimizer_;

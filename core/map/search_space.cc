@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "core/map/polygon.h"
+#include "core/map/region_mask.h"
 
 namespace psoloc {
 namespace {
@@ -49,6 +50,10 @@ class WallMapSearchSpace final : public SearchSpace {
       hi = hi.cwiseMax(c);
     }
     bounds_ = {lo, hi};
+    std::vector<Polygon> boundary = holes_;
+    boundary.push_back(outer_);
+    mask_ = RegionMask(lo, hi, boundary,
+                       [this](const Eigen::Vector2d& p) { return contains_exact(p); });
   }
 
   bool contains(const Eigen::Vector2d& p) const override {
@@ -56,6 +61,19 @@ class WallMapSearchSpace final : public SearchSpace {
       return (p.array() >= bounds_.first.array()).all() &&
              (p.array() <= bounds_.second.array()).all();
     }
+    switch (mask_.state(p)) {
+      case RegionMask::State::kInside:
+        return true;
+      case RegionMask::State::kOutside:
+        return false;
+      case RegionMask::State::kUnknown:
+        break;
+    }
+    return contains_exact(p);
+  }
+
+  // The crossing-number tests the mask stands in for.
+  bool contains_exact(const Eigen::Vector2d& p) const {
     if (!point_in_polygon(p, outer_)) return false;
     for (const Polygon& hole : holes_) {
       if (point_in_polygon(p, hole)) return false;
@@ -103,6 +121,7 @@ class WallMapSearchSpace final : public SearchSpace {
   std::vector<Polygon> holes_;
   std::pair<Eigen::Vector2d, Eigen::Vector2d> bounds_;
   double area_m2_ = 0.0;
+  RegionMask mask_;  // answers contains() for most points with one byte load
 
   // Where the horizontal line at y crosses the polygon's edges (half-open in y).
   static void append_crossings(const Polygon& polygon, double y, std::vector<double>* xs) {

@@ -34,6 +34,15 @@ class BoxGeometry {
     double delta = to - from;
     if (!periodic(d)) return delta;
     const double w = width_[d];
+    // Both ends in the box give |delta| < w: one add or subtract, no floor (a libm
+    // call without SSE4.1, 2 % of a PSO run in callgrind).
+    if (delta >= 0.5 * w) {
+      delta -= w;
+    } else if (delta < -0.5 * w) {
+      delta += w;
+    } else {
+      return delta;
+    }
     if (delta >= 0.5 * w || delta < -0.5 * w) delta -= w * std::floor(delta / w + 0.5);
     return delta;
   }
@@ -43,7 +52,12 @@ class BoxGeometry {
   double confine(int d, double value, bool& clamped) const {
     clamped = false;
     if (value >= lower_[d] && value < upper_[d]) return value;
-    if (periodic(d)) return wrap_periodic(value, lower_[d], upper_[d]);
+    if (periodic(d)) {
+      // A step of at most one width past a bound wraps with one add or subtract.
+      const double once = value >= upper_[d] ? value - width_[d] : value + width_[d];
+      if (once >= lower_[d] && once < upper_[d]) return once;
+      return wrap_periodic(value, lower_[d], upper_[d]);
+    }
     if (value > upper_[d]) {
       clamped = true;
       return upper_[d];

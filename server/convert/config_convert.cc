@@ -39,6 +39,16 @@ v1::DistanceMode to_proto(DistanceMode mode) {
   return v1::DISTANCE_UNSPECIFIED;
 }
 
+v1::GlobalTracker to_proto(GlobalTracker tracker) {
+  switch (tracker) {
+    case GlobalTracker::kAlm:
+      return v1::GLOBAL_TRACKER_ALM;
+    case GlobalTracker::kMcl:
+      return v1::GLOBAL_TRACKER_MCL;
+  }
+  return v1::GLOBAL_TRACKER_UNSPECIFIED;
+}
+
 v1::AlmCheck to_proto(AlmCheck check) {
   switch (check) {
     case AlmCheck::kSe2:
@@ -87,6 +97,9 @@ class Overrider {
   void present(bool has, uint32_t value, const char* name, int* target) {
     if (has && fits(value, name)) *target = static_cast<int>(value);
   }
+  void present(bool has, bool value, bool* target) {
+    if (has) *target = value;
+  }
   void fail(std::string message) {
     if (error_.empty()) error_ = std::move(message);
   }
@@ -106,6 +119,181 @@ class Overrider {
   }
   std::string error_;
 };
+
+v1::SessionConfig::Tracking tracking_to_proto(const TrackingConfig& t) {
+  v1::SessionConfig::Tracking p;
+  p.set_continuous(t.continuous);
+  p.set_lost_after_reanchors(to_u32(t.lost_after_reanchors));
+  p.set_lost_fitness(t.lost_fitness_m);
+  p.set_max_repeats(to_u32(t.max_repeats));
+  p.set_prior_weight(t.prior_weight_m);
+  p.set_prior_sigma(t.prior_sigma_m);
+  p.set_prior_sigma_rotation(t.prior_sigma_rad);
+  p.set_start_from_initial_pose(t.start_from_initial_pose);
+  return p;
+}
+
+void tracking_from_proto(const v1::SessionConfig::Tracking& p, Overrider& o, TrackingConfig& t) {
+  o.present(p.has_continuous(), p.continuous(), &t.continuous);
+  o.present(p.has_lost_after_reanchors(), p.lost_after_reanchors(),
+            "tracking.lost_after_reanchors", &t.lost_after_reanchors);
+  o.present(p.has_lost_fitness(), p.lost_fitness(), "tracking.lost_fitness", &t.lost_fitness_m);
+  o.present(p.has_max_repeats(), p.max_repeats(), "tracking.max_repeats", &t.max_repeats);
+  o.present(p.has_prior_weight(), p.prior_weight(), "tracking.prior_weight", &t.prior_weight_m);
+  o.present(p.has_prior_sigma(), p.prior_sigma(), "tracking.prior_sigma", &t.prior_sigma_m);
+  o.present(p.has_prior_sigma_rotation(), p.prior_sigma_rotation(),
+            "tracking.prior_sigma_rotation", &t.prior_sigma_rad);
+  o.present(p.has_start_from_initial_pose(), p.start_from_initial_pose(),
+            &t.start_from_initial_pose);
+}
+
+v1::SessionConfig::GlobalSearch global_to_proto(const GlobalSearchConfig& g) {
+  v1::SessionConfig::GlobalSearch p;
+  p.set_enabled(g.enabled);
+  p.set_tracker(to_proto(g.tracker));
+  p.set_seed_samples(to_u32(g.seed_samples));
+  p.set_seeds(to_u32(g.seeds));
+  p.set_copies_per_seed(to_u32(g.copies_per_seed));
+  p.set_seed_jitter(g.seed_jitter_m);
+  p.set_seed_jitter_rotation(g.seed_jitter_rad);
+  p.set_iterations(to_u32(g.iterations));
+  p.set_max_velocity(g.max_velocity_m);
+  p.set_beams(to_u32(g.beams));
+  p.set_search_truncate(g.search_truncate_m);
+  p.set_search_every_scans(to_u32(g.search_every_scans));
+  p.set_new_hypotheses_per_search(to_u32(g.new_hypotheses_per_search));
+  p.set_separation(g.separation_m);
+  p.set_separation_rotation(g.separation_rad);
+  p.set_max_hypotheses(to_u32(g.max_hypotheses));
+  p.set_refine_iterations(to_u32(g.refine_iterations));
+  p.set_score_smoothing(g.score_smoothing);
+  p.set_drop_ratio(g.drop_ratio);
+  p.set_min_scans(to_u32(g.min_scans));
+  p.set_min_travel(g.min_travel_m);
+  p.set_min_rotation(g.min_rotation_rad);
+  p.set_min_searches(to_u32(g.min_searches));
+  p.set_ambiguity_ratio(g.ambiguity_ratio);
+  p.set_max_fix_fitness(g.max_fix_fitness_m);
+  return p;
+}
+
+void global_from_proto(const v1::SessionConfig::GlobalSearch& p, Overrider& o,
+                       GlobalSearchConfig& g) {
+  o.present(p.has_enabled(), p.enabled(), &g.enabled);
+  switch (p.tracker()) {
+    case v1::GLOBAL_TRACKER_UNSPECIFIED:
+      break;
+    case v1::GLOBAL_TRACKER_ALM:
+      g.tracker = GlobalTracker::kAlm;
+      break;
+    case v1::GLOBAL_TRACKER_MCL:
+      g.tracker = GlobalTracker::kMcl;
+      break;
+    default:
+      o.fail("config.global.tracker is " + std::to_string(p.tracker()) +
+             ", not a known GlobalTracker");
+  }
+  o.present(p.has_seed_samples(), p.seed_samples(), "global.seed_samples", &g.seed_samples);
+  o.present(p.has_seeds(), p.seeds(), "global.seeds", &g.seeds);
+  o.present(p.has_copies_per_seed(), p.copies_per_seed(), "global.copies_per_seed",
+            &g.copies_per_seed);
+  o.present(p.has_seed_jitter(), p.seed_jitter(), "global.seed_jitter", &g.seed_jitter_m);
+  o.present(p.has_seed_jitter_rotation(), p.seed_jitter_rotation(), "global.seed_jitter_rotation",
+            &g.seed_jitter_rad);
+  o.present(p.has_iterations(), p.iterations(), "global.iterations", &g.iterations);
+  o.present(p.has_max_velocity(), p.max_velocity(), "global.max_velocity", &g.max_velocity_m);
+  o.present(p.has_beams(), p.beams(), "global.beams", &g.beams);
+  o.present(p.has_search_truncate(), p.search_truncate(), "global.search_truncate",
+            &g.search_truncate_m);
+  o.present(p.has_search_every_scans(), p.search_every_scans(), "global.search_every_scans",
+            &g.search_every_scans);
+  o.present(p.has_new_hypotheses_per_search(), p.new_hypotheses_per_search(),
+            "global.new_hypotheses_per_search", &g.new_hypotheses_per_search);
+  o.present(p.has_separation(), p.separation(), "global.separation", &g.separation_m);
+  o.present(p.has_separation_rotation(), p.separation_rotation(), "global.separation_rotation",
+            &g.separation_rad);
+  o.present(p.has_max_hypotheses(), p.max_hypotheses(), "global.max_hypotheses",
+            &g.max_hypotheses);
+  o.present(p.has_refine_iterations(), p.refine_iterations(), "global.refine_iterations",
+            &g.refine_iterations);
+  o.present(p.has_score_smoothing(), p.score_smoothing(), "global.score_smoothing",
+            &g.score_smoothing);
+  o.present(p.has_drop_ratio(), p.drop_ratio(), "global.drop_ratio", &g.drop_ratio);
+  o.present(p.has_min_scans(), p.min_scans(), "global.min_scans", &g.min_scans);
+  o.present(p.has_min_travel(), p.min_travel(), "global.min_travel", &g.min_travel_m);
+  o.present(p.has_min_rotation(), p.min_rotation(), "global.min_rotation", &g.min_rotation_rad);
+  o.present(p.has_min_searches(), p.min_searches(), "global.min_searches", &g.min_searches);
+  o.present(p.has_ambiguity_ratio(), p.ambiguity_ratio(), "global.ambiguity_ratio",
+            &g.ambiguity_ratio);
+  o.present(p.has_max_fix_fitness(), p.max_fix_fitness(), "global.max_fix_fitness",
+            &g.max_fix_fitness_m);
+}
+
+v1::SessionConfig::Mcl mcl_to_proto(const MclConfig& m) {
+  v1::SessionConfig::Mcl p;
+  p.set_min_particles(to_u32(m.min_particles));
+  p.set_max_particles(to_u32(m.max_particles));
+  p.set_kld_err(m.kld_err);
+  p.set_kld_z(m.kld_z);
+  p.set_bin_size(m.bin_size_m);
+  p.set_bin_size_rotation(m.bin_size_rad);
+  p.set_alpha1(m.alpha1);
+  p.set_alpha2(m.alpha2);
+  p.set_alpha3(m.alpha3);
+  p.set_alpha4(m.alpha4);
+  p.set_update_min_d(m.update_min_d_m);
+  p.set_update_min_a(m.update_min_a_rad);
+  p.set_resample_interval(to_u32(m.resample_interval));
+  p.set_recovery_alpha_slow(m.recovery_alpha_slow);
+  p.set_recovery_alpha_fast(m.recovery_alpha_fast);
+  p.set_max_beams(to_u32(m.max_beams));
+  p.set_sigma_hit(m.sigma_hit_m);
+  p.set_z_hit(m.z_hit);
+  p.set_z_rand(m.z_rand);
+  p.set_likelihood_max_dist(m.likelihood_max_dist_m);
+  p.set_global_localization(m.global_localization);
+  p.set_initial_std(m.initial_std_m);
+  p.set_initial_std_rotation(m.initial_std_rad);
+  p.set_converged_spread(m.converged_spread_m);
+  p.set_converged_spread_rotation(m.converged_spread_rad);
+  return p;
+}
+
+void mcl_from_proto(const v1::SessionConfig::Mcl& p, Overrider& o, MclConfig& m) {
+  o.present(p.has_min_particles(), p.min_particles(), "mcl.min_particles", &m.min_particles);
+  o.present(p.has_max_particles(), p.max_particles(), "mcl.max_particles", &m.max_particles);
+  o.present(p.has_kld_err(), p.kld_err(), "mcl.kld_err", &m.kld_err);
+  o.present(p.has_kld_z(), p.kld_z(), "mcl.kld_z", &m.kld_z);
+  o.present(p.has_bin_size(), p.bin_size(), "mcl.bin_size", &m.bin_size_m);
+  o.present(p.has_bin_size_rotation(), p.bin_size_rotation(), "mcl.bin_size_rotation",
+            &m.bin_size_rad);
+  o.present(p.has_alpha1(), p.alpha1(), "mcl.alpha1", &m.alpha1);
+  o.present(p.has_alpha2(), p.alpha2(), "mcl.alpha2", &m.alpha2);
+  o.present(p.has_alpha3(), p.alpha3(), "mcl.alpha3", &m.alpha3);
+  o.present(p.has_alpha4(), p.alpha4(), "mcl.alpha4", &m.alpha4);
+  o.present(p.has_update_min_d(), p.update_min_d(), "mcl.update_min_d", &m.update_min_d_m);
+  o.present(p.has_update_min_a(), p.update_min_a(), "mcl.update_min_a", &m.update_min_a_rad);
+  o.present(p.has_resample_interval(), p.resample_interval(), "mcl.resample_interval",
+            &m.resample_interval);
+  o.present(p.has_recovery_alpha_slow(), p.recovery_alpha_slow(), "mcl.recovery_alpha_slow",
+            &m.recovery_alpha_slow);
+  o.present(p.has_recovery_alpha_fast(), p.recovery_alpha_fast(), "mcl.recovery_alpha_fast",
+            &m.recovery_alpha_fast);
+  o.present(p.has_max_beams(), p.max_beams(), "mcl.max_beams", &m.max_beams);
+  o.present(p.has_sigma_hit(), p.sigma_hit(), "mcl.sigma_hit", &m.sigma_hit_m);
+  o.present(p.has_z_hit(), p.z_hit(), "mcl.z_hit", &m.z_hit);
+  o.present(p.has_z_rand(), p.z_rand(), "mcl.z_rand", &m.z_rand);
+  o.present(p.has_likelihood_max_dist(), p.likelihood_max_dist(), "mcl.likelihood_max_dist",
+            &m.likelihood_max_dist_m);
+  o.present(p.has_global_localization(), p.global_localization(), &m.global_localization);
+  o.present(p.has_initial_std(), p.initial_std(), "mcl.initial_std", &m.initial_std_m);
+  o.present(p.has_initial_std_rotation(), p.initial_std_rotation(), "mcl.initial_std_rotation",
+            &m.initial_std_rad);
+  o.present(p.has_converged_spread(), p.converged_spread(), "mcl.converged_spread",
+            &m.converged_spread_m);
+  o.present(p.has_converged_spread_rotation(), p.converged_spread_rotation(),
+            "mcl.converged_spread_rotation", &m.converged_spread_rad);
+}
 
 }  // namespace
 
@@ -164,6 +352,14 @@ v1::SessionConfig to_proto(const LocalizerConfig& c) {
   p.set_refinement_iterations(to_u32(c.refinement.iterations));
   p.set_refinement_initial_step(c.refinement.initial_step_m);
   p.set_refinement_initial_step_rotation(c.refinement.initial_step_rad);
+  p.set_alm_hypothesis_fitness_margin(a.hypothesis_fitness_margin_m);
+  p.set_alm_pair_fitness_gate(a.pair_fitness_gate_m);
+  p.set_alm_gate_repeats(to_u32(a.gate_repeats));
+  p.set_alm_pool_hypotheses(a.pool_hypotheses);
+  p.set_alm_pool_capacity(to_u32(a.pool_capacity));
+  *p.mutable_tracking() = tracking_to_proto(c.tracking);
+  *p.mutable_global() = global_to_proto(c.global);
+  *p.mutable_mcl() = mcl_to_proto(c.mcl);
   return p;
 }
 
@@ -173,8 +369,11 @@ Result<LocalizerConfig> from_proto(const v1::SessionConfig& p) {
     c = default_preset();
   } else if (p.preset() == "paper") {
     c = paper_preset();
+  } else if (p.preset() == "building") {
+    c = building_preset();
   } else {
-    return make_error("config.preset is '" + p.preset() + "', expected 'default' or 'paper'");
+    return make_error("config.preset is '" + p.preset() +
+                      "', expected 'default', 'paper' or 'building'");
   }
   Overrider o;
   OptimizerConfig& opt = c.optimizer;
@@ -316,6 +515,17 @@ Result<LocalizerConfig> from_proto(const v1::SessionConfig& p) {
             &c.refinement.initial_step_m);
   o.present(p.has_refinement_initial_step_rotation(), p.refinement_initial_step_rotation(),
             "refinement_initial_step_rotation", &c.refinement.initial_step_rad);
+  o.present(p.has_alm_hypothesis_fitness_margin(), p.alm_hypothesis_fitness_margin(),
+            "alm_hypothesis_fitness_margin", &a.hypothesis_fitness_margin_m);
+  o.present(p.has_alm_pair_fitness_gate(), p.alm_pair_fitness_gate(), "alm_pair_fitness_gate",
+            &a.pair_fitness_gate_m);
+  o.present(p.has_alm_gate_repeats(), p.alm_gate_repeats(), "alm_gate_repeats", &a.gate_repeats);
+  o.present(p.has_alm_pool_hypotheses(), p.alm_pool_hypotheses(), &a.pool_hypotheses);
+  o.present(p.has_alm_pool_capacity(), p.alm_pool_capacity(), "alm_pool_capacity",
+            &a.pool_capacity);
+  if (p.has_tracking()) tracking_from_proto(p.tracking(), o, c.tracking);
+  if (p.has_global()) global_from_proto(p.global(), o, c.global);
+  if (p.has_mcl()) mcl_from_proto(p.mcl(), o, c.mcl);
   c.record_swarm = false;
 
   if (!o.error().empty()) return make_error(o.error());

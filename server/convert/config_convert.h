@@ -1,7 +1,8 @@
 #pragma once
 
 // SessionConfig <-> core LocalizerConfig. from_proto starts from the preset
-// ("paper" -> paper_preset(), "default" or "" -> default_preset()); then every
+// ("paper" -> paper_preset(), "building" -> building_preset(), "default" or "" ->
+// default_preset()); then every
 // non-zero plain field, and every present `optional` field, overrides it. The
 // result is checked with the core's validate(LocalizerConfig).
 //
@@ -21,11 +22,13 @@ namespace psoloc {
 v1::SessionConfig to_proto(const LocalizerConfig& config);
 
 // Errors name the field: "config.pso_inertia is NaN", "config.preset is 'fast',
-// expected 'default' or 'paper'", "config: optimizer.pso.population is 1, must be >= 2".
+// expected 'default', 'paper' or 'building'", "config: optimizer.pso.population is 1,
+// must be >= 2", "config.global.max_velocity is NaN", "config: global.seeds is 0, ...".
 Result<LocalizerConfig> from_proto(const v1::SessionConfig& config);
 
 v1::OptimizerKind to_proto(OptimizerKind kind);
 v1::DistanceMode to_proto(DistanceMode mode);
 v1::AlmCheck to_proto(AlmCheck check);
+v1::GlobalTracker to_proto(GlobalTracker tracker);
 
 }  // namespace psoloc

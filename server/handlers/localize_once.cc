@@ -1,5 +1,10 @@
+#include <atomic>
 #include <chrono>
 #include <cmath>
+#include <memory>
+#include <string>
+
+#include <spdlog/spdlog.h>
 
 #include "server/convert/config_convert.h"
 #include "server/convert/estimate_convert.h"
@@ -13,13 +18,42 @@
 
 namespace psoloc {
 
+namespace {
+
+// One admitted LocalizeOnce call; the slot is given back when the body ends.
+class LocalizeOnceSlot {
+ public:
+  explicit LocalizeOnceSlot(std::atomic<size_t>& admitted) : admitted_(admitted) {}
+  ~LocalizeOnceSlot() { admitted_.fetch_sub(1); }
+  LocalizeOnceSlot(const LocalizeOnceSlot&) = delete;
+  LocalizeOnceSlot& operator=(const LocalizeOnceSlot&) = delete;
+
+ private:
+  std::atomic<size_t>& admitted_;
+};
+
+}  // namespace
+
+// Admission happens here on the gRPC thread, so calls queued for the pool count
+// too; the computation itself runs on the worker pool (run_unary).
 // A fresh localizer for the map + config gets the first scan (identity delta), then
 // the second with the given delta; the anchor of the verified pair is the first pose.
 grpc::ServerUnaryReactor* handle_localize_once(ServiceContext& ctx,
                                                grpc::CallbackServerContext* call,
                                                const v1::LocalizeOnceRequest* request,
                                                v1::LocalizeOnceResponse* response) {
-  return run_unary(ctx.pool, call, [&ctx, request, response]() -> grpc::Status {
+  const size_t limit = ctx.limits.max_concurrent_localize_once;
+  if (ctx.localize_once_admitted.fetch_add(1) >= limit) {
+    ctx.localize_once_admitted.fetch_sub(1);
+    return finish_now(call,
+                      {grpc::StatusCode::RESOURCE_EXHAUSTED,
+                       "too many concurrent LocalizeOnce calls (limit " + std::to_string(limit) +
+                           ", --max-concurrent-localize-once); retry later"});
+  }
+  auto slot = std::make_shared<LocalizeOnceSlot>(ctx.localize_once_admitted);
+  return run_unary(ctx.pool, call, [&ctx, request, response, slot]() mutable -> grpc::Status {
+    // Given back when the body returns, before the client can see the answer.
+    const std::shared_ptr<LocalizeOnceSlot> held = std::move(slot);
     if (Status s = validate_map_name(request->map_name()); !s.ok()) {
       return invalid_argument(s.error());
     }
@@ -46,6 +80,7 @@ grpc::ServerUnaryReactor* handle_localize_once(ServiceContext& ctx,
     Result<Map> core_map = from_proto(*map);
     if (!core_map.ok()) return {grpc::StatusCode::INTERNAL, core_map.error()};
     const auto start = std::chrono::steady_clock::now();
+    spdlog::debug("map={} event=localize_once_start", request->map_name());
     Result<std::unique_ptr<Localizer>> localizer = ctx.localizer_factory(*core_map, *config);
     if (!localizer.ok()) return invalid_argument("cannot build a localizer: " + localizer.error());
     const LocalizationResult a = (*localizer)->process(*first, Pose2());

@@ -2,7 +2,9 @@
 
 // ServiceContext: what every RPC handler may use. Owned by PsolocServer.
 
+#include <atomic>
 #include <boost/asio/any_io_executor.hpp>
+#include <cstddef>
 #include <mutex>
 
 #include "server/auth/token_auth.h"
@@ -25,6 +27,8 @@ struct ServiceContext {
   // DeleteMap checks the map is unused and deletes it: no session can start on a
   // map being deleted.
   std::mutex map_lease_mutex;
+  // LocalizeOnce calls admitted and not yet finished (limits.max_concurrent_localize_once).
+  std::atomic<size_t> localize_once_admitted{0};
 };
 
 }  // namespace psoloc

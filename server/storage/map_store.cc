@@ -59,9 +59,15 @@ Status write_atomically(const fs::path& target, const std::string& bytes) {
       fmt::format(".{}.{:08x}{}", target.filename().string(), device(), kTempExtension);
   const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
   if (fd < 0) return make_error("cannot create " + temp.string() + ": " + errno_text());
+  // Every error names the file, so a full or read-only --data-dir is obvious.
   Status status = write_all(fd, bytes);
-  if (status.ok() && ::fsync(fd) != 0) status = make_error("fsync failed: " + errno_text());
-  if (::close(fd) != 0 && status.ok()) status = make_error("close failed: " + errno_text());
+  if (!status.ok()) status = make_error(temp.string() + ": " + status.error());
+  if (status.ok() && ::fsync(fd) != 0) {
+    status = make_error("fsync " + temp.string() + " failed: " + errno_text());
+  }
+  if (::close(fd) != 0 && status.ok()) {
+    status = make_error("close " + temp.string() + " failed: " + errno_text());
+  }
   if (status.ok() && ::rename(temp.c_str(), target.c_str()) != 0) {
     status = make_error("rename to " + target.string() + " failed: " + errno_text());
   }

@@ -21,7 +21,6 @@ using psoloc::testing::FakeLog;
 using psoloc::testing::make_client;
 using psoloc::testing::room_map;
 using psoloc::testing::sdk_scan;
-using psoloc::testing::ServerHarness;
 using std::chrono::milliseconds;
 using std::chrono::seconds;
 
@@ -154,6 +153,7 @@ TEST_F(SessionTest, ReconnectsAfterABrokenStreamAndLosesNoMotion) {
   ASSERT_NE(session, nullptr);
   Pose2 expected;  // FakeLocalizer ignores the first delta and composes the rest
   std::vector<OdometryDelta> deltas;
+  deltas.reserve(12);
   for (int i = 0; i < 12; ++i) {
     deltas.push_back(OdometryDelta{0.05 + 0.01 * i, 0.02 * std::sin(i), 0.1 * std::cos(i)});
   }

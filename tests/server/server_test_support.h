@@ -148,8 +148,8 @@ class FakeLocalizer : public Localizer {
   bool first_ = true;
 };
 
-inline LocalizerFactory fake_factory(std::shared_ptr<FakeLog> log,
-                                     std::shared_ptr<Gate> gate = nullptr) {
+inline LocalizerFactory fake_factory(const std::shared_ptr<FakeLog>& log,
+                                     const std::shared_ptr<Gate>& gate = nullptr) {
   return [log, gate](const Map&, const LocalizerConfig&) -> Result<std::unique_ptr<Localizer>> {
     return std::unique_ptr<Localizer>(new FakeLocalizer(log, gate));
   };
@@ -157,8 +157,8 @@ inline LocalizerFactory fake_factory(std::shared_ptr<FakeLog> log,
 
 inline std::filesystem::path make_temp_dir(const std::string& tag) {
   std::random_device device;
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("psoloc-" + tag + "-" + std::to_string(device()) + std::to_string(device()));
+  auto dir = std::filesystem::temp_directory_path() /
+             ("psoloc-" + tag + "-" + std::to_string(device()) + std::to_string(device()));
   std::filesystem::create_directories(dir);
   return dir;
 }

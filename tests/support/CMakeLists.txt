@@ -3,3 +3,10 @@ add_library(psoloc_test_support INTERFACE)
 add_library(psoloc::test_support ALIAS psoloc_test_support)
 target_include_directories(psoloc_test_support INTERFACE ${PROJECT_SOURCE_DIR})
 target_link_libraries(psoloc_test_support INTERFACE psoloc::core GTest::gmock)
+
+# psoloc::test_process: child-process harness and a cuttable TCP proxy for the
+# process-level fault tests.
+add_library(psoloc_test_process STATIC child_process.cc tcp_proxy.cc)
+add_library(psoloc::test_process ALIAS psoloc_test_process)
+target_include_directories(psoloc_test_process PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(psoloc_test_process PRIVATE psoloc::warnings)

@@ -98,6 +98,38 @@ TEST(TrajectoryEval, RelationErrorsOfKnownPerturbations) {
   EXPECT_LT(relation_errors(truth, relations).translation_m.max, 1e-12);
 }
 
+TEST(TrajectoryEval, RelationCoverageWithinTheTrajectorySpanCountsOnlyReachablePairs) {
+  // A run on the first part of a log: pairs beyond its last scan cannot be covered.
+  const Trajectory truth = circle(40);  // t = 100.0 ... 107.8
+  std::vector<Relation> relations;
+  for (size_t i = 0; i + 1 < truth.size(); ++i) {
+    relations.push_back({truth[i].timestamp_s, truth[i + 1].timestamp_s,
+                         Pose2::between(truth[i].pose, truth[i + 1].pose)});
+  }
+  Trajectory slice(truth.begin(), truth.begin() + 10);  // 9 pairs inside
+  slice.erase(slice.begin() + 5);                       // one scan without a pose: 2 pairs lost
+  const RelationErrors e = relation_errors(slice, relations);
+  EXPECT_EQ(e.relations, 39U);
+  EXPECT_EQ(e.within_span, 9U);
+  EXPECT_EQ(e.evaluated, 7U);
+  EXPECT_NEAR(e.coverage, 7.0 / 39.0, 1e-12);
+  EXPECT_NEAR(e.span_coverage, 7.0 / 9.0, 1e-12);
+  EXPECT_EQ(relation_errors(Trajectory{}, relations).within_span, 0U);
+}
+
+TEST(TrajectoryEval, ScanCoverageCountsScansWithAPose) {
+  Trajectory t = circle(10);
+  t.erase(t.begin() + 3);
+  std::vector<double> times;
+  for (int i = 0; i < 10; ++i) times.push_back(100.0 + 0.2 * i);
+  times.push_back(500.0);  // a scan far after the trajectory
+  const ScanCoverage c = scan_coverage(t, times);
+  EXPECT_EQ(c.scans, 11U);
+  EXPECT_EQ(c.with_pose, 9U);
+  EXPECT_NEAR(c.coverage, 9.0 / 11.0, 1e-12);
+  EXPECT_EQ(scan_coverage(t, {}).coverage, 0.0);
+}
+
 TEST(TrajectoryEval, FindPoseRespectsTolerance) {
   const Trajectory t = circle(5);
   EXPECT_TRUE(find_pose(t, 100.2 + 4e-6, 1e-5).has_value());

@@ -151,6 +151,9 @@ TEST_F(LocalizeStreamTest, CloseSessionAbortsItsStream) {
   ASSERT_TRUE(stream->Write(localize_request(id_, 1)));
   v1::PoseEstimate estimate;
   ASSERT_TRUE(stream->Read(&estimate));
+  // The server counts an answer when its write completes, just after the client reads it.
+  ASSERT_TRUE(
+      testing::eventually([&] { return harness_->get_session(id_).counters().answered() == 1U; }));
   grpc::ClientContext close_context;
   v1::CloseSessionRequest close;
   close.set_id(id_);

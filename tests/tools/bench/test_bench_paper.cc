@@ -113,7 +113,7 @@ TEST_F(QuickPaperBench, WritesEverySection) {
   for (const char* section :
        {"## 1. Simulation grid", "## 2. Population and iterations", "## 3. Field of view",
         "## 4. Odometry vs. PSO-ALM", "## 5. Optimizers with and without ALM", "## 6. Obstacles",
-        "## 7. Convergence", "Machine: "}) {
+        "## 7. Convergence", "## Where psoloc loses to the paper", "Machine: "}) {
     EXPECT_NE(report.find(section), std::string::npos) << section;
   }
   EXPECT_EQ(report.find("**ERROR**"), std::string::npos);
@@ -208,6 +208,28 @@ TEST(ReportWriter, QuotesCsvFieldsAndComparesLowerIsBetter) {
   EXPECT_EQ(compare_to_paper(2.0, 2.0), "ties the paper");
   EXPECT_EQ(fixed(2.256, 2), "2.26");
   EXPECT_EQ(fixed(std::nan(""), 2), "n/a");
+}
+
+TEST(ReportWriter, LossesSectionListsEveryLosingRowPerColumn) {
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("psoloc_report_losses_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  ReportWriter report(dir);
+  report.table({"t5",
+                {"OA", "paper LM %", "a: LM %", "a: vs paper", "b: vs paper"},
+                {{"GA", "48", "70", "does NOT beat the paper", "beats the paper"},
+                 {"GEO", "80", "90", "does NOT beat the paper", "does NOT beat the paper"},
+                 {"PSO", "60", "0", "beats the paper", "ties the paper"}}});
+  report.losses_section("Losses");
+  ASSERT_TRUE(report.finish().ok());
+  const std::string md = read_file(dir / "report.md");
+  EXPECT_NE(md.find("## Losses"), std::string::npos) << md;
+  EXPECT_NE(md.find("**a** does NOT beat the paper in 2 rows: t5: OA GA, OA GEO."),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("**b** does NOT beat the paper in 1 rows: t5: OA GEO."), std::string::npos)
+      << md;
+  std::filesystem::remove_all(dir);
 }
 
 TEST(Progress, FormatsDoneTotalRateAndEta) {

@@ -88,6 +88,32 @@ TEST(RenderScene, OccupancyGridIsAnEmbeddedPng) {
   EXPECT_EQ(count(*svg, "class=\"diamond\""), 0u);
 }
 
+TEST(RenderScene, YawedGridImageIsRotatedAboutItsOrigin) {
+  OccupancyGrid grid;
+  grid.width = 20;
+  grid.height = 10;
+  grid.resolution_m = 0.1;
+  grid.origin = Pose2(0.0, 0.0, kPi / 2.0);
+  grid.cells.assign(200, OccupancyGrid::kFree);
+  Scene scene;
+  scene.map = grid;
+  scene.pixels_per_m = 100.0;
+  const Result<std::string> svg = render_scene_svg(scene);
+  ASSERT_TRUE(svg.ok()) << svg.error();
+  // Bounds x -1..0, y 0..2 padded by 0.1 m, 10 px margin: the origin is at pixel
+  // (120, 220); the unrotated 200 x 100 px image hangs up from it, turned -90 deg
+  // in SVG's y-down frame.
+  EXPECT_NE(svg->find("<image x=\"120.00\" y=\"120.00\" width=\"200.00\" height=\"100.00\" "
+                      "transform=\"rotate(-90.00 120.00 220.00)\""),
+            std::string::npos)
+      << svg->substr(0, 600);
+  grid.origin.theta = 0.0;
+  scene.map = grid;
+  const Result<std::string> flat = render_scene_svg(scene);
+  ASSERT_TRUE(flat.ok()) << flat.error();
+  EXPECT_EQ(flat->find("transform="), std::string::npos);
+}
+
 TEST(RenderLinePlot, OnePolylinePerSeries) {
   LinePlot plot;
   plot.title = "fitness";

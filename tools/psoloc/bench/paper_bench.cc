@@ -115,6 +115,7 @@ Result<PaperBenchSummary> run_paper_bench(const PaperBenchOptions& options) {
             ". The machine is shared, so wall times are noisy: times below are CPU time of "
             "the localizing thread (clock_gettime(CLOCK_THREAD_CPUTIME_ID)), single-threaded "
             "C++ (Release), against the paper's MATLAB / Python on an i7-14700.\n\n";
+  const LocalizerConfig defaults = default_preset();
   header += "Columns: **paper** = the published number; **" + context.presets.front().column + "**";
   for (size_t i = 1; i < context.presets.size(); ++i) {
     header += " and **" + context.presets[i].column + "**";
@@ -122,8 +123,15 @@ Result<PaperBenchSummary> run_paper_bench(const PaperBenchOptions& options) {
   header +=
       ". `paper_preset()` is Table 1's gbest PSO, the paper's magnitude ALM check and plain "
       "Eq. (3) on equidistant wall points; `default_preset()` is a constricted ring PSO, the "
-      "SE(2) ALM check, 3 hypotheses, local refinement and a truncated (robust) fitness on a "
-      "distance field. Lower is better everywhere; each row says in words whether psoloc "
+      "SE(2) ALM check, " +
+      std::to_string(defaults.alm.hypotheses) +
+      " hypotheses pooled over the repeats with a twin gate (a consistent ALM pair above " +
+      fixed(defaults.alm.pair_fitness_gate_m, 2) +
+      " m mean fitness is held while the pair is searched again, at most " +
+      std::to_string(defaults.alm.gate_repeats) + " more times), at most " +
+      std::to_string(defaults.alm.max_repeats) +
+      " repeats, local refinement and a truncated (robust) fitness on a distance field. "
+      "Lower is better everywhere; each row says in words whether psoloc "
       "beats the paper. The world is psoloc's reconstruction of the 4 x 3.2 m lab "
       "(core/sim/bundled_workspace.h), simulated with Eq. (4) and Eq. (5); the paper's "
       "Tables 2-5 are real-lab numbers, so those comparisons are indicative, not like for "
@@ -137,6 +145,7 @@ Result<PaperBenchSummary> run_paper_bench(const PaperBenchOptions& options) {
   run_optimizer_comparison(context, report);
   run_obstacles(context, report);
   run_convergence(context, report);
+  report.losses_section("Where psoloc loses to the paper");
 
   PaperBenchSummary summary;
   summary.wall_s =

@@ -1,5 +1,6 @@
 #include "tools/psoloc/bench/report_writer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -40,7 +41,57 @@ void ReportWriter::heading(int level, const std::string& text) {
 
 void ReportWriter::paragraph(const std::string& text) { markdown_ += text + "\n\n"; }
 
+void ReportWriter::losses_section(const std::string& heading_text) {
+  heading(2, heading_text);
+  if (losses_.empty()) {
+    paragraph("No row of any table loses to the paper.");
+    return;
+  }
+  std::vector<std::string> columns;
+  for (const Loss& loss : losses_) {
+    if (std::find(columns.begin(), columns.end(), loss.column) == columns.end()) {
+      columns.push_back(loss.column);
+    }
+  }
+  std::string text;
+  for (const std::string& column : columns) {
+    int count = 0;
+    std::string items;
+    std::string last_table;
+    for (const Loss& loss : losses_) {
+      if (loss.column != column) continue;
+      ++count;
+      if (loss.table != last_table) {
+        items.append(last_table.empty() ? "" : "; ").append(loss.table).append(": ");
+        last_table = loss.table;
+      } else {
+        items.append(", ");
+      }
+      items.append(loss.row.empty() ? loss.what : loss.row);
+    }
+    text.append("- **").append(column).append("** does NOT beat the paper in ");
+    text.append(std::to_string(count)).append(" rows: ").append(items).append(".\n");
+  }
+  paragraph(text);
+}
+
 void ReportWriter::table(const ReportTable& table) {
+  for (size_t h = 0; h < table.headers.size(); ++h) {
+    const std::string& header = table.headers[h];
+    const size_t colon = header.find(':');
+    if (colon == std::string::npos || header.find("vs paper", colon) == std::string::npos) continue;
+    for (const std::vector<std::string>& row : table.rows) {
+      if (h >= row.size() || row[h] != "does NOT beat the paper") continue;
+      // Key cells: the leading columns before the first "paper ..." or preset column.
+      std::string key;
+      for (size_t i = 0; i < row.size() && i < table.headers.size(); ++i) {
+        const std::string& name = table.headers[i];
+        if (name.rfind("paper", 0) == 0 || name.find(':') != std::string::npos) break;
+        key.append(key.empty() ? "" : ", ").append(name).append(" ").append(row[i]);
+      }
+      losses_.push_back({header.substr(0, colon), table.name, key, header.substr(colon + 2)});
+    }
+  }
   // Appends only: GCC 12 warns (-Wrestrict, a false positive) on "x" + str chains.
   const auto add_row = [](const std::vector<std::string>& cells, size_t columns, std::string& md,
                           std::string& csv) {

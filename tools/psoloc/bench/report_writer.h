@@ -26,6 +26,10 @@ class ReportWriter {
   void paragraph(const std::string& text);
   // Markdown table in the report and DIR/<name>.csv.
   void table(const ReportTable& table);
+  // A section listing every "does NOT beat the paper" cell of the tables so far,
+  // per column prefix ("default_preset", ...) and table: the losses in one place,
+  // read from the tables themselves.
+  void losses_section(const std::string& heading_text);
   // Writes DIR/<file_name> and links it from the report.
   void figure(const std::string& file_name, const std::string& caption, const std::string& svg);
 
@@ -37,6 +41,13 @@ class ReportWriter {
   std::filesystem::path out_dir_;
   std::string markdown_;
   std::vector<std::string> errors_;
+  struct Loss {
+    std::string column;  // header prefix before ':', e.g. "default_preset"
+    std::string table;
+    std::string row;   // the row's key cells, e.g. "pcL % 10, pcc % 10"
+    std::string what;  // the verdict column, e.g. "vs paper (LM %)"
+  };
+  std::vector<Loss> losses_;
 };
 
 // Fixed-point text for a measured number, e.g. fixed(2.256, 2) == "2.26"; "nan"

@@ -1,6 +1,8 @@
 // Figs. 6-10 and the section 3.2 sanity checks: M1..M7 under every pcL x pcc of
 // {1, 5, 10} %, Q_e of Eq. (6) per seed, then mean and spread over the seeds.
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -21,6 +23,50 @@ struct Cell {
 
 std::string cell_key(const Cell& c) {
   return "sim.qe.pcl" + fixed(c.pcl, 0) + "_pcc" + fixed(c.pcc, 0);
+}
+
+// Why a cell loses to the paper, in words with the run's own numbers: how much of
+// the pooled Q_e (Eq. 6) the trapped poses and the repeats carry, and how far off
+// the trapped poses are (a wrong basin is metres off; a biased fit of the
+// corner-perturbed room is centimetres to decimetres off).
+std::string explain_loss(const Cell& cell, const std::string& preset,
+                         const std::vector<PoseError>& errors, const std::vector<int>& repeats) {
+  if (errors.empty()) return "";
+  double trapped_share = 0.0;
+  double repeat_share = 0.0;
+  double trapped_cm = 0.0;
+  double trapped_deg = 0.0;
+  double max_trapped_cm = 0.0;
+  int trapped = 0;
+  for (size_t i = 0; i < errors.size(); ++i) {
+    const PoseError& e = errors[i];
+    const double sum = 100.0 * e.dx_m + 100.0 * e.dy_m + rad_to_deg(e.dtheta_rad);
+    repeat_share += repeats[i];
+    if (!is_trapped(e)) continue;
+    ++trapped;
+    trapped_share += sum + repeats[i];
+    trapped_cm += 100.0 * e.translation_m();
+    trapped_deg += rad_to_deg(e.dtheta_rad);
+    max_trapped_cm = std::max(max_trapped_cm, 100.0 * e.translation_m());
+  }
+  const double n = 4.0 * static_cast<double>(errors.size());
+  const WallMap walls = bundled_workspace();
+  const auto [lo, hi] = walls.bounds();
+  const double max_coord = std::max({std::abs(lo.x()), std::abs(lo.y()), hi.x(), hi.y()});
+  std::string text = preset + " at pcL " + fixed(cell.pcl, 0) + " % / pcc " + fixed(cell.pcc, 0) +
+                     " %: the repeats carry " + fixed(repeat_share / n, 2) +
+                     " of the pooled Q_e; the " + std::to_string(trapped) + " trapped poses (of " +
+                     std::to_string(errors.size()) + ") carry " + fixed(trapped_share / n, 2);
+  if (trapped > 0) {
+    text += ", and they are off by a mean " + fixed(trapped_cm / trapped, 1) + " cm (max " +
+            fixed(max_trapped_cm, 1) + " cm) and " + fixed(trapped_deg / trapped, 1) + " deg";
+  }
+  text += ". Eq. (4) moves each corner by up to pcc % of its own coordinates, here up to " +
+          fixed(cell.pcc / 100.0 * max_coord * 100.0, 0) +
+          " cm at the corner farthest from the base frame (the lower-left corner of our "
+          "reconstruction; the paper does not say where its origin is), so the best fit of the "
+          "perturbed room to the unperturbed map is itself off.";
+  return text;
 }
 
 }  // namespace
@@ -53,6 +99,7 @@ void run_simulation_grid(const BenchContext& context, ReportWriter& report) {
       table.headers.push_back(p.label + ": " + h);
     }
   }
+  std::vector<std::string> losses;
   Progress progress("sim grid", cells.size() * context.presets.size() * context.seeds,
                     context.options.progress);
   std::vector<PathRunOutcome> figure_runs(context.presets.size());
@@ -93,11 +140,19 @@ void run_simulation_grid(const BenchContext& context, ReportWriter& report) {
                   fixed(q.stddev, 2), fixed(q.min, 2) + "-" + fixed(q.max, 2),
                   std::to_string(total.traps) + "/" + std::to_string(total.count),
                   std::to_string(missing), compare_to_paper(q.mean, paper_qe)});
+      if (compare_to_paper(q.mean, paper_qe) == "does NOT beat the paper") {
+        losses.push_back(explain_loss(cell, context.presets[k].label, all_errors, all_repeats));
+      }
     }
     table.rows.push_back(row);
   }
   progress.finish();
   report.table(table);
+  if (!losses.empty()) {
+    std::string text = "**Where psoloc loses here, and why.** ";
+    for (const std::string& loss : losses) text += loss + " ";
+    report.paragraph(text);
+  }
 
   for (size_t k = 0; k < context.presets.size(); ++k) {
     const PathRunOutcome& run = figure_runs[k];

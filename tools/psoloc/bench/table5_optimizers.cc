@@ -11,6 +11,12 @@
 
 namespace psoloc {
 
+namespace {
+
+bool has_twin_gate(const LocalizerConfig& config) { return config.alm.pair_fitness_gate_m > 0.0; }
+
+}  // namespace
+
 void run_optimizer_comparison(const BenchContext& context, ReportWriter& report) {
   struct Variant {
     const char* label;
@@ -36,7 +42,11 @@ void run_optimizer_comparison(const BenchContext& context, ReportWriter& report)
       std::to_string(trials) + " trials per row (the paper: 10 real-lab trials at M5). pcL " +
       fixed(kP1LidarPercent, 0) + " %, pcc " + fixed(kP1CornerPercent, 0) +
       " %. Best = the trial with the smallest translation error. Times are CPU s per trial, "
-      "min-max; the paper's are Python wall times including a 0.18 s scan transfer.");
+      "min-max; the paper's are Python wall times including a 0.18 s scan transfer. Where a "
+      "preset has the twin gate (alm.pair_fitness_gate_m), the last column reruns the same "
+      "ALM trials without it (no gate, no pooling, Table 1's 20 repeats): a pair whose two "
+      "scans both land on P1's half-turn twin agrees with the odometry exactly, and only the "
+      "fitness can reject it.");
   ReportTable table{
       "table5_optimizers", {"OA", "paper LM %", "paper best dx/dy/dw", "paper t_o s"}, {}};
   for (const BenchPreset& p : context.presets) {
@@ -44,6 +54,7 @@ void run_optimizer_comparison(const BenchContext& context, ReportWriter& report)
                           "CPU s min", "CPU s max", "vs paper (LM %)"}) {
       table.headers.push_back(p.label + ": " + h);
     }
+    if (has_twin_gate(p.config)) table.headers.push_back(p.label + ": LM % without twin gate");
   }
   Progress progress("table 5", variants.size() * context.presets.size() * trials,
                     context.options.progress);
@@ -84,6 +95,25 @@ void run_optimizer_comparison(const BenchContext& context, ReportWriter& report)
            best ? fixed(100.0 * best->dy_m, 2) : "n/a",
            best ? fixed(rad_to_deg(best->dtheta_rad), 2) : "n/a", fixed(t.min, 3), fixed(t.max, 3),
            compare_to_paper(lm, context.paper(key + ".lm_percent"))});
+      if (has_twin_gate(preset.config)) {
+        // The same trials with the gate and pooling off and Table 1's 20 repeats:
+        // what the gate buys, measured in this run.
+        std::string cell = "-";
+        if (variant.alm) {
+          LocalizerConfig ungated = config;
+          ungated.alm.pair_fitness_gate_m = 0.0;
+          ungated.alm.pool_hypotheses = false;
+          ungated.alm.max_repeats = AlmConfig{}.max_repeats;
+          int trapped_ungated = 0;
+          for (int u = 0; u < trials; ++u) {
+            Result<TrialOutcome> trial =
+                run_p1_trial(ungated, context.trial_seed(5, 0, static_cast<uint64_t>(u)));
+            if (!trial.ok() || trial->trapped) ++trapped_ungated;
+          }
+          cell = fixed(100.0 * trapped_ungated / std::max(1, trials), 1);
+        }
+        row.push_back(cell);
+      }
     }
     table.rows.push_back(row);
   }

@@ -12,6 +12,12 @@ void add_bench_command(CLI::App& app) {
   CLI::App* bench = app.add_subcommand("bench", "Benchmarks: reproduce the paper, measure speed");
   bench->require_subcommand(1);
   add_bench_paper_subcommand(*bench);
+  add_bench_real_subcommand(*bench);
+#ifdef PSOLOC_WITH_NETWORK
+  add_bench_latency_subcommand(*bench);
+  add_bench_load_subcommand(*bench);
+  add_bench_soak_subcommand(*bench);
+#endif
   // Add further bench subcommands here (bench latency, bench load, bench real).
 }
 

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "core/eval/trajectory_eval.h"
+#include "core/io/carmen_log.h"
 #include "tools/psoloc/commands/command_error.h"
 #include "tools/psoloc/commands/commands.h"
 
@@ -18,6 +19,7 @@ struct EvalOptions {
   std::string traj_path;
   std::string reference_path;
   std::string relations_path;
+  std::string log_path;
   bool align = false;
   double tolerance_s = 1e-5;  // scan times are µs-exact; intel has scans < 1 ms apart
 };
@@ -31,12 +33,23 @@ void print_stats(const char* what, const ErrorStats& t, const ErrorStats& r) {
 }
 
 void run_eval(const EvalOptions& options) {
-  if (options.reference_path.empty() && options.relations_path.empty()) {
-    throw CommandError("give --reference and/or --relations");
+  if (options.reference_path.empty() && options.relations_path.empty() &&
+      options.log_path.empty()) {
+    throw CommandError("give --reference, --relations and/or --log");
   }
   Result<Trajectory> estimate = read_tum_trajectory(options.traj_path);
   if (!estimate.ok()) throw CommandError(estimate.error());
   std::printf("trajectory: %zu poses\n", estimate->size());
+  if (!options.log_path.empty()) {
+    Result<CarmenLog> log = read_carmen_log(options.log_path);
+    if (!log.ok()) throw CommandError(log.error());
+    std::vector<double> times;
+    times.reserve(log->scans.size());
+    for (const LogScan& scan : log->scans) times.push_back(scan.timestamp_s);
+    const ScanCoverage c = scan_coverage(*estimate, times, options.tolerance_s);
+    std::printf("scans: %zu in the log, %zu with a pose, coverage %.1f %%\n", c.scans, c.with_pose,
+                100.0 * c.coverage);
+  }
   if (!options.reference_path.empty()) {
     Result<Trajectory> reference = read_reference_poses(options.reference_path);
     if (!reference.ok()) throw CommandError(reference.error());
@@ -56,8 +69,11 @@ void run_eval(const EvalOptions& options) {
     Result<std::vector<Relation>> relations = read_relations(options.relations_path);
     if (!relations.ok()) throw CommandError(relations.error());
     const RelationErrors errors = relation_errors(*estimate, *relations, options.tolerance_s);
-    std::printf("relations: %zu pairs, %zu evaluated, coverage %.1f %%\n", errors.relations,
-                errors.evaluated, 100.0 * errors.coverage);
+    std::printf(
+        "relations: %zu pairs, %zu evaluated, coverage %.1f %%; %zu within the trajectory's "
+        "time span, coverage of those %.1f %%\n",
+        errors.relations, errors.evaluated, 100.0 * errors.coverage, errors.within_span,
+        100.0 * errors.span_coverage);
     if (errors.evaluated > 0) print_stats("relative", errors.translation_m, errors.rotation_rad);
   }
 }
@@ -76,6 +92,10 @@ void add_eval_command(CLI::App& app) {
                    "Reference poses (reference_poses/<name>.gfs_reference.txt)")
       ->check(CLI::ExistingFile);
   command->add_option("--relations", options->relations_path, "Kümmerle <name>.relations")
+      ->check(CLI::ExistingFile);
+  command
+      ->add_option("--log", options->log_path,
+                   "The localized log: report the share of its scans with a pose")
       ->check(CLI::ExistingFile);
   command->add_flag("--align", options->align,
                     "Fit the estimate onto the reference by SE(2) least squares first");

@@ -16,7 +16,7 @@ namespace psoloc {
 namespace {
 
 struct MapOptions {
-  ServerOptions server;
+  ConnectionOptions server;
   std::string name;
   std::string path;  // put: the map file; get: --out
 };

@@ -1,6 +1,7 @@
 // `psoloc render`: one scan of a log on its map as an SVG in the style of the
 // paper's figures (tools/psoloc/render/scene.h): truth, estimate, the scan's wall
 // points placed by the estimate and, with --swarm, a fresh run's final particles.
+// --png rasterizes the same SVG (librsvg + cairo, tools/psoloc/render/png_export.h).
 
 #include <CLI/CLI.hpp>
 
@@ -16,6 +17,7 @@
 #include "tools/psoloc/commands/command_error.h"
 #include "tools/psoloc/commands/commands.h"
 #include "tools/psoloc/render/estimate_files.h"
+#include "tools/psoloc/render/png_export.h"
 #include "tools/psoloc/render/scene.h"
 #include "tools/psoloc/run/config_options.h"
 
@@ -30,11 +32,17 @@ struct RenderOptions {
   std::string report_path;
   size_t scan = 0;
   bool swarm = false;
-  std::string out_path = "render.svg";
+  bool png = false;
+  double png_scale = 1.0;  // PNG pixels per SVG pixel
+  std::string out_path;    // default render.svg, or render.png with --png
   ConfigOptions config;
 };
 
 void run_render(const RenderOptions& options) {
+  // Fail before any work when the PNG cannot be made.
+  if (options.png && !png_export_available()) throw CommandError(svg_to_png("").error());
+  const std::string out_path =
+      !options.out_path.empty() ? options.out_path : (options.png ? "render.png" : "render.svg");
   Result<Map> map = load_map(options.map_path);
   if (!map.ok()) throw CommandError(map.error());
   Scene scene;
@@ -93,18 +101,24 @@ void run_render(const RenderOptions& options) {
   }
   Result<std::string> svg = render_scene_svg(scene);
   if (!svg.ok()) throw CommandError(svg.error());
-  std::ofstream out(options.out_path, std::ios::binary);
-  out << *svg;
-  if (!out) throw CommandError(options.out_path + ": cannot write");
-  std::printf("wrote %s\n", options.out_path.c_str());
+  std::string bytes = std::move(*svg);
+  if (options.png) {
+    Result<std::string> png = svg_to_png(bytes, options.png_scale);
+    if (!png.ok()) throw CommandError("--png: " + png.error());
+    bytes = std::move(*png);
+  }
+  std::ofstream out(out_path, std::ios::binary);
+  out << bytes;
+  if (!out) throw CommandError(out_path + ": cannot write");
+  std::printf("wrote %s\n", out_path.c_str());
 }
 
 }  // namespace
 
 void add_render_command(CLI::App& app) {
   auto options = std::make_shared<RenderOptions>();
-  CLI::App* command =
-      app.add_subcommand("render", "Draw a map, a scan, truth and estimate (and swarm) as SVG");
+  CLI::App* command = app.add_subcommand(
+      "render", "Draw a map, a scan, truth and estimate (and swarm) as SVG or PNG");
   command->add_option("--map", options->map_path, "Map YAML (wall map or map_server grid)")
       ->required()
       ->check(CLI::ExistingFile);
@@ -117,7 +131,12 @@ void add_render_command(CLI::App& app) {
   command->add_option("--scan", options->scan, "Scan index in the log (0-based)");
   command->add_flag("--swarm", options->swarm,
                     "Run the optimizer on the scan and draw its final particles");
-  command->add_option("--out", options->out_path, "Output SVG");
+  command->add_flag("--png", options->png,
+                    "Write a PNG (the SVG rasterized with librsvg) instead of the SVG");
+  command->add_option("--png-scale", options->png_scale, "PNG pixels per SVG pixel (with --png)")
+      ->check(CLI::PositiveNumber);
+  command->add_option("--out", options->out_path,
+                      "Output file (default render.svg, or render.png with --png)");
   add_config_options(*command, options->config);
   command->callback([options] { run_render(*options); });
 }

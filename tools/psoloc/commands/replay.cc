@@ -23,7 +23,7 @@ namespace psoloc {
 namespace {
 
 struct ReplayOptions {
-  ServerOptions server;
+  ConnectionOptions server;
   std::string map;
   std::string log_path;
   std::string out_path;

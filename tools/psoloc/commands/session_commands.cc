@@ -16,7 +16,7 @@ namespace psoloc {
 namespace {
 
 struct SessionCommandOptions {
-  ServerOptions server;
+  ConnectionOptions server;
   std::string id;
   std::string map;
   ConfigOptions config;

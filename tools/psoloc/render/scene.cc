@@ -87,9 +87,10 @@ Result<std::string> render_scene_svg(const Scene& scene) {
     const OccupancyGrid& grid = std::get<OccupancyGrid>(scene.map);
     Result<std::vector<uint8_t>> png = grid_png(grid);
     if (!png.ok()) return make_error(png.error());
-    // Axis-aligned grids only: a yawed origin is drawn unrotated at its bounds.
-    const auto [glo, ghi] = grid.bounds();
-    canvas.png_image(glo, ghi, *png);
+    // Placed at its origin and turned by the origin's yaw; the canvas spans the
+    // rotated grid's axis-aligned bounds.
+    canvas.png_image(grid.origin, grid.width * grid.resolution_m, grid.height * grid.resolution_m,
+                     *png);
   }
 
   for (const Pose2& particle : scene.swarm) {
@@ -99,6 +100,10 @@ Result<std::string> render_scene_svg(const Scene& scene) {
   const double robot_size = scene.robot_size_m > 0.0 ? scene.robot_size_m : 0.06 * extent;
   for (const RobotMarker& robot : scene.robots) draw_robot(canvas, robot, robot_size);
   return canvas.str();
+}
+
+Result<std::vector<uint8_t>> occupancy_grid_png(const OccupancyGrid& grid) {
+  return grid_png(grid);
 }
 
 }  // namespace psoloc

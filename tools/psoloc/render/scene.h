@@ -6,6 +6,7 @@
 // the scan's wall points are green diamonds; the swarm's particles small dots.
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,10 @@ struct Scene {
   double pixels_per_m = 0.0;  // 0 = about 900 px across the map
   double robot_size_m = 0.0;  // triangle length; 0 = from the map's extent
 };
+
+// The grid as a gray PNG file's bytes (occupied black, free white, unknown gray),
+// for figures that draw over a map (bench real).
+Result<std::vector<uint8_t>> occupancy_grid_png(const OccupancyGrid& grid);
 
 // The SVG document. Fails only when an occupancy grid cannot be encoded as PNG.
 Result<std::string> render_scene_svg(const Scene& scene);

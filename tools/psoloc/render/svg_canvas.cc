@@ -132,14 +132,19 @@ void SvgCanvas::text_px(double x_px, double y_px, const std::string& text, doubl
            svg_escape(text) + "</text>\n";
 }
 
-void SvgCanvas::png_image(const Eigen::Vector2d& world_min, const Eigen::Vector2d& world_max,
+void SvgCanvas::png_image(const Pose2& origin, double width_m, double height_m,
                           std::span<const uint8_t> png_bytes) {
-  const Eigen::Vector2d top_left = to_px({world_min.x(), world_max.y()});
-  const Eigen::Vector2d bottom_right = to_px({world_max.x(), world_min.y()});
-  body_ += "<image x=\"" + px(top_left.x()) + "\" y=\"" + px(top_left.y()) + "\" width=\"" +
-           px(bottom_right.x() - top_left.x()) + "\" height=\"" +
-           px(bottom_right.y() - top_left.y()) +
-           "\" preserveAspectRatio=\"none\" style=\"image-rendering:pixelated\" "
+  const Eigen::Vector2d pivot = to_px(origin.translation());
+  std::string transform;
+  if (origin.theta != 0.0) {
+    // SVG's y axis points down, so a counter-clockwise yaw is a negative SVG angle.
+    transform = " transform=\"rotate(" + px(-rad_to_deg(origin.theta)) + " " + px(pivot.x()) + " " +
+                px(pivot.y()) + ")\"";
+  }
+  body_ += "<image x=\"" + px(pivot.x()) + "\" y=\"" + px(pivot.y() - height_m * pixels_per_m_) +
+           "\" width=\"" + px(width_m * pixels_per_m_) + "\" height=\"" +
+           px(height_m * pixels_per_m_) + "\"" + transform +
+           " preserveAspectRatio=\"none\" style=\"image-rendering:pixelated\" "
            "href=\"data:image/png;base64," +
            base64_encode(png_bytes) + "\"/>\n";
 }

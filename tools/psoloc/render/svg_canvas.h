@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "core/geometry/pose2.h"
+
 namespace psoloc {
 
 class SvgCanvas {
@@ -31,8 +33,9 @@ class SvgCanvas {
               double opacity = 1.0);
   void text(const Eigen::Vector2d& at, const std::string& text, double size_px,
             const std::string& color);
-  // A PNG stretched over the world rectangle [world_min, world_max].
-  void png_image(const Eigen::Vector2d& world_min, const Eigen::Vector2d& world_max,
+  // A width_m x height_m PNG whose lower-left corner is at `origin` and whose x axis
+  // points along origin.theta (a map_server grid with a yawed origin).
+  void png_image(const Pose2& origin, double width_m, double height_m,
                  std::span<const uint8_t> png_bytes);
   // Text in pixel coordinates (titles, legends).
   void text_px(double x_px, double y_px, const std::string& text, double size_px,

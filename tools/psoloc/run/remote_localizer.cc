@@ -4,7 +4,6 @@
 #include <utility>
 
 namespace psoloc {
-namespace {
 
 client::Scan to_client(const Scan& scan) {
   client::Scan out;
@@ -22,6 +21,8 @@ client::Scan to_client(const Scan& scan) {
   }
   return out;
 }
+
+namespace {
 
 LocalizationStatus to_core(client::LocalizationStatus status) {
   switch (status) {

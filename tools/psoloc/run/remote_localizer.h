@@ -26,6 +26,9 @@ struct RemoteLocalizerOptions {
   client::BackoffPolicy backoff;  // stream reconnects
 };
 
+// A core scan as the SDK's plain type (same fields, same units).
+client::Scan to_client(const Scan& scan);
+
 class RemoteLocalizer : public Localizer {
  public:
   // Creates a session for `map_name` with `config` and attaches its stream. The

@@ -18,7 +18,7 @@ std::string read_file(const std::string& path, const std::string& flag) {
 
 }  // namespace
 
-void add_server_options(CLI::App& command, ServerOptions& options) {
+void add_server_options(CLI::App& command, ConnectionOptions& options) {
   command.add_option("--server", options.address, "Server address host:port")
       ->capture_default_str();
   command.add_option("--token-file", options.token_file, "File holding the bearer token")
@@ -30,7 +30,7 @@ void add_server_options(CLI::App& command, ServerOptions& options) {
       ->capture_default_str();
 }
 
-std::unique_ptr<client::Client> connect_client(const ServerOptions& options) {
+std::unique_ptr<client::Client> connect_client(const ConnectionOptions& options) {
   client::ClientOptions client_options;
   client_options.address = options.address;
   client_options.call_deadline =

@@ -12,7 +12,9 @@
 
 namespace psoloc {
 
-struct ServerOptions {
+// Named apart from server/server_options.h's ServerOptions (psoloc-server's flags):
+// the bench commands link both, and two classes of one name break the ODR.
+struct ConnectionOptions {
   std::string address = "127.0.0.1:50051";
   std::string token_file;   // bearer token, first line of the file
   std::string tls_ca;       // PEM root certificates; set = TLS
@@ -20,10 +22,10 @@ struct ServerOptions {
 };
 
 // Registers the flags on a subcommand; `options` must outlive parsing.
-void add_server_options(CLI::App& command, ServerOptions& options);
+void add_server_options(CLI::App& command, ConnectionOptions& options);
 
 // Throws CommandError with a one-line cause (unreadable token or CA file, bad flag).
-std::unique_ptr<client::Client> connect_client(const ServerOptions& options);
+std::unique_ptr<client::Client> connect_client(const ConnectionOptions& options);
 
 // "NOT_FOUND: map 'x' ..." -> a CommandError naming what failed; exit code 1.
 [[noreturn]] void throw_status(const std::string& what, const client::Status& status);

@@ -39,7 +39,7 @@ struct [[nodiscard]] Status {
   StatusCode code = StatusCode::kOk;
   std::string message;
 
-  static Status Ok() { return {}; }
+  static Status Ok() { return {}; }  // NOLINT(readability-identifier-naming): ok() is taken
   bool ok() const { return code == StatusCode::kOk; }
   explicit operator bool() const { return ok(); }
   // "NOT_FOUND: map 'lab' does not exist", or "OK".

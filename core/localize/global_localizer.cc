@@ -1,0 +1,299 @@
+#include "core/localize/global_localizer.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "core/distance/distance_field.h"
+#include "core/localize/alm_check.h"
+#include "core/localize/alm_localizer.h"
+#include "core/localize/global_search.h"
+#include "core/localize/local_refinement.h"
+#include "core/localize/make_localizer.h"
+#include "core/localize/monte_carlo_localizer.h"
+#include "core/scan/beam_selection.h"
+
+namespace psoloc {
+namespace {
+
+// Fewer wall points than this cannot pin down three degrees of freedom.
+constexpr size_t kMinWallPoints = 3;
+
+// Scores (mean truncated distance, m) below this are all "as good as the sensor and
+// map allow": the ratio tests compare against max(best, kScoreFloorM). Without it a
+// near-perfect best (0.001 m in simulation) made a twin at 0.003 m look 3x worse,
+// and a symmetric room was verified on the wrong side (test_global_localizer.cc).
+constexpr double kScoreFloorM = 0.03;
+
+bool same_place(const Pose2& a, const Pose2& b, const GlobalSearchConfig& config) {
+  return std::hypot(a.x - b.x, a.y - b.y) < config.separation_m &&
+         std::abs(angle_diff(a.theta, b.theta)) < config.separation_rad;
+}
+
+LocalizerConfig tracker_config(const LocalizerConfig& config) {
+  LocalizerConfig tracker = config;
+  tracker.global.enabled = false;
+  return tracker;
+}
+
+}  // namespace
+
+Result<std::unique_ptr<GlobalLocalizer>> GlobalLocalizer::create(const Map& map,
+                                                                 const LocalizerConfig& config) {
+  if (Status s = validate(config); !s.ok()) return make_error("config: " + s.error());
+  if (!config.global.enabled) return make_error("config: global.enabled is false");
+  const OptimizerKind kind = config.optimizer.kind;
+  if (kind != OptimizerKind::kPso && kind != OptimizerKind::kGa && kind != OptimizerKind::kGeo) {
+    return make_error("config: optimizer.kind is " + to_string(kind) +
+                      ", global search needs pso, ga or geo");
+  }
+  if (Status s = validate(map); !s.ok()) return make_error("map: " + s.error());
+  auto distance = make_nearest_wall_distance(map, config.distance);
+  if (!distance.ok()) return make_error("map: " + distance.error());
+  std::unique_ptr<SearchSpace> space = make_search_space(map);
+  auto swarm = make_global_optimizer(config.optimizer, config.global, *space);
+  if (!swarm.ok()) return make_error("config: " + swarm.error());
+  std::unique_ptr<Localizer> alm;
+  if (config.global.tracker == GlobalTracker::kAlm) {
+    auto made = make_localizer(map, tracker_config(config));
+    if (!made.ok()) return make_error(made.error());
+    alm = std::move(made).value();
+    if (dynamic_cast<AlmLocalizer*>(alm.get()) == nullptr) {
+      return make_error(
+          "config: global.tracker alm needs an ALM localizer (optimizer pso, ga, geo)");
+    }
+  } else if (Status s = validate(config.mcl); !s.ok()) {
+    return make_error("config: " + s.error());
+  }
+  return std::unique_ptr<GlobalLocalizer>(
+      new GlobalLocalizer(map, config, std::move(distance).value(), std::move(space),
+                          std::move(swarm).value(), std::move(alm)));
+}
+
+GlobalLocalizer::GlobalLocalizer(Map map, LocalizerConfig config,
+                                 std::unique_ptr<NearestWallDistance> distance,
+                                 std::unique_ptr<SearchSpace> space,
+                                 std::unique_ptr<Optimizer> swarm,
+                                 std::unique_ptr<Localizer> alm_tracker)
+    : map_(std::move(map)),
+      config_(std::move(config)),
+      distance_(std::move(distance)),
+      space_(std::move(space)),
+      swarm_(std::move(swarm)),
+      alm_tracker_(std::move(alm_tracker)),
+      rng_(config_.seed) {}
+
+void GlobalLocalizer::reset() {
+  rng_ = Rng(config_.seed);
+  tracking_ = false;
+  first_scan_ = true;
+  scans_since_search_ = 0;
+  hypotheses_.clear();
+  pending_start_.reset();
+  tracker_ = nullptr;
+  mcl_tracker_.reset();
+  if (alm_tracker_) alm_tracker_->reset();
+}
+
+void GlobalLocalizer::start_tracking(const Pose2& pose) {
+  reset();
+  first_scan_ = false;  // the next scan's odometry delta moves on from `pose`
+  if (config_.global.tracker == GlobalTracker::kAlm) {
+    static_cast<AlmLocalizer*>(alm_tracker_.get())->start_tracking(pose);
+    tracker_ = alm_tracker_.get();
+  } else {
+    // Built lazily by the next process(), which then moves the pose by its delta.
+    pending_start_ = pose;
+  }
+  tracking_ = true;
+}
+
+LocalizationResult GlobalLocalizer::process(const Scan& scan, const Pose2& odometry_delta) {
+  const auto start = std::chrono::steady_clock::now();
+  const Pose2 delta = first_scan_ ? Pose2() : odometry_delta;
+  first_scan_ = false;
+  LocalizationResult result;
+  if (tracking_ && tracker_ == nullptr && pending_start_) {
+    // Hybrid after start_tracking(): the MCL starts around the moved known pose.
+    if (Status s = start_mcl(*pending_start_ * delta, scan, &result); !s.ok()) {
+      tracking_ = false;
+    }
+    pending_start_.reset();
+  } else if (tracking_) {
+    result = tracker_->process(scan, delta);
+    if (result.status == LocalizationStatus::kLost) {
+      // The tracker gave up (Algorithm 4's kidnapped-robot case): search again.
+      tracking_ = false;
+      tracker_ = nullptr;
+      hypotheses_.clear();
+      scans_since_search_ = 0;
+    }
+  } else {
+    acquire(scan, delta, &result);
+  }
+  result.compute_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+void GlobalLocalizer::acquire(const Scan& scan, const Pose2& delta, LocalizationResult* result) {
+  const GlobalSearchConfig& global = config_.global;
+  ScanFitness fitness(*distance_, space_.get(), config_.fitness);
+  fitness.set_points(select_wall_points(scan, config_.beams));
+  if (fitness.point_count() < kMinWallPoints) {
+    for (Tracked& t : hypotheses_) t.pose = t.pose * delta;  // nothing to check against
+  } else {
+    update_hypotheses(fitness, delta, &result->evaluations);
+    // A restart every search_every_scans scans, and at once when nothing is tracked.
+    if (hypotheses_.empty() || ++scans_since_search_ >= global.search_every_scans) {
+      FitnessConfig search_config = config_.fitness;
+      search_config.truncate_m = global.search_truncate_m;
+      ScanFitness search_fitness(*distance_, space_.get(), search_config);
+      BeamSelection beams = config_.beams;
+      beams.max_beams_per_laser = global.beams;
+      search_fitness.set_points(select_wall_points(scan, beams));
+      const GlobalSearchResult found =
+          global_search(search_fitness, fitness, *space_, *swarm_, global, rng_.derive_seed());
+      result->evaluations += found.evaluations;
+      for (Tracked& t : hypotheses_) ++t.searches_survived;
+      add_hypotheses(found.hypotheses);
+      scans_since_search_ = 0;
+    }
+  }
+  if (const Tracked* fix = fix_candidate()) {
+    const Pose2 pose = fix->pose;
+    const double score = fix->score_m;
+    hypotheses_.clear();
+    if (Status s = start_tracker(pose, scan); !s.ok()) {
+      result->status = LocalizationStatus::kUnverified;
+      result->has_pose = true;
+      result->pose = pose;
+      result->fitness = score;
+      return;
+    }
+    result->status = LocalizationStatus::kLocalized;
+    result->has_pose = true;
+    result->pose = pose;
+    result->fitness = fitness.evaluate(pose);
+    return;
+  }
+  if (hypotheses_.empty()) {
+    result->status = LocalizationStatus::kNeedMoreData;
+    return;
+  }
+  result->status = LocalizationStatus::kUnverified;
+  result->has_pose = true;
+  result->pose = hypotheses_.front().pose;
+  result->fitness = hypotheses_.front().score_m;
+}
+
+void GlobalLocalizer::update_hypotheses(const ScanFitness& fitness, const Pose2& delta,
+                                        int64_t* evaluations) {
+  const GlobalSearchConfig& global = config_.global;
+  RefinementConfig refinement;
+  refinement.iterations = global.refine_iterations;
+  refinement.initial_step_m = 0.05;
+  refinement.initial_step_rad = 0.02;
+  std::vector<Tracked> kept;
+  kept.reserve(hypotheses_.size());
+  for (Tracked t : hypotheses_) {
+    const Pose2 predicted = t.pose * delta;
+    Hypothesis h{predicted, fitness.evaluate(predicted)};
+    ++*evaluations;
+    h = refine_pose(fitness, h, refinement, evaluations);
+    // The ALM check of section 2.3: the refined motion must agree with the odometry.
+    if (!check_motion(t.pose, h.pose, delta, config_.alm).passed) continue;
+    if (!std::isfinite(h.fitness)) continue;
+    t.pose = h.pose;
+    t.score_m = (1.0 - global.score_smoothing) * t.score_m + global.score_smoothing * h.fitness;
+    ++t.age_scans;
+    t.travelled_m += delta.translation_norm();
+    t.rotated_rad += std::abs(delta.theta);
+    // Two hypotheses that converged onto one pose: keep the older (it is first).
+    const bool duplicate = std::any_of(kept.begin(), kept.end(), [&](const Tracked& k) {
+      return same_place(k.pose, t.pose, global);
+    });
+    if (!duplicate) kept.push_back(t);
+  }
+  hypotheses_ = std::move(kept);
+  std::stable_sort(hypotheses_.begin(), hypotheses_.end(),
+                   [](const Tracked& a, const Tracked& b) { return a.score_m < b.score_m; });
+  if (!hypotheses_.empty()) {
+    const double limit = std::max(hypotheses_.front().score_m, kScoreFloorM) * global.drop_ratio;
+    std::erase_if(hypotheses_, [limit](const Tracked& t) { return t.score_m > limit; });
+  }
+}
+
+void GlobalLocalizer::add_hypotheses(const std::vector<Hypothesis>& found) {
+  const GlobalSearchConfig& global = config_.global;
+  for (const Hypothesis& h : found) {
+    if (!std::isfinite(h.fitness)) continue;
+    const bool known = std::any_of(hypotheses_.begin(), hypotheses_.end(), [&](const Tracked& t) {
+      return same_place(t.pose, h.pose, global);
+    });
+    if (known) continue;
+    Tracked t;
+    t.pose = h.pose;
+    t.score_m = h.fitness;
+    hypotheses_.push_back(t);
+  }
+  std::stable_sort(hypotheses_.begin(), hypotheses_.end(),
+                   [](const Tracked& a, const Tracked& b) { return a.score_m < b.score_m; });
+  if (static_cast<int>(hypotheses_.size()) > global.max_hypotheses) {
+    hypotheses_.resize(static_cast<size_t>(global.max_hypotheses));
+  }
+}
+
+const GlobalLocalizer::Tracked* GlobalLocalizer::fix_candidate() const {
+  if (hypotheses_.empty()) return nullptr;
+  const GlobalSearchConfig& global = config_.global;
+  const Tracked& best = hypotheses_.front();  // sorted by score
+  if (best.age_scans < global.min_scans) return nullptr;
+  if (best.travelled_m < global.min_travel_m && best.rotated_rad < global.min_rotation_rad) {
+    return nullptr;
+  }
+  if (best.searches_survived < global.min_searches) return nullptr;
+  if (best.score_m > global.max_fix_fitness_m) return nullptr;
+  const double rival_limit = std::max(best.score_m, kScoreFloorM) * global.ambiguity_ratio;
+  for (size_t i = 1; i < hypotheses_.size(); ++i) {
+    if (hypotheses_[i].score_m <= rival_limit) return nullptr;
+  }
+  return &best;
+}
+
+Status GlobalLocalizer::start_tracker(const Pose2& pose, const Scan& scan) {
+  if (config_.global.tracker == GlobalTracker::kAlm) {
+    alm_tracker_->reset();
+    static_cast<AlmLocalizer*>(alm_tracker_.get())->start_tracking(pose);
+    tracker_ = alm_tracker_.get();
+    tracking_ = true;
+    return Status::Ok();
+  }
+  LocalizationResult ignored;
+  return start_mcl(pose, scan, &ignored);
+}
+
+Status GlobalLocalizer::start_mcl(const Pose2& pose, const Scan& scan, LocalizationResult* result) {
+  LocalizerConfig mcl = tracker_config(config_);
+  mcl.optimizer.kind = OptimizerKind::kMcl;
+  mcl.mcl.global_localization = false;
+  mcl.initial_pose = pose;
+  std::unique_ptr<NearestWallDistance> distance;
+  if (const auto* field = dynamic_cast<const DistanceField*>(distance_.get())) {
+    distance = std::make_unique<DistanceField>(*field);  // a copy: no second EDT
+  } else {
+    auto made = make_nearest_wall_distance(map_, mcl.distance);
+    if (!made.ok()) return make_error("map: " + made.error());
+    distance = std::move(made).value();
+  }
+  mcl_tracker_ =
+      std::make_unique<MonteCarloLocalizer>(mcl, std::move(distance), make_search_space(map_));
+  // The filter's first update weighs this scan at the fix (amcl weighs its first scan at once).
+  *result = mcl_tracker_->process(scan, Pose2());
+  tracker_ = mcl_tracker_.get();
+  tracking_ = true;
+  return Status::Ok();
+}
+
+}  // namespace psoloc

@@ -1,0 +1,147 @@
+// GlobalLocalizer on synthetic building-scale wall maps: it finds the pose in an
+// asymmetric multi-room building, and never verifies a pose in a symmetric one.
+
+#include "core/localize/global_localizer.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "core/io/localizer_config_yaml.h"
+#include "core/localize/make_localizer.h"
+#include "core/sim/lidar_layout.h"
+#include "core/sim/lidar_simulator.h"
+#include "tests/support/building_maps.h"
+#include "tests/support/pose_matchers.h"
+
+namespace psoloc {
+namespace {
+
+using ::psoloc::testing::multi_room_building;
+using ::psoloc::testing::PoseNear;
+using ::psoloc::testing::symmetric_room;
+
+struct Step {
+  Pose2 truth;
+  LocalizationResult result;
+};
+
+// Drives `path_length` steps of `step` from `start` (exact odometry) through the
+// localizer, one FLASER-like scan per step.
+std::vector<Step> drive(Localizer& localizer, const WallMap& map, const Pose2& start,
+                        const Pose2& step, int steps) {
+  const RayWorld world = RayWorld::from_walls(map);
+  const LidarLayout layout = flaser180_lidar_layout();
+  std::vector<Step> out;
+  Pose2 pose = start;
+  for (int i = 0; i < steps; ++i) {
+    const Pose2 delta = i == 0 ? Pose2() : step;
+    if (i > 0) pose = pose * step;
+    const Scan scan = simulate_scan(world, pose, layout, 0.2 * i);
+    out.push_back({pose, localizer.process(scan, delta)});
+  }
+  return out;
+}
+
+LocalizerConfig building_config(uint64_t seed) {
+  LocalizerConfig config = building_preset();
+  config.seed = seed;
+  return config;
+}
+
+TEST(GlobalLocalizer, BuildingPresetMakesAGlobalLocalizer) {
+  Result<std::unique_ptr<Localizer>> made =
+      make_localizer(Map(multi_room_building()), building_config(1));
+  ASSERT_TRUE(made.ok()) << made.error();
+  EXPECT_NE(dynamic_cast<GlobalLocalizer*>(made->get()), nullptr);
+}
+
+TEST(GlobalLocalizer, FindsThePoseInAMultiRoomBuilding) {
+  const WallMap map = multi_room_building();
+  for (uint64_t seed : {1u, 2u}) {
+    Result<std::unique_ptr<Localizer>> made = make_localizer(Map(map), building_config(seed));
+    ASSERT_TRUE(made.ok()) << made.error();
+    const std::vector<Step> steps =
+        drive(**made, map, Pose2(3.0, 3.0, 0.2), Pose2(0.1, 0.0, 0.01), 45);
+    int verified = 0;
+    for (const Step& s : steps) {
+      if (s.result.status != LocalizationStatus::kLocalized) continue;
+      ++verified;
+      // Never a verified pose off the truth.
+      EXPECT_THAT(s.result.pose, PoseNear(s.truth, 0.15, 0.05)) << "seed " << seed;
+      EXPECT_TRUE(s.result.has_pose);
+    }
+    EXPECT_GT(verified, 20) << "seed " << seed << ": no fix within 45 scans";
+  }
+}
+
+TEST(GlobalLocalizer, NeverVerifiesAPoseInASymmetricRoom) {
+  const WallMap map = symmetric_room();
+  for (uint64_t seed : {1u, 2u, 3u}) {
+    Result<std::unique_ptr<Localizer>> made = make_localizer(Map(map), building_config(seed));
+    ASSERT_TRUE(made.ok()) << made.error();
+    const std::vector<Step> steps =
+        drive(**made, map, Pose2(3.0, 2.0, 0.3), Pose2(0.1, 0.0, 0.02), 50);
+    bool had_guess = false;
+    for (const Step& s : steps) {
+      // The two 180-deg twins explain every scan equally well: verifying either
+      // one would be a coin toss, so nothing may be verified.
+      EXPECT_NE(s.result.status, LocalizationStatus::kLocalized)
+          << "seed " << seed << ": verified (" << s.result.pose.x << ", " << s.result.pose.y << ", "
+          << s.result.pose.theta << "), truth (" << s.truth.x << ", " << s.truth.y << ", "
+          << s.truth.theta << ")";
+      had_guess = had_guess || s.result.has_pose;
+    }
+    EXPECT_TRUE(had_guess) << "the search found no hypothesis at all";
+  }
+}
+
+TEST(GlobalLocalizer, StartTrackingSkipsTheSearch) {
+  const WallMap map = multi_room_building();
+  Result<std::unique_ptr<GlobalLocalizer>> made =
+      GlobalLocalizer::create(Map(map), building_config(4));
+  ASSERT_TRUE(made.ok()) << made.error();
+  const Pose2 start(14.0, 5.0, 1.0);
+  (*made)->start_tracking(start * Pose2(0.1, 0.0, 0.0).inverse());
+  const RayWorld world = RayWorld::from_walls(map);
+  const Scan scan = simulate_scan(world, start, flaser180_lidar_layout());
+  const LocalizationResult r = (*made)->process(scan, Pose2(0.1, 0.0, 0.0));
+  EXPECT_EQ(r.status, LocalizationStatus::kLocalized);
+  EXPECT_THAT(r.pose, PoseNear(start, 0.05, 0.02));
+  EXPECT_TRUE((*made)->localized());
+}
+
+TEST(GlobalLocalizer, RejectsABadConfigNamingTheField) {
+  LocalizerConfig config = building_config(1);
+  config.global.seeds = 0;
+  Result<std::unique_ptr<Localizer>> made = make_localizer(Map(multi_room_building()), config);
+  ASSERT_FALSE(made.ok());
+  EXPECT_THAT(made.error(), ::testing::HasSubstr("global.seeds"));
+  config = building_config(1);
+  config.optimizer.kind = OptimizerKind::kOdometry;
+  EXPECT_FALSE(GlobalLocalizer::create(Map(multi_room_building()), config).ok());
+}
+
+TEST(GlobalLocalizer, ConfigYamlRoundTripsTheGlobalKeys) {
+  Result<LocalizerConfig> parsed = parse_localizer_config(
+      "preset: building\nglobal:\n  seeds: 77\n  tracker: mcl\n  min_rotation_deg: 30\n",
+      "test.yaml", default_preset());
+  ASSERT_TRUE(parsed.ok()) << parsed.error();
+  EXPECT_TRUE(parsed->global.enabled);
+  EXPECT_EQ(parsed->global.seeds, 77);
+  EXPECT_EQ(parsed->global.tracker, GlobalTracker::kMcl);
+  EXPECT_NEAR(parsed->global.min_rotation_rad, deg_to_rad(30.0), 1e-12);
+  Result<LocalizerConfig> again = parse_localizer_config(to_yaml(*parsed), "dump", paper_preset());
+  ASSERT_TRUE(again.ok()) << again.error();
+  EXPECT_EQ(again->global.seeds, 77);
+  EXPECT_EQ(again->global.tracker, GlobalTracker::kMcl);
+  Result<LocalizerConfig> bad =
+      parse_localizer_config("global:\n  tracker: bogus\n", "bad.yaml", default_preset());
+  ASSERT_FALSE(bad.ok());
+  EXPECT_THAT(bad.error(), ::testing::HasSubstr("global.tracker"));
+}
+
+}  // namespace
+}  // namespace psoloc
