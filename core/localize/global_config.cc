@@ -1,6 +1,7 @@
 #include "core/localize/global_config.h"
 
 #include <cmath>
+#include <cstdint>
 #include <initializer_list>
 
 #include "core/common/field_rule.h"
@@ -20,6 +21,9 @@ std::string to_string(GlobalTracker tracker) {
 Status validate(const GlobalSearchConfig& c) {
   const auto pos = [](double v) { return std::isfinite(v) && v > 0.0; };
   const auto nonneg = [](double v) { return std::isfinite(v) && v >= 0.0; };
+  // In 64 bits: both factors may be any int here (checked below), and their int
+  // product would overflow.
+  const int64_t swarm = int64_t{c.seeds} * int64_t{c.copies_per_seed};
   const std::initializer_list<Status> checks = {
       require_rule(c.seed_samples >= 1 && c.seed_samples <= 10'000'000, "global.seed_samples",
                    c.seed_samples, "in [1, 10000000]"),
@@ -27,9 +31,8 @@ Status validate(const GlobalSearchConfig& c) {
                    "in [1, seed_samples]"),
       require_rule(c.copies_per_seed >= 1 && c.copies_per_seed <= 100, "global.copies_per_seed",
                    c.copies_per_seed, "in [1, 100]"),
-      require_rule(c.seeds * c.copies_per_seed >= 2 && c.seeds * c.copies_per_seed <= 100000,
-                   "global.seeds * global.copies_per_seed", c.seeds * c.copies_per_seed,
-                   "in [2, 100000]"),
+      require_rule(swarm >= 2 && swarm <= 100000, "global.seeds * global.copies_per_seed",
+                   static_cast<double>(swarm), "in [2, 100000]"),
       require_rule(nonneg(c.seed_jitter_m), "global.seed_jitter_m", c.seed_jitter_m, ">= 0"),
       require_rule(nonneg(c.seed_jitter_rad), "global.seed_jitter_rad", c.seed_jitter_rad, ">= 0"),
       require_rule(c.iterations >= 0 && c.iterations <= 10000, "global.iterations", c.iterations,

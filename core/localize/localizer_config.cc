@@ -51,6 +51,12 @@ LocalizerConfig default_preset() {
   config.fitness.truncate_m = 0.5;
   config.distance.mode = DistanceMode::kDistanceField;
   config.refinement.iterations = 12;
+  // Stop once the best fitness has gained < 0.1 mm in 15 iterations: the refinement
+  // polishes the end point anyway. On the bundled room (20 seeds x 7 poses, pcL 1 %)
+  // the errors and traps are unchanged while the compute per scan drops ~25 %, which
+  // is what lets one 2-core server carry 100 robots at 6.25 Hz (docs/reliability.md).
+  config.optimizer.stopping.stall_iterations = 15;
+  config.optimizer.stopping.stall_tolerance = 1e-4;
   return config;
 }
 
@@ -63,6 +69,7 @@ LocalizerConfig building_preset() {
   config.tracking.window_rad = 0.2;
   config.optimizer.pso.population = 40;
   config.optimizer.stopping.max_iterations = 30;
+  config.optimizer.stopping.stall_iterations = 0;  // measured on real logs without it
   config.beams.max_beams_per_laser = 60;
   // Continuous tracking with a motion prior: every scan after the fix gets a pose,
   // and a corridor cannot slide the track off (full Intel: relation error 2.5 cm,

@@ -135,14 +135,14 @@ v1::SessionConfig::Tracking tracking_to_proto(const TrackingConfig& t) {
 
 void tracking_from_proto(const v1::SessionConfig::Tracking& p, Overrider& o, TrackingConfig& t) {
   o.present(p.has_continuous(), p.continuous(), &t.continuous);
-  o.present(p.has_lost_after_reanchors(), p.lost_after_reanchors(),
-            "tracking.lost_after_reanchors", &t.lost_after_reanchors);
+  o.present(p.has_lost_after_reanchors(), p.lost_after_reanchors(), "tracking.lost_after_reanchors",
+            &t.lost_after_reanchors);
   o.present(p.has_lost_fitness(), p.lost_fitness(), "tracking.lost_fitness", &t.lost_fitness_m);
   o.present(p.has_max_repeats(), p.max_repeats(), "tracking.max_repeats", &t.max_repeats);
   o.present(p.has_prior_weight(), p.prior_weight(), "tracking.prior_weight", &t.prior_weight_m);
   o.present(p.has_prior_sigma(), p.prior_sigma(), "tracking.prior_sigma", &t.prior_sigma_m);
-  o.present(p.has_prior_sigma_rotation(), p.prior_sigma_rotation(),
-            "tracking.prior_sigma_rotation", &t.prior_sigma_rad);
+  o.present(p.has_prior_sigma_rotation(), p.prior_sigma_rotation(), "tracking.prior_sigma_rotation",
+            &t.prior_sigma_rad);
   o.present(p.has_start_from_initial_pose(), p.start_from_initial_pose(),
             &t.start_from_initial_pose);
 }
@@ -212,8 +212,7 @@ void global_from_proto(const v1::SessionConfig::GlobalSearch& p, Overrider& o,
   o.present(p.has_separation(), p.separation(), "global.separation", &g.separation_m);
   o.present(p.has_separation_rotation(), p.separation_rotation(), "global.separation_rotation",
             &g.separation_rad);
-  o.present(p.has_max_hypotheses(), p.max_hypotheses(), "global.max_hypotheses",
-            &g.max_hypotheses);
+  o.present(p.has_max_hypotheses(), p.max_hypotheses(), "global.max_hypotheses", &g.max_hypotheses);
   o.present(p.has_refine_iterations(), p.refine_iterations(), "global.refine_iterations",
             &g.refine_iterations);
   o.present(p.has_score_smoothing(), p.score_smoothing(), "global.score_smoothing",
@@ -302,6 +301,9 @@ v1::SessionConfig to_proto(const LocalizerConfig& c) {
   const OptimizerConfig& o = c.optimizer;
   p.set_optimizer(to_proto(o.kind));
   p.set_population(to_u32(selected_population(o)));
+  p.set_pso_population(to_u32(o.pso.population));
+  p.set_ga_population(to_u32(o.ga.population));
+  p.set_geo_population(to_u32(o.geo.population));
   p.set_iterations(to_u32(o.stopping.max_iterations));
   p.set_pso_inertia(o.pso.inertia);
   p.set_pso_cognitive(o.pso.cognitive);
@@ -402,6 +404,9 @@ Result<LocalizerConfig> from_proto(const v1::SessionConfig& p) {
   int population = 0;
   o.plain(p.population(), "population", &population);
   if (population != 0) opt.pso.population = opt.ga.population = opt.geo.population = population;
+  o.present(p.has_pso_population(), p.pso_population(), "pso_population", &opt.pso.population);
+  o.present(p.has_ga_population(), p.ga_population(), "ga_population", &opt.ga.population);
+  o.present(p.has_geo_population(), p.geo_population(), "geo_population", &opt.geo.population);
   o.plain(p.iterations(), "iterations", &opt.stopping.max_iterations);
   o.plain(p.pso_inertia(), "pso_inertia", &opt.pso.inertia);
   o.plain(p.pso_cognitive(), "pso_cognitive", &opt.pso.cognitive);
@@ -530,6 +535,13 @@ Result<LocalizerConfig> from_proto(const v1::SessionConfig& p) {
 
   if (!o.error().empty()) return make_error(o.error());
   if (Status s = validate(c); !s.ok()) return make_error("config: " + s.error());
+  // The core checks MclConfig when it builds an MCL localizer; check it here when it
+  // will be used so CreateSession, not the first scan, reports it.
+  const bool uses_mcl = opt.kind == OptimizerKind::kMcl ||
+                        (c.global.enabled && c.global.tracker == GlobalTracker::kMcl);
+  if (uses_mcl) {
+    if (Status s = validate(c.mcl); !s.ok()) return make_error("config: " + s.error());
+  }
   return c;
 }
 

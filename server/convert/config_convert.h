@@ -16,9 +16,8 @@
 namespace psoloc {
 
 // Every field set explicitly (preset left empty), so from_proto(to_proto(c))
-// reproduces c. Not carried: record_swarm (a server never records swarms), the
-// per-algorithm populations of the optimizers not selected (population is that of
-// the selected optimizer; from_proto sets it on all three).
+// reproduces c. Not carried: record_swarm (a server never records swarms).
+// population is that of the selected optimizer; pso_/ga_/geo_population carry all three.
 v1::SessionConfig to_proto(const LocalizerConfig& config);
 
 // Errors name the field: "config.pso_inertia is NaN", "config.preset is 'fast',

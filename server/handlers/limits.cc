@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <utility>
+
 #include "server/convert/map_convert.h"
 #include "server/convert/scan_convert.h"
 
@@ -39,9 +41,17 @@ grpc::Status check_scan_limits(const v1::Scan& scan, const ServerLimits& limits,
 }
 
 grpc::Status check_config_limits(const v1::SessionConfig& config, const ServerLimits& limits) {
-  if (config.population() > limits.max_population) {
-    return exhausted(fmt::format("config.population is {}, the server allows {}",
-                                 config.population(), limits.max_population));
+  const std::pair<const char*, uint32_t> populations[] = {
+      {"population", config.population()},
+      {"pso_population", config.pso_population()},
+      {"ga_population", config.ga_population()},
+      {"geo_population", config.geo_population()},
+  };
+  for (const auto& [name, population] : populations) {
+    if (population > limits.max_population) {
+      return exhausted(fmt::format("config.{} is {}, the server allows {}", name, population,
+                                   limits.max_population));
+    }
   }
   if (config.iterations() > limits.max_iterations) {
     return exhausted(fmt::format("config.iterations is {}, the server allows {}",

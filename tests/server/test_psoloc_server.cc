@@ -189,6 +189,16 @@ TEST(PsolocServer, BadInputsGetPreciseCodesAndTheServerKeepsServing) {
          return s;
        },
        grpc::StatusCode::RESOURCE_EXHAUSTED, "config.population is 100000, the server allows 500"},
+      {"per-optimizer population over limit",
+       [&] {
+         grpc::Status s;
+         v1::SessionConfig config;
+         config.set_ga_population(100000);
+         h.create_session("room", &s, config);
+         return s;
+       },
+       grpc::StatusCode::RESOURCE_EXHAUSTED,
+       "config.ga_population is 100000, the server allows 500"},
       {"malformed session id",
        [&] {
          grpc::Status s;

@@ -144,6 +144,7 @@ TEST(AlmLocalizer, SameSeedSameResultDifferentSeedDifferentSearch) {
 TEST(AlmLocalizer, WithoutAlmEveryScanGetsOnePlainRun) {
   LocalizerConfig config = default_preset();
   config.alm.enabled = false;
+  config.optimizer.stopping.stall_iterations = 0;  // all Ni iterations, to count them
   auto localizer = localizer_for(config);
   const LocalizationResult r = localizer->process(scan_at(bundled_m_poses()[2]), Pose2());
   EXPECT_EQ(r.status, LocalizationStatus::kLocalized);

@@ -119,6 +119,12 @@ TEST(GlobalLocalizer, RejectsABadConfigNamingTheField) {
   Result<std::unique_ptr<Localizer>> made = make_localizer(Map(multi_room_building()), config);
   ASSERT_FALSE(made.ok());
   EXPECT_THAT(made.error(), ::testing::HasSubstr("global.seeds"));
+  // Factors whose int product would overflow are an error, not undefined behaviour.
+  config = building_config(1);
+  config.global.seed_samples = 10'000'000;
+  config.global.seeds = 2'000'000;
+  config.global.copies_per_seed = 2'000'000'000;
+  EXPECT_FALSE(make_localizer(Map(multi_room_building()), config).ok());
   config = building_config(1);
   config.optimizer.kind = OptimizerKind::kOdometry;
   EXPECT_FALSE(GlobalLocalizer::create(Map(multi_room_building()), config).ok());
