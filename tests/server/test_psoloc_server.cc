@@ -10,8 +10,6 @@
 #include <sstream>
 #include <thread>
 
-#include <grpcpp/generic/generic_stub.h>
-
 #include "core/sim/bundled_workspace.h"
 #include "core/sim/lidar_layout.h"
 #include "core/sim/lidar_simulator.h"
@@ -19,6 +17,7 @@
 #include "server/convert/map_convert.h"
 #include "server/convert/pose_convert.h"
 #include "server/convert/scan_convert.h"
+#include "tests/server/health_check.h"
 #include "tests/server/server_test_support.h"
 #include "tests/support/pose_matchers.h"
 
@@ -31,28 +30,6 @@ using testing::Gate;
 using testing::localize_request;
 using testing::room_map;
 using testing::ServerHarness;
-
-// grpc.health.v1.Health/Check for service "" via a generic call; returns the
-// HealthCheckResponse status (1 = SERVING) or -1.
-int health_status(const std::shared_ptr<grpc::Channel>& channel, grpc::Status* status) {
-  grpc::GenericStub stub(channel);
-  grpc::ClientContext context;
-  context.set_deadline(std::chrono::system_clock::now() + std::chrono::seconds(10));
-  grpc::Slice empty_message(std::string{});  // HealthCheckRequest{service: ""}
-  grpc::ByteBuffer request(&empty_message, 1);
-  grpc::ByteBuffer response;
-  std::promise<grpc::Status> done;
-  stub.UnaryCall(&context, "/grpc.health.v1.Health/Check", grpc::StubOptions(), &request, &response,
-                 [&](grpc::Status s) { done.set_value(s); });
-  *status = done.get_future().get();
-  if (!status->ok()) return -1;
-  std::vector<grpc::Slice> slices;
-  (void)response.Dump(&slices);
-  std::string bytes;
-  for (const grpc::Slice& s : slices)
-    bytes.append(reinterpret_cast<const char*>(s.begin()), s.size());
-  return bytes.size() == 2 && bytes[0] == 0x08 ? bytes[1] : -1;
-}
 
 grpc::Status localize_once_status(ServerHarness& h, const v1::LocalizeOnceRequest& request,
                                   v1::LocalizeOnceResponse* response = nullptr) {
@@ -450,7 +427,7 @@ TEST(PsolocServer, BearerTokenGuardsEveryRpcButHealth) {
             grpc::StatusCode::UNAUTHENTICATED);
   EXPECT_EQ(h.put_map(room_map()).error_code(), grpc::StatusCode::UNAUTHENTICATED);
   grpc::Status health;
-  EXPECT_EQ(health_status(h.channel(), &health), 1) << health.error_message();
+  EXPECT_EQ(testing::health_check(h.channel(), &health), 1) << health.error_message();
 }
 
 TEST(TokenAuth, ConstantTimeEqual) {

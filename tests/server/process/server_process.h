@@ -12,11 +12,11 @@
 #include <string>
 #include <vector>
 
-#include <grpcpp/generic/generic_stub.h>
 #include <grpcpp/grpcpp.h>
 
 #include "psoloc/v1/map_service.grpc.pb.h"
 #include "psoloc/v1/session_service.grpc.pb.h"
+#include "tests/server/health_check.h"
 #include "tests/support/child_process.h"
 
 namespace psoloc::testing {
@@ -93,29 +93,6 @@ inline std::chrono::system_clock::time_point deadline_in(double seconds) {
   return std::chrono::system_clock::now() +
          std::chrono::duration_cast<std::chrono::system_clock::duration>(
              std::chrono::duration<double>(seconds));
-}
-
-// grpc.health.v1.Health/Check for the whole server through a generic stub (no
-// health proto in the build): the ServingStatus (1 = SERVING), -1 on failure.
-inline int health_check(const std::shared_ptr<grpc::Channel>& channel, grpc::Status* status) {
-  grpc::GenericStub stub(channel);
-  grpc::ClientContext context;
-  context.set_deadline(deadline_in(10));
-  grpc::Slice empty_message(std::string{});  // HealthCheckRequest{service: ""}
-  grpc::ByteBuffer request(&empty_message, 1);
-  grpc::ByteBuffer response;
-  std::promise<grpc::Status> done;
-  stub.UnaryCall(&context, "/grpc.health.v1.Health/Check", grpc::StubOptions(), &request, &response,
-                 [&](grpc::Status s) { done.set_value(s); });
-  *status = done.get_future().get();
-  if (!status->ok()) return -1;
-  std::vector<grpc::Slice> slices;
-  (void)response.Dump(&slices);
-  std::string bytes;
-  for (const grpc::Slice& s : slices) {
-    bytes.append(reinterpret_cast<const char*>(s.begin()), s.size());
-  }
-  return bytes.size() == 2 && bytes[0] == 0x08 ? bytes[1] : -1;
 }
 
 }  // namespace psoloc::testing
