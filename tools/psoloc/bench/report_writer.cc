@@ -67,10 +67,16 @@ void ReportWriter::losses_section(const std::string& heading_text) {
       } else {
         items.append(", ");
       }
-      items.append(loss.row.empty() ? loss.what : loss.row);
+      // A row's key cells are joined with commas, so each row is bracketed.
+      if (loss.row.empty()) {
+        items.append(loss.what);
+      } else {
+        items.append("(").append(loss.row).append(")");
+      }
     }
     text.append("- **").append(column).append("** does NOT beat the paper in ");
-    text.append(std::to_string(count)).append(" rows: ").append(items).append(".\n");
+    text.append(std::to_string(count)).append(count == 1 ? " row: " : " rows: ");
+    text.append(items).append(".\n");
   }
   paragraph(text);
 }

@@ -32,6 +32,7 @@ std::string cell_key(const Cell& c) {
 std::string explain_loss(const Cell& cell, const std::string& preset,
                          const std::vector<PoseError>& errors, const std::vector<int>& repeats) {
   if (errors.empty()) return "";
+  double total_share = 0.0;
   double trapped_share = 0.0;
   double repeat_share = 0.0;
   double trapped_cm = 0.0;
@@ -42,6 +43,7 @@ std::string explain_loss(const Cell& cell, const std::string& preset,
     const PoseError& e = errors[i];
     const double sum = 100.0 * e.dx_m + 100.0 * e.dy_m + rad_to_deg(e.dtheta_rad);
     repeat_share += repeats[i];
+    total_share += sum + repeats[i];
     if (!is_trapped(e)) continue;
     ++trapped;
     trapped_share += sum + repeats[i];
@@ -61,11 +63,23 @@ std::string explain_loss(const Cell& cell, const std::string& preset,
     text += ", and they are off by a mean " + fixed(trapped_cm / trapped, 1) + " cm (max " +
             fixed(max_trapped_cm, 1) + " cm) and " + fixed(trapped_deg / trapped, 1) + " deg";
   }
-  text += ". Eq. (4) moves each corner by up to pcc % of its own coordinates, here up to " +
-          fixed(cell.pcc / 100.0 * max_coord * 100.0, 0) +
-          " cm at the corner farthest from the base frame (the lower-left corner of our "
-          "reconstruction; the paper does not say where its origin is), so the best fit of the "
-          "perturbed room to the unperturbed map is itself off.";
+  // The cause follows from the numbers: when the trapped poses carry most of the
+  // pooled Q_e the optimizer (and its check) is to blame; otherwise the loss is the
+  // small, systematic misfit that Eq. (4) builds into every pose.
+  if (trapped > 0 && trapped_share > 0.5 * total_share) {
+    text +=
+        ". Most of the loss is the trapped poses: the optimizer converged to a wrong basin "
+        "and the ALM check let the estimate through or ran out of reruns, so those poses are "
+        "metres off and dominate the mean.";
+  } else {
+    text +=
+        ". The trapped poses do not explain it: Eq. (4) moves each corner by up to pcc % of "
+        "its own coordinates, here up to " +
+        fixed(cell.pcc / 100.0 * max_coord * 100.0, 0) +
+        " cm at the corner farthest from the base frame (the lower-left corner of our "
+        "reconstruction; the paper does not say where its origin is), so the best fit of the "
+        "perturbed room to the unperturbed map is itself off by centimetres at every pose.";
+  }
   return text;
 }
 

@@ -82,7 +82,8 @@ std::string machine_line() {
 ReportTable maps_table(const std::vector<LogResults>& logs) {
   ReportTable t{std::string(kAssetDir) + "/maps",
                 {"log", "raw scans used", "grid cells", "resolution [m]", "free area [m^2]",
-                 "referenced scans", "max odometry gap to a referenced scan [m]", "map build [s]"},
+                 "referenced scans", "trusted reference (spread <= 0.25 m, 5 deg)",
+                 "reference spread p90 [m]", "reference spread p90 [deg]", "map build [s]"},
                 {}};
   for (const LogResults& r : logs) {
     const OccupancyGrid& g = r.data.map;
@@ -90,13 +91,24 @@ ReportTable maps_table(const std::vector<LogResults>& logs) {
     for (int8_t c : g.cells) free += c >= 0 && c <= g.free_threshold;
     const size_t referenced =
         static_cast<size_t>(std::count(r.data.referenced.begin(), r.data.referenced.end(), true));
-    t.rows.push_back(
-        {r.data.name, std::to_string(r.data.log.scans.size()),
-         std::to_string(g.width) + " x " + std::to_string(g.height), fixed(g.resolution_m, 3),
-         fixed(static_cast<double>(free) * g.resolution_m * g.resolution_m, 0),
-         std::to_string(referenced),
-         fixed(*std::max_element(r.data.reference_gap_m.begin(), r.data.reference_gap_m.end()), 3),
-         fixed(r.data.map_build_s, 2)});
+    size_t trusted = 0;
+    std::vector<double> spread_m, spread_deg;
+    for (size_t i = 0; i < r.data.reference.size(); ++i) {
+      trusted += reference_trusted(r.data, i, PoseTolerance{});
+      if (std::isfinite(r.data.reference_spread_m[i])) {
+        spread_m.push_back(r.data.reference_spread_m[i]);
+        spread_deg.push_back(rad_to_deg(r.data.reference_spread_rad[i]));
+      }
+    }
+    t.rows.push_back({r.data.name, std::to_string(r.data.log.scans.size()),
+                      std::to_string(g.width) + " x " + std::to_string(g.height),
+                      fixed(g.resolution_m, 3),
+                      fixed(static_cast<double>(free) * g.resolution_m * g.resolution_m, 0),
+                      std::to_string(referenced),
+                      percent(static_cast<double>(trusted) /
+                              static_cast<double>(std::max<size_t>(1, r.data.reference.size()))),
+                      fixed(quantile(spread_m, 0.9), 3), fixed(quantile(spread_deg, 0.9), 2),
+                      fixed(r.data.map_build_s, 2)});
   }
   return t;
 }
@@ -191,7 +203,7 @@ ReportTable global_table(const std::vector<LogResults>& logs) {
 Status write_trials_csv(const std::filesystem::path& path, const std::vector<LogResults>& logs) {
   std::ofstream out(path);
   out << "log,method,start_scan,outcome,success,fixed,wrong_fix,wrong_later,scans_to_fix,"
-         "fix_compute_ms,fix_error_m,fix_error_deg,correct_after\n";
+         "fix_compute_ms,fix_error_m,fix_error_deg,correct_after,fix_judged,judged_after\n";
   for (const LogResults& r : logs) {
     for (const GlobalRun& run : r.global) {
       for (const GlobalTrial& g : run.trials) {
@@ -199,7 +211,7 @@ Status write_trials_csv(const std::filesystem::path& path, const std::vector<Log
             << csv_field(g.outcome) << ',' << g.success << ',' << g.fixed << ',' << g.wrong_fix
             << ',' << g.wrong_later << ',' << g.scans_to_fix << ',' << fixed(g.fix_compute_ms, 1)
             << ',' << fixed(g.fix_error_m, 4) << ',' << fixed(rad_to_deg(g.fix_error_rad), 3) << ','
-            << g.correct_after << '\n';
+            << g.correct_after << ',' << g.fix_judged << ',' << g.judged_after << '\n';
       }
     }
   }
@@ -323,9 +335,13 @@ Result<RealBenchSummary> run_real_bench(const RealBenchOptions& options) {
       "`psoloc map build` does, so the map is in the frame of the reference poses. **Logs.** "
       "The raw Kümmerle benchmark logs (`<log>.clf.xz`): real odometry, 180-beam FLASER scans, "
       "the no-return value as range_max. **Reference.** `reference_poses/<log>.gfs_reference.txt` "
-      "holds the GMapping pose of the scans GMapping processed only; every other scan i takes "
-      "the nearest referenced scan j (by index) moved by the raw odometry: ref(i) = ref(j) * "
-      "odom(j)^-1 * odom(i). The maps table gives the largest such odometry gap.");
+      "holds the GMapping pose of the scans GMapping processed only. A scan i between referenced "
+      "scans j0 < i < j1 gets the raw odometry extrapolated forward from j0 and backward from "
+      "j1, blended by the odometry motion done since j0; their disagreement (the spread) says "
+      "how far the odometry can be trusted there (on aces it slips by 5-7 deg in one turn on "
+      "the spot). Poses are judged only on scans whose spread is at most half the tolerance "
+      "(0.25 m, 5 deg), the trusted column of the maps table; on the others a session only has "
+      "to report a pose.");
   report.heading(2, "Maps");
   report.table(maps_table(logs));
   if (options.tracking) {
@@ -353,7 +369,8 @@ Result<RealBenchSummary> run_real_bench(const RealBenchOptions& options) {
         "one of the next " +
         std::to_string(global.follow_scans) +
         " scans reports a pose within "
-        "that tolerance. Wrong fix: the first verified pose is outside it. Wrong verified later: "
+        "that tolerance (judged on the scans with a trusted reference, see Reference above). "
+        "Wrong fix: the first verified pose is outside it. Wrong verified later: "
         "a verified pose in the follow-up window outside it. No fix: nothing verified within " +
         std::to_string(global.max_acquisition_scans) +
         " scans. CPU to fix: the thread CPU time of the localizer's process() calls (not wall "

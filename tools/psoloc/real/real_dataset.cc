@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <chrono>
-#include <limits>
 #include <optional>
 
 #include "core/mapping/occupancy_mapping.h"
+#include "tools/psoloc/real/reference_blend.h"
 
 namespace psoloc {
 
@@ -66,33 +66,27 @@ Result<RealDataset> load_real_dataset(const RealDatasetSpec& spec, const RealLoa
     }
   }
 
-  // Reference for every scan: nearest referenced scan by index, moved by odometry.
+  // Reference for every scan (reference_blend.h).
   const size_t n = data.log.scans.size();
   std::vector<std::optional<Pose2>> direct(n);
-  std::vector<size_t> referenced_indices;
+  std::vector<Pose2> odometry(n);
   for (size_t i = 0; i < n; ++i) {
     direct[i] = find_pose(*reference, data.log.scans[i].timestamp_s, 1e-5);
-    if (direct[i]) referenced_indices.push_back(i);
+    odometry[i] = data.log.scans[i].odometry;
   }
-  if (referenced_indices.empty()) {
-    return make_error(spec.reference.string() + ": no pose matches a scan of " + spec.raw.string());
-  }
-  data.reference.resize(n);
+  Result<BlendedReference> blended = blend_reference(direct, odometry);
+  if (!blended.ok()) return make_error(spec.reference.string() + ": " + blended.error());
+  data.reference = std::move(blended->pose);
+  data.reference_spread_m = std::move(blended->spread_m);
+  data.reference_spread_rad = std::move(blended->spread_rad);
   data.referenced.assign(n, false);
-  data.reference_gap_m.assign(n, 0.0);
-  size_t k = 0;  // referenced_indices[k] is the last one <= i, or the first
-  for (size_t i = 0; i < n; ++i) {
-    while (k + 1 < referenced_indices.size() && referenced_indices[k + 1] <= i) ++k;
-    size_t j = referenced_indices[k];
-    if (j <= i && k + 1 < referenced_indices.size() && referenced_indices[k + 1] - i < i - j) {
-      j = referenced_indices[k + 1];
-    }
-    const Pose2 motion = Pose2::between(data.log.scans[j].odometry, data.log.scans[i].odometry);
-    data.reference[i] = *direct[j] * motion;
-    data.referenced[i] = direct[i].has_value();
-    data.reference_gap_m[i] = motion.translation_norm();
-  }
+  for (size_t i = 0; i < n; ++i) data.referenced[i] = direct[i].has_value();
   return data;
+}
+
+bool reference_trusted(const RealDataset& data, size_t i, const PoseTolerance& tolerance) {
+  return data.reference_spread_m[i] <= 0.5 * tolerance.translation_m &&
+         data.reference_spread_rad[i] <= 0.5 * tolerance.rotation_rad;
 }
 
 }  // namespace psoloc

@@ -6,10 +6,9 @@
 // Kümmerle relations, and a reference pose for *every* raw scan.
 //
 // The reference (reference_poses/<log>.gfs_reference.txt) covers only the scans
-// GMapping processed (~1 per metre or 0.5 rad: 910 of 13 631 on Intel). Scan i
-// gets the pose of the nearest referenced scan j (by index) moved by the raw
-// odometry between them: ref(i) = ref(j) * odom(j)^-1 * odom(i). j is at most a
-// few tenths of a metre of travel away, where odometry drifts by millimetres.
+// GMapping processed (910 of 13 631 on Intel, 440 of 7374 on aces); every other
+// scan gets the odometry blend of reference_blend.h, and a spread that says how
+// far that can be trusted.
 
 #include <cstddef>
 #include <filesystem>
@@ -22,6 +21,12 @@
 #include "core/map/occupancy_grid.h"
 
 namespace psoloc {
+
+// A pose is correct within 0.5 m and 10 deg of the reference (issue 5).
+struct PoseTolerance {
+  double translation_m = 0.5;
+  double rotation_rad = 0.17453292519943295;
+};
 
 struct RealDatasetSpec {
   std::string name;                 // "intel", "aces"
@@ -37,13 +42,14 @@ RealDatasetSpec real_dataset_spec(const std::filesystem::path& data_dir, const s
 struct RealDataset {
   std::string name;
   OccupancyGrid map;
-  CarmenLog log;                        // raw log (possibly a slice)
-  std::vector<Pose2> odometry_deltas;   // odometry_deltas(log)
-  std::vector<Relation> relations;      // only pairs inside the slice
-  size_t relations_total = 0;           // pairs in the file
-  std::vector<Pose2> reference;         // one per log scan (see above)
-  std::vector<bool> referenced;         // true where the scan itself is in the reference file
-  std::vector<double> reference_gap_m;  // odometry travel to the referenced scan used
+  CarmenLog log;                             // raw log (possibly a slice)
+  std::vector<Pose2> odometry_deltas;        // odometry_deltas(log)
+  std::vector<Relation> relations;           // only pairs inside the slice
+  size_t relations_total = 0;                // pairs in the file
+  std::vector<Pose2> reference;              // one per log scan (see above)
+  std::vector<bool> referenced;              // true where the scan itself is in the reference file
+  std::vector<double> reference_spread_m;    // |forward - backward| translation (see above)
+  std::vector<double> reference_spread_rad;  // |forward - backward| heading
   double map_build_s = 0.0;
 };
 
@@ -51,6 +57,10 @@ struct RealLoadOptions {
   double map_resolution_m = 0.05;
   size_t max_scans = 0;  // 0 = the whole raw log (--quick uses a slice)
 };
+
+// True when scan i's reference is good enough to judge a pose at `tolerance`: its
+// spread is at most half the tolerance on both axes.
+bool reference_trusted(const RealDataset& data, size_t i, const PoseTolerance& tolerance);
 
 // Fails with the file's name when something is missing or malformed.
 Result<RealDataset> load_real_dataset(const RealDatasetSpec& spec, const RealLoadOptions& options);

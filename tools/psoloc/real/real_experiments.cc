@@ -181,7 +181,10 @@ Result<GlobalRun> run_global(const RealDataset& data, RealMethod method,
       const PoseError e = pose_error(r.pose, data.reference[k]);
       trial.fix_error_m = e.translation_m();
       trial.fix_error_rad = e.dtheta_rad;
-      trial.wrong_fix = !within(r.pose, data.reference[k], options.tolerance);
+      // Only a scan whose reference is trusted can judge a pose (real_dataset.h); an
+      // untrusted scan counts as correct when the session has a pose there.
+      trial.fix_judged = reference_trusted(data, k, options.tolerance);
+      trial.wrong_fix = trial.fix_judged && !within(r.pose, data.reference[k], options.tolerance);
       trial.outcome = trial.wrong_fix ? "wrong fix" : "success";
       // The session must stay correct for the next follow_scans scans (stop at the first miss).
       for (size_t j = k + 1; !trial.wrong_fix && j <= k + options.follow_scans; ++j) {
@@ -191,7 +194,10 @@ Result<GlobalRun> run_global(const RealDataset& data, RealMethod method,
         }
         const LocalizationResult f =
             timed_process(localizer, data.log.scans[j].scan, data.odometry_deltas[j]);
-        const bool ok = f.has_pose && within(f.pose, data.reference[j], options.tolerance);
+        const bool judged = reference_trusted(data, j, options.tolerance);
+        trial.judged_after += judged;
+        const bool ok =
+            f.has_pose && (!judged || within(f.pose, data.reference[j], options.tolerance));
         if (f.status == LocalizationStatus::kLocalized && f.has_pose && !ok) {
           trial.wrong_later = true;
         }

@@ -31,12 +31,6 @@ std::string to_string(RealMethod method);
 Result<LocalizerConfig> real_method_config(RealMethod method, uint64_t seed,
                                            const std::string& config_yaml = "");
 
-// A pose is correct within 0.5 m and 10 deg of the reference (issue 5).
-struct PoseTolerance {
-  double translation_m = 0.5;
-  double rotation_rad = 0.17453292519943295;
-};
-
 struct ScanRecord {
   LocalizationStatus status = LocalizationStatus::kNeedMoreData;
   bool has_pose = false;
@@ -80,6 +74,8 @@ struct GlobalTrial {
   double fix_error_m = 0.0;
   double fix_error_rad = 0.0;
   size_t correct_after = 0;  // consecutive correct scans after the fix
+  bool fix_judged = false;   // the fix scan's reference is trusted (reference_trusted)
+  size_t judged_after = 0;   // follow-up scans with a trusted reference
   std::string outcome;       // "success", "no fix", "wrong fix", "lost after fix", ...
 };
 
