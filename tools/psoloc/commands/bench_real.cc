@@ -72,8 +72,9 @@ void add_bench_real_subcommand(CLI::App& bench) {
       ->add_option("--config", options->config_path,
                    "Config YAML applied on top of every method's configuration")
       ->check(CLI::ExistingFile);
-  command->add_flag("--ablation", options->bench.ablation,
-                    "Also run PSO-ALM with parts of the scaled global search removed");
+  command->add_flag(
+      "--ablation", options->bench.ablation,
+      "Also run PSO-ALM with parts of the scaled global search and of the tracker removed");
   command
       ->add_option("--ablation-starts", options->bench.ablation_starts,
                    "Global starts per ablation row (default 12, quick 2)")

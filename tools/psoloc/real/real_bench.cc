@@ -41,6 +41,21 @@ std::vector<Variant> ablation_variants() {
   };
 }
 
+// The tracking ablation: what the robust fitness, the beam subsampling and the
+// motion prior of building_preset() each buy on the real logs (people, furniture).
+std::vector<Variant> tracking_variants() {
+  return {
+      {"plain Eq. (3) (no truncation)", "fitness:\n  truncate_m: 0\n"},
+      {"all 180 beams (no subsampling)", "beams:\n  max_beams_per_laser: 0\n"},
+      {"no motion prior", "tracking:\n  prior_weight_m: 0\n"},
+  };
+}
+
+struct TrackingVariantRun {
+  std::string variant;
+  TrackingRun run;
+};
+
 struct AblationRow {
   std::string variant;
   GlobalRun run;
@@ -50,6 +65,7 @@ struct LogResults {
   RealDataset data;
   std::vector<TrackingRun> tracking;
   std::vector<GlobalRun> global;
+  std::vector<TrackingVariantRun> tracking_variants;  // --ablation only
 };
 
 std::string percent(double fraction) { return fixed(100.0 * fraction, 1) + " %"; }
@@ -113,23 +129,43 @@ ReportTable maps_table(const std::vector<LogResults>& logs) {
   return t;
 }
 
-ReportTable tracking_table(const std::vector<LogResults>& logs) {
+std::vector<std::string> tracking_cells(const std::string& log, const std::string& method,
+                                        const TrackingRun& run) {
+  const RelationErrors& e = run.relations;
+  return {log,
+          method,
+          percent(run.verified_fraction),
+          std::to_string(e.evaluated) + " / " + std::to_string(e.relations),
+          percent(e.coverage),
+          fixed(e.translation_m.mean, 4),
+          fixed(e.translation_m.stddev, 4),
+          fixed(rad_to_deg(e.rotation_rad.mean), 3),
+          fixed(rad_to_deg(e.rotation_rad.stddev), 3),
+          fixed(run.translation_m.mean, 4),
+          fixed(run.translation_m.max, 3),
+          fixed(run.cpu_ms_per_scan, 3),
+          fixed(run.wall_s, 1)};
+}
+
+ReportTable tracking_table(const std::vector<LogResults>& logs, bool variants) {
   ReportTable t{
-      std::string(kAssetDir) + "/tracking",
+      std::string(kAssetDir) + (variants ? "/tracking_ablation" : "/tracking"),
       {"log", "method", "verified scans", "relation pairs", "coverage", "rel. trans. err mean [m]",
        "rel. trans. err std [m]", "rel. rot. err mean [deg]", "rel. rot. err std [deg]",
        "abs. err mean [m]", "abs. err max [m]", "CPU per scan [ms]", "wall [s]"},
       {}};
   for (const LogResults& r : logs) {
-    for (const TrackingRun& run : r.tracking) {
-      const RelationErrors& e = run.relations;
-      t.rows.push_back({r.data.name, to_string(run.method), percent(run.verified_fraction),
-                        std::to_string(e.evaluated) + " / " + std::to_string(e.relations),
-                        percent(e.coverage), fixed(e.translation_m.mean, 4),
-                        fixed(e.translation_m.stddev, 4), fixed(rad_to_deg(e.rotation_rad.mean), 3),
-                        fixed(rad_to_deg(e.rotation_rad.stddev), 3),
-                        fixed(run.translation_m.mean, 4), fixed(run.translation_m.max, 3),
-                        fixed(run.cpu_ms_per_scan, 3), fixed(run.wall_s, 1)});
+    if (variants) {
+      if (!r.tracking.empty() && r.tracking.front().method == RealMethod::kPsoAlm) {
+        t.rows.push_back(tracking_cells(r.data.name, "PSO-ALM, building_preset()", r.tracking[0]));
+      }
+      for (const TrackingVariantRun& v : r.tracking_variants) {
+        t.rows.push_back(tracking_cells(r.data.name, "PSO-ALM, " + v.variant, v.run));
+      }
+    } else {
+      for (const TrackingRun& run : r.tracking) {
+        t.rows.push_back(tracking_cells(r.data.name, to_string(run.method), run));
+      }
     }
   }
   return t;
@@ -252,7 +288,7 @@ Result<RealBenchSummary> run_real_bench(const RealBenchOptions& options) {
   for (const std::string& name : names) {
     Result<RealDataset> data = load_real_dataset(real_dataset_spec(options.data_dir, name), load);
     if (!data.ok()) return make_error(data.error());
-    logs.push_back({std::move(data).value(), {}, {}});
+    logs.push_back({std::move(data).value(), {}, {}, {}});
   }
   std::vector<std::function<Status()>> tasks;
   for (LogResults& results : logs) {
@@ -270,6 +306,24 @@ Result<RealBenchSummary> run_real_bench(const RealBenchOptions& options) {
               run_tracking(d, method, options.seed, options.config_yaml, &progress);
           if (!run.ok()) return make_error(d.name + " tracking: " + run.error());
           *slot = std::move(run).value();
+          return Status::Ok();
+        });
+      }
+    }
+    if (options.tracking && options.ablation && wanted(RealMethod::kPsoAlm)) {
+      const std::vector<Variant> variants = tracking_variants();
+      results.tracking_variants.resize(variants.size());  // the tasks hold pointers to slots
+      for (size_t v = 0; v < variants.size(); ++v) {
+        TrackingVariantRun* slot = &results.tracking_variants[v];
+        slot->variant = variants[v].name;
+        tasks.push_back([&options, &d, slot, yaml = variants[v].yaml]() -> Status {
+          Progress progress(d.name + " tracking, " + slot->variant, d.log.scans.size(),
+                            options.progress, options.progress != nullptr);
+          Result<TrackingRun> run = run_tracking(d, RealMethod::kPsoAlm, options.seed,
+                                                 options.config_yaml + "\n" + yaml, &progress);
+          if (!run.ok())
+            return make_error(d.name + " tracking, " + slot->variant + ": " + run.error());
+          slot->run = std::move(run).value();
           return Status::Ok();
         });
       }
@@ -357,7 +411,16 @@ Result<RealBenchSummary> run_real_bench(const RealBenchOptions& options) {
         "pairs in the slice). Absolute error: against the reference on the referenced scans. "
         "Target (issue 5): no worse than the GMapping poses themselves (about 0.036 m and 0.42 "
         "deg on Intel) at >= 95 % coverage.");
-    report.table(tracking_table(logs));
+    report.table(tracking_table(logs, false));
+    if (options.ablation) {
+      report.paragraph(
+          "**Clutter and the tracker's parts.** The same PSO-ALM tracking with one part of "
+          "`building_preset()` removed at a time: the truncated (robust) fitness against the "
+          "paper's plain Eq. (3), the subsampling to 60 beams against all 180, and the motion "
+          "prior. People walk through Intel and furniture moved, so these show what each buys "
+          "against clutter and what it costs in CPU.");
+      report.table(tracking_table(logs, true));
+    }
   }
   if (options.global) {
     report.heading(2, "Global localization from anywhere");
