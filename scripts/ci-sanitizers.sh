@@ -4,7 +4,7 @@
 #         suite. The same build directory also gets the libFuzzer targets
 #         (PSOLOC_BUILD_FUZZERS=ON), so scripts/ci-fuzz.sh reuses it instead of
 #         compiling the tree a third time.
-#   tsan  ThreadSanitizer: builds and runs only the server's concurrency tests.
+#   tsan  ThreadSanitizer: builds and runs the server's session concurrency tests.
 # Usage: scripts/ci-sanitizers.sh [asan|tsan|all|configure-asan]   (default all;
 #        configure-asan only configures the ASan tree, for scripts/ci-fuzz.sh)
 #   PSOLOC_ASAN_BUILD_DIR (default build-asan), PSOLOC_TSAN_BUILD_DIR (default build-tsan)
@@ -29,23 +29,27 @@ run_asan() {
   local build=${PSOLOC_ASAN_BUILD_DIR:-$root/build-asan}
   configure_asan "$build"
   cmake --build "$build" -j"$jobs"
-  # abort_on_error / halt_on_error: any report fails its test.
+  # abort_on_error / halt_on_error: any report fails its test. tests/lsan.supp
+  # lists third-party caches that live as long as the process (fontconfig).
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1 \
+  LSAN_OPTIONS="suppressions=$root/tests/lsan.supp:print_suppressions=0" \
   UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
     ctest --test-dir "$build" --output-on-failure -j"$jobs" --timeout 900
 }
 
-# The server's concurrency tests: sessions (coalescing, one stream at a time, close),
-# the session manager (caps, idle expiry), the Localize stream reactor
-# (backpressure, cancel/reattach, concurrent streams) and the whole server
-# (graceful shutdown with calls in flight, limits, expiry). The client SDK's session
-# (reconnect thread) rides along.
+# The server's concurrency tests whose threads and synchronization are psoloc's:
+# sessions (coalescing under backpressure, one stream at a time, close while
+# computing, on the Asio compute pool) and the session manager (caps, idle
+# expiry, attach vs expiry races). The gRPC-driven tests (Localize reactor, whole
+# server, client SDK) are not run here: Debian's gRPC and abseil are not built
+# with TSan, and TSan then reports races inside gRPC's own inline code (e.g.
+# ServerUnaryReactor::InternalBindCall, CallbackWithSuccessTag::Run) whose
+# synchronization lives in the uninstrumented library, on every run. A
+# suppression broad enough to silence them would also hide races in the reactors
+# gRPC calls back. Those tests run under ASan + UBSan and in the Release suite.
 tsan_tests=(
   server_session_test_session
   server_session_test_session_manager
-  server_handlers_test_localize_reactor
-  server_test_psoloc_server
-  client_test_session
 )
 
 run_tsan() {

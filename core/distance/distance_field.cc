@@ -1,12 +1,13 @@
 #include "core/distance/distance_field.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <string>
 
 #include "core/distance/euclidean_distance_transform.h"
-#include "core/distance/fast_sincos.h"
 #include "core/distance/segment_index.h"
+#include "core/distance/transformed_sum_kernels.h"
 
 namespace psoloc {
 namespace {
@@ -112,6 +113,7 @@ Result<DistanceField> DistanceField::build(const Map& map, const DistanceConfig&
     }
   }
   field.paired_ = field.values_.size() <= std::min(max_paired_nodes, kMaxPairedNodes);
+  field.fitness_kernel_ = best_fitness_kernel();
   field.rebuild_kernel();
   return field;
 }
@@ -128,6 +130,20 @@ void DistanceField::rebuild_kernel() {
   kernel_.max_fy = static_cast<float>(height_ - 1);
   kernel_.hi_fx = std::nextafter(kernel_.max_fx, 0.0f);
   kernel_.hi_fy = std::nextafter(kernel_.max_fy, 0.0f);
+  sum_field_.values = kernel_.values;
+  sum_field_.width = width_;
+  sum_field_.paired = paired_;
+  sum_field_.x0 = kernel_.x0;
+  sum_field_.y0 = kernel_.y0;
+  sum_field_.inv_res = kernel_.inv_res;
+  sum_field_.res = kernel_.res;
+  sum_field_.hi_fx = kernel_.hi_fx;
+  sum_field_.hi_fy = kernel_.hi_fy;
+  sum_field_.rotated = rotated_;
+  sum_field_.frame_x = frame_x_;
+  sum_field_.frame_y = frame_y_;
+  sum_field_.cos = cos_;
+  sum_field_.sin = sin_;
 }
 
 DistanceField& DistanceField::operator=(const DistanceField& other) {
@@ -140,6 +156,7 @@ DistanceField& DistanceField::operator=(const DistanceField& other) {
   resolution_ = other.resolution_;
   rotated_ = other.rotated_;
   paired_ = other.paired_;
+  fitness_kernel_ = other.fitness_kernel_;
   frame_x_ = other.frame_x_;
   frame_y_ = other.frame_y_;
   cos_ = other.cos_;
@@ -158,6 +175,7 @@ DistanceField& DistanceField::operator=(DistanceField&& other) noexcept {
   resolution_ = other.resolution_;
   rotated_ = other.rotated_;
   paired_ = other.paired_;
+  fitness_kernel_ = other.fitness_kernel_;
   frame_x_ = other.frame_x_;
   frame_y_ = other.frame_y_;
   cos_ = other.cos_;
@@ -200,125 +218,28 @@ DistanceField::BlockedPoints DistanceField::block_points(std::span<const Eigen::
   return blocked;
 }
 
-double DistanceField::transformed_sum(double pose_x, double pose_y, double pose_theta,
-                                      const BlockedPoints& points, float cap) const {
-  return paired_ ? transformed_sum_impl<true>(pose_x, pose_y, pose_theta, points, cap)
-                 : transformed_sum_impl<false>(pose_x, pose_y, pose_theta, points, cap);
+Status DistanceField::set_fitness_kernel(FitnessKernel kernel) {
+  if (!fitness_kernel_supported(kernel)) {
+    return make_error("fitness_kernel: " + to_string(kernel) +
+                      " is not supported by this CPU or build");
+  }
+  fitness_kernel_ = kernel;
+  return Status::Ok();
 }
 
-template <bool kPaired>
-double DistanceField::transformed_sum_impl(double pose_x, double pose_y, double pose_theta,
-                                           const BlockedPoints& points, float cap) const {
-  const Kernel k = kernel_;
-  // Pose in the field frame, then folded with the grid scale: g = a + R p / res.
-  double fx0 = pose_x, fy0 = pose_y, ftheta = pose_theta;
-  if (rotated_) {
-    const double dx = pose_x - frame_x_, dy = pose_y - frame_y_;
-    fx0 = cos_ * dx + sin_ * dy;
-    fy0 = cos_ * dy - sin_ * dx;
-    ftheta = pose_theta - std::atan2(static_cast<double>(sin_), static_cast<double>(cos_));
+double DistanceField::transformed_sum(double pose_x, double pose_y, double pose_theta,
+                                      const BlockedPoints& points, float cap) const {
+  assert(points.xs.size() >= (points.count + kBlock - 1) / kBlock * kBlock &&
+         points.ys.size() == points.xs.size());
+  static_assert(kBlock == kSumLanes);
+#if defined(__x86_64__)
+  if (fitness_kernel_ == FitnessKernel::kAvx2) {
+    return transformed_sum_avx2(sum_field_, pose_x, pose_y, pose_theta, points.xs.data(),
+                                points.ys.data(), points.count, cap);
   }
-  const SinCos sc = fast_sincos(ftheta);
-  const float c = static_cast<float>(sc.cos) * k.inv_res;
-  const float s = static_cast<float>(sc.sin) * k.inv_res;
-  const float ax = (static_cast<float>(fx0) - k.x0) * k.inv_res;
-  const float ay = (static_cast<float>(fy0) - k.y0) * k.inv_res;
-
-  // Four lanes at a time with GCC/Clang vector extensions (SSE2 on x86-64, NEON on
-  // ARM); only the corner loads per point are scalar.
-  using V4 = float __attribute__((vector_size(16)));
-  using I4 = int __attribute__((vector_size(16)));
-  const V4 vc = {c, c, c, c}, vs = {s, s, s, s}, vax = {ax, ax, ax, ax}, vay = {ay, ay, ay, ay};
-  const V4 zero = {0, 0, 0, 0}, vhx = {k.hi_fx, k.hi_fx, k.hi_fx, k.hi_fx},
-           vhy = {k.hi_fy, k.hi_fy, k.hi_fy, k.hi_fy};
-  const V4 vres = {k.res, k.res, k.res, k.res}, vcap = {cap, cap, cap, cap};
-  const float row = static_cast<float>(k.width);
-  const V4 vrow = {row, row, row, row};
-  using D2 = double __attribute__((vector_size(16)));
-  static_assert(kBlock == 4);
-  V4 acc = {0, 0, 0, 0};
-  for (size_t start = 0; start < points.count; start += 4) {
-    V4 px, py;
-    __builtin_memcpy(&px, points.xs.data() + start, sizeof(V4));
-    __builtin_memcpy(&py, points.ys.data() + start, sizeof(V4));
-    const V4 gx = vax + vc * px - vs * py;
-    const V4 gy = vay + vs * px + vc * py;
-    V4 cx = gx > zero ? gx : zero;
-    V4 cy = gy > zero ? gy : zero;
-    cx = cx < vhx ? cx : vhx;
-    cy = cy < vhy ? cy : vhy;
-    const V4 fix = __builtin_convertvector(__builtin_convertvector(cx, I4), V4);
-    const V4 fiy = __builtin_convertvector(__builtin_convertvector(cy, I4), V4);
-    const V4 tx = cx - fix;
-    const V4 ty = cy - fiy;
-    V4 v00, v10, v01, v11;  // the cell's corners (i, j), (i + 1, j), (i, j + 1), ...
-    if constexpr (kPaired) {
-      // Corners (i, j), (i + 1, j) and (i, j + 1), (i + 1, j + 1) are adjacent
-      // floats: two 8-byte loads per point, paired into vectors, then shuffled
-      // into one vector per corner. The node index in float is exact (< 2^24).
-      const I4 node = __builtin_convertvector(fiy * vrow + fix, I4);
-      double b0, b1, b2, b3, t0, t1, t2, t3;
-      const float* v0 = k.values + node[0];
-      const float* v1 = k.values + node[1];
-      const float* v2 = k.values + node[2];
-      const float* v3 = k.values + node[3];
-      __builtin_memcpy(&b0, v0, sizeof(double));
-      __builtin_memcpy(&b1, v1, sizeof(double));
-      __builtin_memcpy(&b2, v2, sizeof(double));
-      __builtin_memcpy(&b3, v3, sizeof(double));
-      __builtin_memcpy(&t0, v0 + k.width, sizeof(double));
-      __builtin_memcpy(&t1, v1 + k.width, sizeof(double));
-      __builtin_memcpy(&t2, v2 + k.width, sizeof(double));
-      __builtin_memcpy(&t3, v3 + k.width, sizeof(double));
-      const D2 b01 = {b0, b1}, b23 = {b2, b3}, t01 = {t0, t1}, t23 = {t2, t3};
-      V4 rb01, rb23, rt01, rt23;  // the same bits as four floats
-      __builtin_memcpy(&rb01, &b01, sizeof(V4));
-      __builtin_memcpy(&rb23, &b23, sizeof(V4));
-      __builtin_memcpy(&rt01, &t01, sizeof(V4));
-      __builtin_memcpy(&rt23, &t23, sizeof(V4));
-      v00 = __builtin_shufflevector(rb01, rb23, 0, 2, 4, 6);
-      v10 = __builtin_shufflevector(rb01, rb23, 1, 3, 5, 7);
-      v01 = __builtin_shufflevector(rt01, rt23, 0, 2, 4, 6);
-      v11 = __builtin_shufflevector(rt01, rt23, 1, 3, 5, 7);
-    } else {
-      // The gathers go through memory: inserting lanes one by one costs more.
-      const I4 ix = __builtin_convertvector(fix, I4);
-      const I4 iy = __builtin_convertvector(fiy, I4);
-      alignas(16) int cols[4], rows[4];
-      alignas(16) float g00[4], g10[4], g01[4], g11[4];
-      __builtin_memcpy(cols, &ix, sizeof(cols));
-      __builtin_memcpy(rows, &iy, sizeof(rows));
-      for (int j = 0; j < 4; ++j) {
-        const float* v = k.values + static_cast<ptrdiff_t>(rows[j]) * k.width + cols[j];
-        g00[j] = v[0];
-        g10[j] = v[1];
-        g01[j] = v[k.width];
-        g11[j] = v[k.width + 1];
-      }
-      __builtin_memcpy(&v00, g00, sizeof(V4));
-      __builtin_memcpy(&v10, g10, sizeof(V4));
-      __builtin_memcpy(&v01, g01, sizeof(V4));
-      __builtin_memcpy(&v11, g11, sizeof(V4));
-    }
-    const V4 bottom = v00 + tx * (v10 - v00);
-    const V4 top = v01 + tx * (v11 - v01);
-    const V4 interpolated = bottom + ty * (top - bottom);
-    const V4 ox = gx - cx;
-    const V4 oy = gy - cy;
-    const V4 out2 = ox * ox + oy * oy;
-    V4 outside;
-    for (int j = 0; j < 4; ++j) outside[j] = std::sqrt(out2[j]);  // sqrtps with -fno-math-errno
-    V4 d = interpolated + vres * outside;
-    d = d < vcap ? d : vcap;
-    if (start + 4 > points.count) {  // drop the padding lanes of the last block
-      for (size_t j = points.count - start; j < 4; ++j) d[j] = 0.0f;
-    }
-    acc += d;
-  }
-  // Lane sums in a fixed order: deterministic, if not the scalar summation order.
-  const double total =
-      (static_cast<double>(acc[0]) + acc[1]) + (static_cast<double>(acc[2]) + acc[3]);
-  return total;
+#endif
+  return transformed_sum_portable(sum_field_, pose_x, pose_y, pose_theta, points.xs.data(),
+                                  points.ys.data(), points.count, cap);
 }
 
 }  // namespace psoloc

@@ -16,6 +16,11 @@
 // cell's two corner pairs as two 8-byte loads instead of four scalar gathers, at no
 // memory cost. (A cell-packed copy, one 16-byte load per point, needed 5x the
 // memory: 1.25 MB for the bundled workspace, past a 512 KB L2, and was no faster.)
+// It runs one of two kernels (fitness_kernel.h, transformed_sum_kernels.h): 4 lanes
+// portable, or 8 lanes with AVX2 where the CPU has it (chosen at run time; the build
+// is baseline x86-64), with bit-identical sums. AVX2 cut a PSO run from 0.89 to
+// 0.69 ms, 8.3 M instead of 10.7 M instructions (docs/results/microbench.md,
+// "Runtime AVX2 path").
 
 #include <Eigen/Core>
 #include <cmath>
@@ -24,7 +29,9 @@
 #include <vector>
 
 #include "core/common/result.h"
+#include "core/distance/fitness_kernel.h"
 #include "core/distance/nearest_wall_distance.h"
+#include "core/distance/transformed_sum_kernels.h"
 #include "core/map/map.h"
 
 namespace psoloc {
@@ -57,9 +64,9 @@ class DistanceField final : public NearestWallDistance {
     return lookup_local(cos_ * dx + sin_ * dy, cos_ * dy - sin_ * dx);
   }
 
-  // Robot-frame points as structure of arrays, zero-padded to whole blocks, for
-  // transformed_sum.
-  static constexpr size_t kBlock = 4;
+  // Robot-frame points as structure of arrays, zero-padded to whole blocks of the
+  // widest kernel (8 lanes), for transformed_sum.
+  static constexpr size_t kBlock = 8;
   struct BlockedPoints {
     std::vector<float> xs, ys;  // size: count rounded up to a multiple of kBlock
     size_t count = 0;
@@ -67,11 +74,18 @@ class DistanceField final : public NearestWallDistance {
   static BlockedPoints block_points(std::span<const Eigen::Vector2f> points);
 
   // The fitness hot loop, fused: the sum over the points of
-  // min(distance(pose * p), cap), four points at a time: the transform, clamping
-  // and interpolation are vector operations around scalar gathers, ~3x fewer
-  // instructions per point than lookup() in a loop (callgrind).
+  // min(distance(pose * p), cap), four or eight points at a time: the transform,
+  // clamping and interpolation are vector operations around the corner loads, ~3x
+  // fewer instructions per point than lookup() in a loop with 4 lanes (callgrind).
+  // Under a NaN pose every point counts as the cap. Same bits with either kernel.
   double transformed_sum(double pose_x, double pose_y, double pose_theta,
                          const BlockedPoints& points, float cap) const;
+
+  // The kernel transformed_sum() runs: best_fitness_kernel() after build(). Tests and
+  // benchmarks force one to compare; fails, changing nothing, for a kernel this CPU
+  // or build cannot run.
+  Status set_fitness_kernel(FitnessKernel kernel);
+  FitnessKernel fitness_kernel() const { return fitness_kernel_; }
 
   int width() const { return width_; }    // nodes along the field's x
   int height() const { return height_; }  // nodes along the field's y
@@ -140,17 +154,16 @@ class DistanceField final : public NearestWallDistance {
   };
 
   float lookup_local(float lx, float ly) const { return kernel_(lx, ly); }
-  template <bool kPaired>
-  double transformed_sum_impl(double pose_x, double pose_y, double pose_theta,
-                              const BlockedPoints& points, float cap) const;
 
   std::vector<float> values_;  // row-major, height_ rows of width_
   int width_ = 0;
   int height_ = 0;
   double x0_ = 0.0, y0_ = 0.0, resolution_ = 0.0;  // node (0, 0) in the field frame, m
   Kernel kernel_;         // points into values_: rebuilt by every copy and move
+  SumField sum_field_;    // transformed_sum()'s constants, rebuilt with kernel_
   bool rotated_ = false;  // field frame != map frame
   bool paired_ = false;   // transformed_sum() with paired loads
+  FitnessKernel fitness_kernel_ = FitnessKernel::kPortable;
   float frame_x_ = 0.0f, frame_y_ = 0.0f, cos_ = 1.0f, sin_ = 0.0f;
 };
 

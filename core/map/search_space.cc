@@ -84,7 +84,12 @@ class WallMapSearchSpace final : public SearchSpace {
   Eigen::Vector2d sample(Rng& rng) const override {
     const auto& [lo, hi] = bounds_;
     for (int attempt = 0; attempt < kMaxRejectionAttempts; ++attempt) {
-      const Eigen::Vector2d p(rng.uniform(lo.x(), hi.x()), rng.uniform(lo.y(), hi.y()));
+      // Drawn one statement at a time: the order of evaluation of function arguments
+      // is unspecified (GCC goes right to left, Clang left to right), and the same
+      // seed must give the same samples with either compiler. y first, as GCC did.
+      const double y = rng.uniform(lo.y(), hi.y());
+      const double x = rng.uniform(lo.x(), hi.x());
+      const Eigen::Vector2d p(x, y);
       if (!has_outer_ || contains(p)) return p;
     }
     // Scanline fallback: a random horizontal line, then a uniform point on its
@@ -178,7 +183,10 @@ class GridSearchSpace final : public SearchSpace {
     const int row = index / grid_.width;
     const double r = grid_.resolution_m;
     // Uniform jitter inside the cell, in the grid frame, then into the map frame.
-    const Eigen::Vector2d local((col + rng.uniform()) * r, (row + rng.uniform()) * r);
+    // One draw per statement (see above), row jitter first as GCC did.
+    const double row_jitter = rng.uniform();
+    const double col_jitter = rng.uniform();
+    const Eigen::Vector2d local((col + col_jitter) * r, (row + row_jitter) * r);
     return grid_.origin * local;
   }
 

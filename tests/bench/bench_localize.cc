@@ -2,13 +2,17 @@
 // Targets (issue 2), median on one core of the project machine:
 //   BM_PsoRun/33 beams (NP 70, Ni 100)     <= 1 ms
 //   BM_Algorithm5Step (verified)           <= 3 ms
-// Fitness per beam is reported per distance mode. Run:
+// Fitness per beam is reported per distance mode. The distance-field benchmarks run
+// once per fitness kernel (portable, avx2; fitness_kernel.h), side by side; a kernel
+// this CPU lacks is skipped with an error. Run:
 //   build/tests/bench/psoloc_bench --benchmark_filter='Pso|Algorithm|Fitness'
 
 #include <benchmark/benchmark.h>
 
 #include <memory>
 
+#include "core/distance/distance_field.h"
+#include "core/distance/fitness_kernel.h"
 #include "core/fitness/fitness.h"
 #include "core/localize/make_localizer.h"
 #include "core/localize/pose_search.h"
@@ -23,12 +27,25 @@ Scan pepper_scan(const Pose2& pose) {
   return simulate_scan(RayWorld::from_walls(bundled_workspace()), pose, pepper_lidar_layout());
 }
 
+// Forces `kernel` on a distance field (other modes have no kernels). False, with the
+// benchmark skipped, if this CPU cannot run it.
+bool use_kernel(NearestWallDistance& distance, FitnessKernel kernel, benchmark::State& state) {
+  auto* field = dynamic_cast<DistanceField*>(&distance);
+  if (field == nullptr) return true;
+  if (Status status = field->set_fitness_kernel(kernel); !status.ok()) {
+    state.SkipWithError(status.error().c_str());
+    return false;
+  }
+  return true;
+}
+
 // Fitness (Eq. 3) per beam, per distance mode: items/s = beams scored per second.
-void BM_FitnessPerBeam(benchmark::State& state) {
+void BM_FitnessPerBeam(benchmark::State& state, DistanceMode mode, FitnessKernel kernel) {
   const Map map = bundled_workspace();
   DistanceConfig config;
-  config.mode = static_cast<DistanceMode>(state.range(0));
+  config.mode = mode;
   auto distance = std::move(make_nearest_wall_distance(map, config)).value();
+  if (!use_kernel(*distance, kernel, state)) return;
   auto space = make_search_space(map);
   ScanFitness fitness(*distance, space.get(), {});
   BeamSelection beams;
@@ -44,16 +61,21 @@ void BM_FitnessPerBeam(benchmark::State& state) {
     benchmark::DoNotOptimize(fitness.evaluate(poses[k++ & 1023]));
   }
   state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(fitness.point_count()));
-  state.SetLabel(to_string(config.mode));
+  state.SetLabel(mode == DistanceMode::kDistanceField ? to_string(mode) + ", " + to_string(kernel)
+                                                      : to_string(mode));
 }
-BENCHMARK(BM_FitnessPerBeam)
-    ->Arg(static_cast<int>(DistanceMode::kDistanceField))
-    ->Arg(static_cast<int>(DistanceMode::kExactSegments))
-    ->Arg(static_cast<int>(DistanceMode::kEquidistantPoints));
+BENCHMARK_CAPTURE(BM_FitnessPerBeam, distance_field_portable, DistanceMode::kDistanceField,
+                  FitnessKernel::kPortable);
+BENCHMARK_CAPTURE(BM_FitnessPerBeam, distance_field_avx2, DistanceMode::kDistanceField,
+                  FitnessKernel::kAvx2);
+BENCHMARK_CAPTURE(BM_FitnessPerBeam, exact_segments, DistanceMode::kExactSegments,
+                  FitnessKernel::kPortable);
+BENCHMARK_CAPTURE(BM_FitnessPerBeam, equidistant_points, DistanceMode::kEquidistantPoints,
+                  FitnessKernel::kPortable);
 
 // One optimizer run (Table 1: NP 70, Ni 100) on a 33-beam Pepper scan (FOV 44 deg).
-void run_search(benchmark::State& state, OptimizerKind kind, const LocalizerConfig& base) {
-  LocalizerConfig config = base;
+void run_search(benchmark::State& state, OptimizerKind kind, FitnessKernel kernel) {
+  LocalizerConfig config = paper_preset();
   config.optimizer.kind = kind;
   config.beams.central_beams = 11;
   config.refinement.iterations = 0;
@@ -61,6 +83,7 @@ void run_search(benchmark::State& state, OptimizerKind kind, const LocalizerConf
   config.distance.mode = DistanceMode::kDistanceField;
   const Map map = bundled_workspace();
   auto distance = std::move(make_nearest_wall_distance(map, config.distance)).value();
+  if (!use_kernel(*distance, kernel, state)) return;
   auto space = make_search_space(map);
   auto optimizer = std::move(make_optimizer(config.optimizer)).value();
   PoseSearch search(*optimizer, *space, config);
@@ -76,13 +99,23 @@ void run_search(benchmark::State& state, OptimizerKind kind, const LocalizerConf
   state.counters["beams"] = static_cast<double>(fitness.point_count());
   state.counters["evals/run"] =
       static_cast<double>(evaluations) / static_cast<double>(state.iterations());
+  state.SetLabel(to_string(kernel));
 }
-void BM_PsoRun(benchmark::State& state) { run_search(state, OptimizerKind::kPso, paper_preset()); }
-void BM_GaRun(benchmark::State& state) { run_search(state, OptimizerKind::kGa, paper_preset()); }
-void BM_GeoRun(benchmark::State& state) { run_search(state, OptimizerKind::kGeo, paper_preset()); }
-BENCHMARK(BM_PsoRun)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_GaRun)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_GeoRun)->Unit(benchmark::kMicrosecond);
+void BM_PsoRun(benchmark::State& state, FitnessKernel kernel) {
+  run_search(state, OptimizerKind::kPso, kernel);
+}
+void BM_GaRun(benchmark::State& state, FitnessKernel kernel) {
+  run_search(state, OptimizerKind::kGa, kernel);
+}
+void BM_GeoRun(benchmark::State& state, FitnessKernel kernel) {
+  run_search(state, OptimizerKind::kGeo, kernel);
+}
+BENCHMARK_CAPTURE(BM_PsoRun, portable, FitnessKernel::kPortable)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_PsoRun, avx2, FitnessKernel::kAvx2)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_GaRun, portable, FitnessKernel::kPortable)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_GaRun, avx2, FitnessKernel::kAvx2)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_GeoRun, portable, FitnessKernel::kPortable)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_GeoRun, avx2, FitnessKernel::kAvx2)->Unit(benchmark::kMicrosecond);
 
 // Algorithm 4: the initial verified pair, from a fresh localizer each iteration.
 void BM_Algorithm4Pair(benchmark::State& state) {

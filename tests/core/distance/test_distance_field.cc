@@ -148,43 +148,50 @@ TEST(DistanceField, RefusesAFieldOverTheNodeCap) {
 }
 
 // transformed_sum (the fused fitness loop) against lookup() point by point, with
-// paired loads and with four gathers per point, a wall map and a rotated grid, point counts
-// that do not fill the last block of four, points beyond the field, and a cap.
+// paired loads and with four gathers per point, each fitness kernel this CPU runs, a
+// wall map and a rotated grid, point counts that do not fill the last block, points
+// beyond the field, and a cap.
 TEST(DistanceField, TransformedSumMatchesLookupsPairedAndGathered) {
   DistanceConfig config;
   config.field_resolution_m = 0.05;
   config.field_margin_m = 0.5;
   const Map maps[] = {Map(room()), Map(random_grid(36, 0.6))};
   for (const Map& map : maps) {
-    auto paired = DistanceField::build(map, config);
-    auto gathered = DistanceField::build(map, config, DistanceField::kDefaultMaxNodes, 0);
-    ASSERT_TRUE(paired.ok() && gathered.ok());
-    ASSERT_TRUE(paired->paired_loads());
-    ASSERT_FALSE(gathered->paired_loads());
-    Rng rng(37);
-    for (int trial = 0; trial < 300; ++trial) {
-      std::vector<Eigen::Vector2f> points(1 + rng.uniform_index(13));
-      for (Eigen::Vector2f& p : points) {
-        // Up to 6 m from the robot: some land beyond the field's 0.5 m margin.
-        p = Eigen::Vector2f(static_cast<float>(rng.uniform(-6.0, 6.0)),
-                            static_cast<float>(rng.uniform(-6.0, 6.0)));
+    for (const FitnessKernel kernel : {FitnessKernel::kPortable, FitnessKernel::kAvx2}) {
+      if (!fitness_kernel_supported(kernel)) continue;
+      SCOPED_TRACE(to_string(kernel));
+      auto paired = DistanceField::build(map, config);
+      auto gathered = DistanceField::build(map, config, DistanceField::kDefaultMaxNodes, 0);
+      ASSERT_TRUE(paired.ok() && gathered.ok());
+      ASSERT_TRUE(paired->paired_loads());
+      ASSERT_FALSE(gathered->paired_loads());
+      ASSERT_TRUE(paired->set_fitness_kernel(kernel).ok());
+      ASSERT_TRUE(gathered->set_fitness_kernel(kernel).ok());
+      Rng rng(37);
+      for (int trial = 0; trial < 300; ++trial) {
+        std::vector<Eigen::Vector2f> points(1 + rng.uniform_index(21));
+        for (Eigen::Vector2f& p : points) {
+          // Up to 6 m from the robot: some land beyond the field's 0.5 m margin.
+          p = Eigen::Vector2f(static_cast<float>(rng.uniform(-6.0, 6.0)),
+                              static_cast<float>(rng.uniform(-6.0, 6.0)));
+        }
+        // Headings far outside [-pi, pi) too: the sum must not depend on the wrap.
+        const Pose2 pose(rng.uniform(-1.0, 5.0), rng.uniform(-1.0, 4.0), rng.uniform(-40.0, 40.0));
+        const float cap = trial % 2 == 0 ? std::numeric_limits<float>::infinity() : 0.3f;
+        double expected = 0.0;
+        for (const Eigen::Vector2f& p : points) {
+          expected += std::min(paired->distance(pose * p.cast<double>()), static_cast<double>(cap));
+        }
+        const DistanceField::BlockedPoints blocked = DistanceField::block_points(points);
+        // Float transforms of points up to ~10 m from the origin: ~1e-5 m per point.
+        const double tolerance = 1e-4 * static_cast<double>(points.size());
+        ASSERT_NEAR(paired->transformed_sum(pose.x, pose.y, pose.theta, blocked, cap), expected,
+                    tolerance)
+            << "paired, trial " << trial;
+        ASSERT_NEAR(gathered->transformed_sum(pose.x, pose.y, pose.theta, blocked, cap), expected,
+                    tolerance)
+            << "gathered, trial " << trial;
       }
-      // Headings far outside [-pi, pi) too: the sum must not depend on the wrap.
-      const Pose2 pose(rng.uniform(-1.0, 5.0), rng.uniform(-1.0, 4.0), rng.uniform(-40.0, 40.0));
-      const float cap = trial % 2 == 0 ? std::numeric_limits<float>::infinity() : 0.3f;
-      double expected = 0.0;
-      for (const Eigen::Vector2f& p : points) {
-        expected += std::min(paired->distance(pose * p.cast<double>()), static_cast<double>(cap));
-      }
-      const DistanceField::BlockedPoints blocked = DistanceField::block_points(points);
-      // Float transforms of points up to ~10 m from the origin: ~1e-5 m per point.
-      const double tolerance = 1e-4 * static_cast<double>(points.size());
-      ASSERT_NEAR(paired->transformed_sum(pose.x, pose.y, pose.theta, blocked, cap), expected,
-                  tolerance)
-          << "paired, trial " << trial;
-      ASSERT_NEAR(gathered->transformed_sum(pose.x, pose.y, pose.theta, blocked, cap), expected,
-                  tolerance)
-          << "gathered, trial " << trial;
     }
   }
 }

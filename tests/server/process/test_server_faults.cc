@@ -26,6 +26,7 @@
 #include "tests/client/client_test_support.h"
 #include "tests/server/process/server_process.h"
 #include "tests/server/server_test_support.h"
+#include "tests/support/sanitizers.h"
 #include "tests/support/tcp_proxy.h"
 
 namespace psoloc {
@@ -311,7 +312,11 @@ TEST_F(ServerFault, SlowConsumerThatNeverReadsKeepsServerMemoryBounded) {
          std::to_string(*baseline) + " -> " + std::to_string(*after) + " KiB; answered " +
          std::to_string(info.counters().answered()) + " dropped " +
          std::to_string(info.counters().dropped()));
-  EXPECT_LT(*after, *baseline + kBoundKib) << "server RSS grew with the unread stream";
+  if (testing::kAddressSanitizer) {
+    report(testing::kRssUnderAsanMessage);
+  } else {
+    EXPECT_LT(*after, *baseline + kBoundKib) << "server RSS grew with the unread stream";
+  }
   // The coalescing kept up: every scan is counted, most were coalesced away while
   // the unread stream held the server's writes.
   EXPECT_EQ(info.counters().scans(), kWarmup + kScans);

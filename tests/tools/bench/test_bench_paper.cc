@@ -224,10 +224,10 @@ TEST(ReportWriter, LossesSectionListsEveryLosingRowPerColumn) {
   ASSERT_TRUE(report.finish().ok());
   const std::string md = read_file(dir / "report.md");
   EXPECT_NE(md.find("## Losses"), std::string::npos) << md;
-  EXPECT_NE(md.find("**a** does NOT beat the paper in 2 rows: t5: OA GA, OA GEO."),
+  EXPECT_NE(md.find("**a** does NOT beat the paper in 2 rows: t5: (OA GA), (OA GEO)."),
             std::string::npos)
       << md;
-  EXPECT_NE(md.find("**b** does NOT beat the paper in 1 rows: t5: OA GEO."), std::string::npos)
+  EXPECT_NE(md.find("**b** does NOT beat the paper in 1 row: t5: (OA GEO)."), std::string::npos)
       << md;
   std::filesystem::remove_all(dir);
 }

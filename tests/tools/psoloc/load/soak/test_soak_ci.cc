@@ -6,9 +6,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <memory>
 
 #include "server/convert/config_convert.h"
+#include "tests/support/sanitizers.h"
 #include "tools/psoloc/load/bench_target.h"
 
 namespace psoloc {
@@ -27,9 +29,16 @@ TEST(SoakCi, TwentySessionsForSixtySecondsStayFlatAndLoseNothing) {
   params.rss_warmup_s = 15.0;
   Result<SoakReport> report = run_soak((*target)->client(), params);
   ASSERT_TRUE(report.ok()) << report.error();
-  for (const std::string& f : report->failures) ADD_FAILURE() << f;
-  EXPECT_TRUE(report->passed());
-  EXPECT_TRUE(report->rss.flat) << report->rss.message;
+  for (const std::string& f : report->failures) {
+    if (testing::kAddressSanitizer && f.rfind("RSS not flat", 0) == 0) continue;
+    ADD_FAILURE() << f;
+  }
+  if (testing::kAddressSanitizer) {
+    std::printf("[note] %s: %s\n", testing::kRssUnderAsanMessage, report->rss.message.c_str());
+  } else {
+    EXPECT_TRUE(report->passed());
+    EXPECT_TRUE(report->rss.flat) << report->rss.message;
+  }
   EXPECT_GE(report->samples.size(), 10U);
   EXPECT_EQ(report->load.sent, 20U * 375U);  // 60 s at 6.25 Hz
   EXPECT_EQ(report->load.lost, 0U);
