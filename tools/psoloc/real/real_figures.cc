@@ -23,15 +23,20 @@ const char* run_color(RealMethod method) {
   return "#000000";
 }
 
-// A polyline as segments, broken where consecutive points jump (> max_step_m) or
+// A path as polylines, broken where consecutive points jump (> max_step_m) or
 // where a point is missing.
 void draw_path(SvgCanvas& canvas, const std::vector<std::optional<Eigen::Vector2d>>& points,
                const std::string& color, double width_px, double max_step_m) {
-  for (size_t i = 1; i < points.size(); ++i) {
-    if (!points[i - 1] || !points[i]) continue;
-    if ((*points[i] - *points[i - 1]).norm() > max_step_m) continue;
-    canvas.line(*points[i - 1], *points[i], color, width_px);
+  std::vector<Eigen::Vector2d> piece;
+  const auto flush = [&] {
+    canvas.polyline(piece, color, width_px);
+    piece.clear();
+  };
+  for (const std::optional<Eigen::Vector2d>& p : points) {
+    if (!p || (!piece.empty() && (*p - piece.back()).norm() > max_step_m)) flush();
+    if (p) piece.push_back(*p);
   }
+  flush();
 }
 
 }  // namespace

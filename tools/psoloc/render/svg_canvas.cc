@@ -92,6 +92,24 @@ void SvgCanvas::line(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const s
            px(width_px) + "\" stroke-linecap=\"round\"/>\n";
 }
 
+void SvgCanvas::polyline(const std::vector<Eigen::Vector2d>& points, const std::string& color,
+                         double width_px, double min_step_px) {
+  if (points.size() < 2) return;
+  // Appends only: GCC 12 warns (-Wrestrict, a false positive) on "x" + str chains.
+  std::string list;
+  Eigen::Vector2d last = to_px(points.front());
+  list.append(px(last.x())).append(",").append(px(last.y()));
+  for (size_t i = 1; i < points.size(); ++i) {
+    const Eigen::Vector2d p = to_px(points[i]);
+    // The last vertex is always drawn, so the path ends where it should.
+    if ((p - last).norm() < min_step_px && i + 1 < points.size()) continue;
+    list.append(" ").append(px(p.x())).append(",").append(px(p.y()));
+    last = p;
+  }
+  body_ += "<polyline points=\"" + list + "\" fill=\"none\" stroke=\"" + svg_escape(color) +
+           "\" stroke-width=\"" + px(width_px) + "\" stroke-linejoin=\"round\"/>\n";
+}
+
 void SvgCanvas::polygon(const std::vector<Eigen::Vector2d>& points, const std::string& fill,
                         const std::string& stroke, double stroke_px, double opacity) {
   std::string list;

@@ -26,6 +26,10 @@ class SvgCanvas {
 
   void line(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const std::string& color,
             double width_px);
+  // An open path through `points`; vertices less than min_step_px from the last
+  // drawn one are skipped (a 13 000-scan trajectory stays a small file).
+  void polyline(const std::vector<Eigen::Vector2d>& points, const std::string& color,
+                double width_px, double min_step_px = 1.0);
   void polygon(const std::vector<Eigen::Vector2d>& points, const std::string& fill,
                const std::string& stroke, double stroke_px, double opacity = 1.0);
   void diamond(const Eigen::Vector2d& center, double radius_px, const std::string& fill);
