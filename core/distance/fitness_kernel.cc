@@ -9,11 +9,11 @@ bool fitness_kernel_supported(FitnessKernel kernel) {
     case FitnessKernel::kAvx2: {
 #if defined(__x86_64__)
       // libgcc's (and compiler-rt's) check includes the OS's XSAVE support for YMM.
-      static const bool kSupported = [] {
+      static const bool supported = [] {
         __builtin_cpu_init();
         return __builtin_cpu_supports("avx2") != 0;
       }();
-      return kSupported;
+      return supported;
 #else
       return false;
 #endif

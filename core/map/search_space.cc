@@ -89,7 +89,7 @@ class WallMapSearchSpace final : public SearchSpace {
       // seed must give the same samples with either compiler. y first, as GCC did.
       const double y = rng.uniform(lo.y(), hi.y());
       const double x = rng.uniform(lo.x(), hi.x());
-      const Eigen::Vector2d p(x, y);
+      Eigen::Vector2d p(x, y);
       if (!has_outer_ || contains(p)) return p;
     }
     // Scanline fallback: a random horizontal line, then a uniform point on its
@@ -107,7 +107,7 @@ class WallMapSearchSpace final : public SearchSpace {
       for (size_t i = 0; i + 1 < xs.size(); i += 2) {
         const double length = xs[i + 1] - xs[i];
         if (u <= length) {
-          const Eigen::Vector2d p(xs[i] + u, y);
+          Eigen::Vector2d p(xs[i] + u, y);
           if (contains(p)) return p;
           break;
         }

@@ -23,7 +23,7 @@ inline int health_check(const std::shared_ptr<grpc::Channel>& channel, grpc::Sta
   grpc::ByteBuffer response;
   std::promise<grpc::Status> done;
   stub.UnaryCall(&context, "/grpc.health.v1.Health/Check", grpc::StubOptions(), &request, &response,
-                 [&](grpc::Status s) { done.set_value(s); });
+                 [&](const grpc::Status& s) { done.set_value(s); });
   *status = done.get_future().get();
   if (!status->ok()) return -1;
   std::vector<grpc::Slice> slices;

@@ -118,7 +118,7 @@ void TcpProxy::accept_loop() {
 }
 
 void TcpProxy::pump(int client_fd, int server_fd) {
-  std::array<char, 64 * 1024> buffer{};
+  std::array<char, size_t{64} * 1024> buffer{};
   bool open = true;
   while (open) {
     std::array<pollfd, 3> fds{

@@ -26,7 +26,7 @@ OccupancyGrid random_grid(uint64_t seed, double yaw) {
   grid.height = 30;
   grid.resolution_m = 0.05;
   grid.origin = Pose2(-0.7, 1.3, yaw);
-  grid.cells.resize(40 * 30);
+  grid.cells.resize(size_t{40} * 30);
   for (auto& c : grid.cells) {
     const double u = rng.uniform();
     c = u < 0.04 ? 100 : (u < 0.1 ? -1 : 0);
@@ -200,7 +200,7 @@ TEST(DistanceField, PairedLoadsUpToTheNodeLimitAndCopiesKeepTheirOwnData) {
   DistanceConfig config;
   config.field_resolution_m = 0.1;
   config.field_margin_m = 0.3;
-  constexpr size_t kNodes = 47 * 39;  // see NodesOfARoomAreExact
+  constexpr size_t kNodes = size_t{47} * 39;  // see NodesOfARoomAreExact
   auto paired = DistanceField::build(Map(room()), config, DistanceField::kDefaultMaxNodes, kNodes);
   auto gathered =
       DistanceField::build(Map(room()), config, DistanceField::kDefaultMaxNodes, kNodes - 1);

@@ -30,7 +30,7 @@ OccupancyGrid random_grid(uint64_t seed, double yaw) {
   grid.height = 30;
   grid.resolution_m = 0.05;
   grid.origin = Pose2(-0.7, 1.3, yaw);
-  grid.cells.resize(40 * 30);
+  grid.cells.resize(size_t{40} * 30);
   for (auto& c : grid.cells) c = rng.uniform() < 0.05 ? 100 : 0;
   return grid;
 }

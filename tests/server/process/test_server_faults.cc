@@ -20,6 +20,7 @@
 #include <sstream>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "psoloc/client/se2.h"
@@ -157,7 +158,8 @@ class ServerFault : public ::testing::Test {
   std::unique_ptr<ServerProcess> start(const std::vector<std::string>& flags,
                                        ChildOptions child = {}) {
     const fs::path log = dir_ / ("server-" + std::to_string(++started_) + ".log");
-    Result<std::unique_ptr<ServerProcess>> server = ServerProcess::start(flags, log, child);
+    Result<std::unique_ptr<ServerProcess>> server =
+        ServerProcess::start(flags, log, std::move(child));
     if (!server.ok()) {
       ADD_FAILURE() << server.error();
       return nullptr;
@@ -276,7 +278,7 @@ TEST_F(ServerFault, SlowConsumerThatNeverReadsKeepsServerMemoryBounded) {
   constexpr int kBeams = 4000;         // 16 kB of ranges per scan
   constexpr uint64_t kWarmup = 500;    // scans before the baseline RSS
   constexpr uint64_t kScans = 10'000;  // then this many more: 160 MB of scans
-  constexpr uint64_t kBoundKib = 64 * 1024;
+  constexpr uint64_t kBoundKib = uint64_t{64} * 1024;
   grpc::ClientContext context;
   std::unique_ptr<LocalizeStream> stream = server->sessions().Localize(&context);
   v1::LocalizeRequest request = testing::localize_request(id, 0, 0.001);
@@ -531,6 +533,7 @@ TEST_F(ServerFault, NetworkCutSdkReconnectsAndTheComposedOdometryArrives) {
   // The odometry localizer dead-reckons: the last pose is the composition of every
   // delta after the first (the first scan sits at the initial pose).
   std::vector<client::OdometryDelta> deltas;
+  deltas.reserve(12);
   for (int i = 0; i < 12; ++i) {
     deltas.push_back({0.05 + 0.01 * i, 0.02 * std::sin(i), 0.1 * std::cos(i)});
   }

@@ -84,32 +84,32 @@ bool numeric_cell_is_finite(const std::string& cell) {
 class QuickPaperBench : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = new std::filesystem::path(std::filesystem::temp_directory_path() /
-                                     ("psoloc-bench-test-" + std::to_string(::getpid())));
+    report_dir = new std::filesystem::path(std::filesystem::temp_directory_path() /
+                                           ("psoloc-bench-test-" + std::to_string(::getpid())));
     PaperBenchOptions options;
     options.quick = true;
     options.seeds = 1;
     options.seed = 7;
-    options.out_dir = *dir_;
+    options.out_dir = *report_dir;
     options.progress = nullptr;
-    summary_ = new Result<PaperBenchSummary>(run_paper_bench(options));
+    report_summary = new Result<PaperBenchSummary>(run_paper_bench(options));
   }
   static void TearDownTestSuite() {
     std::error_code ec;
-    std::filesystem::remove_all(*dir_, ec);
-    delete summary_;
-    delete dir_;
+    std::filesystem::remove_all(*report_dir, ec);
+    delete report_summary;
+    delete report_dir;
   }
-  static std::filesystem::path* dir_;
-  static Result<PaperBenchSummary>* summary_;
+  static std::filesystem::path* report_dir;
+  static Result<PaperBenchSummary>* report_summary;
 };
 
-std::filesystem::path* QuickPaperBench::dir_ = nullptr;
-Result<PaperBenchSummary>* QuickPaperBench::summary_ = nullptr;
+std::filesystem::path* QuickPaperBench::report_dir = nullptr;
+Result<PaperBenchSummary>* QuickPaperBench::report_summary = nullptr;
 
 TEST_F(QuickPaperBench, WritesEverySection) {
-  ASSERT_TRUE(summary_->ok()) << summary_->error();
-  const std::string report = read_file(*dir_ / "report.md");
+  ASSERT_TRUE(report_summary->ok()) << report_summary->error();
+  const std::string report = read_file(*report_dir / "report.md");
   for (const char* section :
        {"## 1. Simulation grid", "## 2. Population and iterations", "## 3. Field of view",
         "## 4. Odometry vs. PSO-ALM", "## 5. Optimizers with and without ALM", "## 6. Obstacles",
@@ -120,10 +120,10 @@ TEST_F(QuickPaperBench, WritesEverySection) {
 }
 
 TEST_F(QuickPaperBench, TablesParseWithFiniteNumbers) {
-  ASSERT_TRUE(summary_->ok()) << summary_->error();
+  ASSERT_TRUE(report_summary->ok()) << report_summary->error();
   for (const char* name : {"sim_grid", "table2_population", "table3_fov", "table4_odometry",
                            "table5_optimizers", "obstacles", "convergence"}) {
-    const auto rows = read_csv(*dir_ / (std::string(name) + ".csv"));
+    const auto rows = read_csv(*report_dir / (std::string(name) + ".csv"));
     ASSERT_GE(rows.size(), 2u) << name;
     for (size_t r = 1; r < rows.size(); ++r) {
       ASSERT_EQ(rows[r].size(), rows[0].size()) << name << " row " << r;
@@ -136,8 +136,8 @@ TEST_F(QuickPaperBench, TablesParseWithFiniteNumbers) {
 }
 
 TEST_F(QuickPaperBench, ComparesWithThePaperInWords) {
-  ASSERT_TRUE(summary_->ok()) << summary_->error();
-  const auto rows = read_csv(*dir_ / "sim_grid.csv");
+  ASSERT_TRUE(report_summary->ok()) << report_summary->error();
+  const auto rows = read_csv(*report_dir / "sim_grid.csv");
   // The 5 % / 5 % row has a paper number, so both presets get a verdict.
   int verdicts = 0;
   for (size_t c = 0; c < rows[0].size(); ++c) {
@@ -151,15 +151,15 @@ TEST_F(QuickPaperBench, ComparesWithThePaperInWords) {
 }
 
 TEST_F(QuickPaperBench, WritesFigures) {
-  ASSERT_TRUE(summary_->ok()) << summary_->error();
-  const std::string plot = read_file(*dir_ / "fig12_convergence_paper.svg");
+  ASSERT_TRUE(report_summary->ok()) << report_summary->error();
+  const std::string plot = read_file(*report_dir / "fig12_convergence_paper.svg");
   EXPECT_NE(plot.find("<polyline"), std::string::npos);
-  EXPECT_TRUE(std::filesystem::exists(*dir_ / "sim_grid_pcl5_pcc5_default.svg"));
+  EXPECT_TRUE(std::filesystem::exists(*report_dir / "sim_grid_pcl5_pcc5_default.svg"));
 }
 
 TEST_F(QuickPaperBench, SameSeedSameNumbers) {
-  ASSERT_TRUE(summary_->ok()) << summary_->error();
-  const std::filesystem::path again = *dir_ / "again";
+  ASSERT_TRUE(report_summary->ok()) << report_summary->error();
+  const std::filesystem::path again = *report_dir / "again";
   PaperBenchOptions options;
   options.quick = true;
   options.seeds = 1;
@@ -168,8 +168,8 @@ TEST_F(QuickPaperBench, SameSeedSameNumbers) {
   options.progress = nullptr;
   ASSERT_TRUE(run_paper_bench(options).ok());
   // sim_grid and obstacles hold no timings.
-  EXPECT_EQ(read_file(again / "sim_grid.csv"), read_file(*dir_ / "sim_grid.csv"));
-  EXPECT_EQ(read_file(again / "obstacles.csv"), read_file(*dir_ / "obstacles.csv"));
+  EXPECT_EQ(read_file(again / "sim_grid.csv"), read_file(*report_dir / "sim_grid.csv"));
+  EXPECT_EQ(read_file(again / "obstacles.csv"), read_file(*report_dir / "obstacles.csv"));
 }
 
 TEST(PaperBench, RejectsAnUnknownPreset) {

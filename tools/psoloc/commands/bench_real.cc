@@ -77,7 +77,7 @@ void add_bench_real_subcommand(CLI::App& bench) {
       "Also run PSO-ALM with parts of the scaled global search and of the tracker removed");
   command
       ->add_option("--ablation-starts", options->bench.ablation_starts,
-                   "Global starts per ablation row (default 12, quick 2)")
+                   "Global starts per ablation row (default 25, quick 2)")
       ->check(CLI::Range(1, 100000));
   command->add_option("--jobs", options->bench.jobs, "Experiments run in parallel")
       ->check(CLI::Range(1, 64));

@@ -346,19 +346,23 @@ Result<RealBenchSummary> run_real_bench(const RealBenchOptions& options) {
   }
   std::vector<AblationRow> ablation;
   GlobalOptions cut = global;
-  if (options.ablation && !logs.empty()) {
-    cut.starts = options.ablation_starts > 0 ? options.ablation_starts : (options.quick ? 2 : 12);
+  // The last log: aces, the harder one, in the full run (Intel fixes from every
+  // start even with Table 1's swarm).
+  const RealDataset* ablation_data = logs.empty() ? nullptr : &logs.back().data;
+  if (options.ablation && ablation_data != nullptr) {
+    cut.starts = options.ablation_starts > 0 ? options.ablation_starts : (options.quick ? 2 : 25);
     const std::vector<Variant> variants = ablation_variants();
     ablation.resize(variants.size());
     for (size_t v = 0; v < variants.size(); ++v) {
       ablation[v].variant = variants[v].name;
-      tasks.push_back([&options, &logs, &cut, &ablation, v, yaml = variants[v].yaml]() -> Status {
+      tasks.push_back([&options, ablation_data, &cut, &ablation, v,
+                       yaml = variants[v].yaml]() -> Status {
         GlobalOptions mine = cut;
         mine.config_yaml = options.config_yaml + "\n" + yaml;
-        Progress progress(logs.front().data.name + " ablation " + std::to_string(v + 1),
+        Progress progress((*ablation_data).name + " ablation " + std::to_string(v + 1),
                           static_cast<size_t>(mine.starts), options.progress,
                           options.progress != nullptr);
-        Result<GlobalRun> run = run_global(logs.front().data, RealMethod::kPsoAlm, mine, &progress);
+        Result<GlobalRun> run = run_global((*ablation_data), RealMethod::kPsoAlm, mine, &progress);
         if (!run.ok()) return make_error("ablation '" + ablation[v].variant + "': " + run.error());
         ablation[v].run = std::move(run).value();
         return Status::Ok();
@@ -452,13 +456,13 @@ Result<RealBenchSummary> run_real_bench(const RealBenchOptions& options) {
   if (!ablation.empty()) {
     report.heading(2, "What scaling the global search buys");
     report.paragraph(
-        "PSO-ALM global localization on " + logs.front().data.name +
+        "PSO-ALM global localization on " + logs.back().data.name +
         " with parts of the scaled "
         "search removed, same protocol and start scans as above (the first " +
         std::to_string(ablation.front().run.trials.size()) +
         " of them). Every variant keeps the "
         "multi-hypothesis verification, so a weaker search shows up as slower or missing fixes.");
-    report.table(ablation_table(logs.front().data.name, ablation));
+    report.table(ablation_table(logs.back().data.name, ablation));
   }
   if (options.tracking) {
     report.heading(2, "Figures");

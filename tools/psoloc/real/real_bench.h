@@ -26,10 +26,10 @@ struct RealBenchOptions {
   size_t quick_scans = 700;
   bool tracking = true;
   bool global = true;
-  // What scaling the search buys: PSO-ALM global runs on the first log with the
+  // What scaling the search buys: PSO-ALM global runs on the last log with the
   // search cut down (Table 1's swarm, no PSO, one hypothesis) next to the preset.
   bool ablation = false;
-  int ablation_starts = 0;  // 0 = 12 (quick: 2)
+  int ablation_starts = 0;  // 0 = 25 (quick: 2)
   uint64_t seed = 1;
   int jobs = 1;  // experiments run on this many threads (results do not depend on it)
   // Methods to run, by name: "PSO-ALM", "MCL", "hybrid" (empty = all; tracking runs
