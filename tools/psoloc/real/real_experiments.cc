@@ -142,6 +142,7 @@ std::vector<size_t> global_start_scans(size_t log_scans, const GlobalOptions& op
   const size_t range = log_scans > needed ? log_scans - needed : std::max<size_t>(1, log_scans / 2);
   Rng rng(options.seed);
   std::vector<size_t> starts;
+  starts.reserve(static_cast<size_t>(std::max(0, options.starts)));
   for (int k = 0; k < options.starts; ++k) starts.push_back(rng.uniform_index(range));
   return starts;
 }
