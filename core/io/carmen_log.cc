@@ -24,6 +24,10 @@ std::string quoted(std::string_view text) {
   return s;
 }
 
+// kMaxLaserRangeM (core/scan/scan.h) as error messages print it.
+constexpr const char* kMaxRangeText = "100000";
+static_assert(kMaxLaserRangeM == 1.0e5, "update kMaxRangeText");
+
 std::string numbered(std::string_view prefix, size_t i) {
   std::string s(prefix);
   s.append(std::to_string(i));
@@ -113,6 +117,11 @@ class LineParser {
       const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
       if (ec != std::errc() || end != text.data() + text.size()) {
         fail_field(numbered("r_", i + 1), quoted(tokens_[first + i]) + " is not a number");
+      } else if (value > kMaxLaserRangeM) {
+        // FLASER's range_max is the log's largest reading: one corrupt reading
+        // would make every scan of the log invalid (fuzz_carmen_log found it).
+        fail_field(numbered("r_", i + 1),
+                   quoted(tokens_[first + i]) + " m is beyond " + kMaxRangeText + " m");
       }
       out[i] = static_cast<float>(value);
     }
@@ -287,7 +296,9 @@ class Parser {
     if (!check_fields(p, n + n_rem + 22, n + n_rem + 24, what)) return fail(p);
     if (!p.failed() && n == 0) p.fail_field("n", "must be >= 1");
     if (!p.failed() && !(angular_res > 0.0)) p.fail_field("angular_res", "must be > 0");
-    if (!p.failed() && !(max_range > 0.0)) p.fail_field("max_range", "must be > 0");
+    if (!p.failed() && !(max_range > 0.0 && max_range <= kMaxLaserRangeM)) {
+      p.fail_field("max_range", std::string("must be > 0 and <= ") + kMaxRangeText);
+    }
     if (p.failed()) return fail(p);
 
     Laser laser;

@@ -13,7 +13,6 @@ bool Laser::is_return(size_t i) const {
 namespace {
 
 constexpr double kMaxMountOffsetM = 100.0;
-constexpr double kMaxRangeM = 1.0e5;  // far beyond any 2D LIDAR; keeps points in float range
 
 std::string laser_field(size_t index, const char* field) {
   return "scan.lasers[" + std::to_string(index) + "]." + field;
@@ -48,9 +47,9 @@ Status validate(const Scan& scan) {
                         ", must be >= 0");
     }
     if (!std::isfinite(laser.range_max_m) || laser.range_max_m <= laser.range_min_m ||
-        laser.range_max_m > kMaxRangeM) {
+        laser.range_max_m > kMaxLaserRangeM) {
       return make_error(laser_field(i, "range_max") + " is " + std::to_string(laser.range_max_m) +
-                        ", must be > range_min and <= " + std::to_string(kMaxRangeM));
+                        ", must be > range_min and <= " + std::to_string(kMaxLaserRangeM));
     }
     if (laser.ranges_m.empty()) return make_error(laser_field(i, "ranges") + " is empty");
   }

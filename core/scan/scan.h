@@ -11,6 +11,10 @@
 
 namespace psoloc {
 
+// The largest range_max a laser may have: far beyond any 2D LIDAR, and it keeps
+// every wall point in float range.
+inline constexpr double kMaxLaserRangeM = 1.0e5;
+
 struct Laser {
   Pose2 mount;                       // laser frame in the robot frame (m, m, rad)
   double angle_min_rad = 0.0;        // angle of beam 0 in the laser frame
@@ -32,9 +36,9 @@ struct Scan {
 };
 
 // Checks every field: at least one laser with at least one beam, finite mount,
-// angle_increment > 0, 0 <= range_min < range_max. NaN and inf *readings* are legal
-// (they mean no return). The message names the field, e.g.
-// "scan.lasers[1].angle_increment is 0, must be > 0".
+// angle_increment > 0, 0 <= range_min < range_max <= kMaxLaserRangeM. NaN and inf *readings* are
+// legal (they mean no return). The message names the field, e.g. "scan.lasers[1].angle_increment is
+// 0, must be > 0".
 Status validate(const Scan& scan);
 
 }  // namespace psoloc
