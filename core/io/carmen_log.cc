@@ -320,6 +320,15 @@ class Parser {
     laser.angle_increment_rad = angular_res;
     laser.range_min_m = 0.0;
     laser.range_max_m = max_range;
+    // Whatever validate() would refuse later is this line's error, so every scan the
+    // reader returns is valid (fuzz_carmen_log found a laser mounted 101 m off).
+    Scan single;
+    single.lasers.push_back(std::move(laser));
+    if (const Status valid = validate(single); !valid.ok()) {
+      p.fail("laser pose relative to robot pose: " + valid.error());
+      return fail(p);
+    }
+    laser = std::move(single.lasers.front());
 
     // Consecutive ROBOTLASER1 lines with the same timestamp are one multi-laser scan.
     if (last_was_robotlaser_ && !log_.scans.empty() && log_.scans.back().timestamp_s == timestamp) {

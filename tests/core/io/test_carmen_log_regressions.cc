@@ -47,6 +47,22 @@ TEST(CarmenLogRegressions, RobotLaserMaxRangeBeyondTheLimitIsAnError) {
   EXPECT_THAT(log.error(), HasSubstr("big.log:1: ROBOTLASER1 field max_range"));
 }
 
+// fuzz_carmen_log (2026-12-14, 32 k executions): a ROBOTLASER1 line whose laser
+// pose is 101 m from its robot pose parsed, and its scan failed validate() (the
+// mount is limited to 100 m). The input as found.
+constexpr char kFarLaserMount[] =
+    "\x00ROBOTLAS\x01"
+    "5.0.5 1.0 0\n"
+    "ROBOTLASER1 0 1.0 1.0 0.5 5.0 0.01 0 3 1.5 4.0 2.5 0 1 2 3.1 102  1 0 0 0 0 0 7. 30";
+
+TEST(CarmenLogRegressions, RobotLaserMountedBeyondTheLimitIsAnError) {
+  const std::string_view text(kFarLaserMount, sizeof(kFarLaserMount) - 1);
+  const Result<CarmenLog> log = parse_carmen_log(text, "fuzz.log");
+  ASSERT_FALSE(log.ok());
+  EXPECT_THAT(log.error(), HasSubstr("fuzz.log:2: ROBOTLASER1"));
+  EXPECT_THAT(log.error(), HasSubstr("scan.lasers[0].mount"));
+}
+
 TEST(CarmenLogRegressions, ReadingsAtTheLimitStillParseAndValidate) {
   const std::string text =
       "FLASER 3 1.0 2.0 100000 0 0 0 0 0 0 1.0 host 1.0\n"
