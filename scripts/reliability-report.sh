@@ -19,6 +19,9 @@
 #   --skip SECTION       skip load|latency|soak|fuzz|fault (repeatable); the report
 #                        then says the section was not run
 #   --note TEXT          a paragraph put under the title (e.g. why a section was skipped)
+#   --reuse-raw          format the load, latency and soak sections from the raw outputs
+#                        an earlier run left in docs/reliability/ instead of rerunning
+#                        them (the report says so; their load averages were not kept)
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=$root/build
@@ -31,6 +34,7 @@ fuzz_log=""
 fuzz_seconds=""
 fault_build=""
 note=""
+reuse_raw=0
 declare -A skip=()
 
 while [[ $# -gt 0 ]]; do
@@ -46,7 +50,8 @@ while [[ $# -gt 0 ]]; do
     --fault-build) fault_build=$2; shift 2 ;;
     --skip) skip[$2]=1; shift 2 ;;
     --note) note=$2; shift 2 ;;
-    -h|--help) sed -n '2,24p' "$0"; exit 0 ;;
+    --reuse-raw) reuse_raw=1; shift ;;
+    -h|--help) sed -n '2,27p' "$0"; exit 0 ;;
     *) echo "reliability-report: unknown option '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -61,18 +66,28 @@ mkdir -p "$out"
 report=$root/docs/reliability.md
 machine="$(nproc) x $(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo | head -1), $(. /etc/os-release && echo "$PRETTY_NAME")"
 load_avg() { cut -d' ' -f1-3 /proc/loadavg; }
+# --reuse-raw: true when section output $1 exists; sets before/after to say so.
+reused() {
+  [[ $reuse_raw -eq 1 && -f "$1" ]] || return 1
+  before="(not kept: raw output of $(date -u -r "$1" '+%H:%M UTC') reused)"
+  after="(not kept)"
+}
 status=0
 
 # --- load knee ---------------------------------------------------------------
 load_md="Not run in this regeneration (--skip load)."
 if [[ -z "${skip[load]:-}" ]]; then
-  before=$(load_avg)
-  set +e
-  "$psoloc" bench load --ramp --ramp-max "$ramp_max" --duration "$load_duration" \
-    --out "$out/load_ramp.csv" >"$out/load_ramp.txt" 2>&1
-  rc=$?
-  set -e
-  after=$(load_avg)
+  if reused "$out/load_ramp.txt"; then
+    rc=$(grep -q '^knee:' "$out/load_ramp.txt" && echo 0 || echo 1)
+  else
+    before=$(load_avg)
+    set +e
+    "$psoloc" bench load --ramp --ramp-max "$ramp_max" --duration "$load_duration" \
+      --out "$out/load_ramp.csv" >"$out/load_ramp.txt" 2>&1
+    rc=$?
+    set -e
+    after=$(load_avg)
+  fi
   [[ $rc -eq 0 ]] || status=1
   knee=$(grep '^knee:' "$out/load_ramp.txt" || echo "knee: not reached (exit $rc, see load_ramp.txt)")
   table=$(awk -F, 'NR == 1 { next }
@@ -101,12 +116,16 @@ fi
 # --- latency -----------------------------------------------------------------
 latency_md="Not run in this regeneration (--skip latency)."
 if [[ -z "${skip[latency]:-}" ]]; then
-  before=$(load_avg)
-  set +e
-  "$psoloc" bench latency --scans "$latency_scans" --out "$out/latency.csv" >"$out/latency.txt" 2>&1
-  rc=$?
-  set -e
-  after=$(load_avg)
+  if reused "$out/latency.txt"; then
+    rc=$(grep -q '^estimates equal to the offline run' "$out/latency.txt" && echo 0 || echo 1)
+  else
+    before=$(load_avg)
+    set +e
+    "$psoloc" bench latency --scans "$latency_scans" --out "$out/latency.csv" >"$out/latency.txt" 2>&1
+    rc=$?
+    set -e
+    after=$(load_avg)
+  fi
   [[ $rc -eq 0 ]] || status=1
   latency_md=$(cat <<EOF
 \`psoloc bench latency --scans $latency_scans\` (lockstep over loopback through the SDK,
@@ -122,13 +141,19 @@ fi
 # --- soak --------------------------------------------------------------------
 soak_md="Not run in this regeneration (--skip soak)."
 if [[ -z "${skip[soak]:-}" ]]; then
-  before=$(load_avg)
-  set +e
-  "$psoloc" bench soak --sessions "$soak_sessions" --duration "$soak_duration" \
-    --out "$out/soak_rss.csv" --plot "$out/soak_rss.svg" >"$out/soak.txt" 2>"$out/soak_samples.txt"
-  rc=$?
-  set -e
-  after=$(load_avg)
+  if reused "$out/soak.txt"; then
+    rc=$(grep -q '^soak passed' "$out/soak.txt" && echo 0 || echo 1)
+    soak_sessions=$(sed -n 's/^bench soak: \([0-9]*\) sessions.*/\1/p' "$out/soak.txt")
+    soak_duration=$(sed -n 's/^bench soak: .* for \([0-9]*\) s.*/\1/p' "$out/soak.txt")
+  else
+    before=$(load_avg)
+    set +e
+    "$psoloc" bench soak --sessions "$soak_sessions" --duration "$soak_duration" \
+      --out "$out/soak_rss.csv" --plot "$out/soak_rss.svg" >"$out/soak.txt" 2>"$out/soak_samples.txt"
+    rc=$?
+    set -e
+    after=$(load_avg)
+  fi
   [[ $rc -eq 0 ]] || status=1
   verdict=$([[ $rc -eq 0 ]] && echo "passed" || echo "**FAILED** (exit $rc)")
   soak_md=$(cat <<EOF

@@ -13,6 +13,8 @@ bool Laser::is_return(size_t i) const {
 namespace {
 
 constexpr double kMaxMountOffsetM = 100.0;
+constexpr double kMaxAngleIncrementRad = 2.0 * 3.14159265358979323846;  // one turn per beam
+constexpr double kMaxAngleRad = 8.0 * 3.14159265358979323846;           // four turns
 
 std::string laser_field(size_t index, const char* field) {
   return "scan.lasers[" + std::to_string(index) + "]." + field;
@@ -35,12 +37,18 @@ Status validate(const Scan& scan) {
                         std::to_string(std::hypot(laser.mount.x, laser.mount.y)) +
                         " m from the robot centre, must be <= " + std::to_string(kMaxMountOffsetM));
     }
-    if (!std::isfinite(laser.angle_min_rad)) {
-      return make_error(laser_field(i, "angle_min") + " is not finite");
+    // Bounded angles keep every beam angle (angle_min + i * increment) finite: a
+    // finite but huge increment overflowed to inf, a NaN wall point (found by
+    // fuzz_proto_localize_request).
+    if (!std::isfinite(laser.angle_min_rad) || std::abs(laser.angle_min_rad) > kMaxAngleRad) {
+      return make_error(laser_field(i, "angle_min") + " is " + std::to_string(laser.angle_min_rad) +
+                        ", must be within +-" + std::to_string(kMaxAngleRad) + " rad");
     }
-    if (!std::isfinite(laser.angle_increment_rad) || laser.angle_increment_rad <= 0.0) {
-      return make_error(laser_field(i, "angle_increment") + " is " +
-                        std::to_string(laser.angle_increment_rad) + ", must be > 0");
+    if (!std::isfinite(laser.angle_increment_rad) || laser.angle_increment_rad <= 0.0 ||
+        laser.angle_increment_rad > kMaxAngleIncrementRad) {
+      return make_error(
+          laser_field(i, "angle_increment") + " is " + std::to_string(laser.angle_increment_rad) +
+          ", must be > 0 and <= " + std::to_string(kMaxAngleIncrementRad) + " (one turn)");
     }
     if (!std::isfinite(laser.range_min_m) || laser.range_min_m < 0.0) {
       return make_error(laser_field(i, "range_min") + " is " + std::to_string(laser.range_min_m) +

@@ -75,7 +75,8 @@ TEST(ScanValidation, NamesTheField) {
   scan.lasers.push_back(fan(3, 1.0));
   EXPECT_TRUE(validate(scan).ok());
   scan.lasers[1].angle_increment_rad = 0.0;
-  EXPECT_EQ(validate(scan).error(), "scan.lasers[1].angle_increment is 0.000000, must be > 0");
+  EXPECT_EQ(validate(scan).error(),
+            "scan.lasers[1].angle_increment is 0.000000, must be > 0 and <= 6.283185 (one turn)");
   scan.lasers[1].angle_increment_rad = 0.1;
   scan.lasers[1].range_max_m = 0.05;
   EXPECT_NE(validate(scan).error().find("scan.lasers[1].range_max"), std::string::npos);
@@ -87,6 +88,17 @@ TEST(ScanValidation, NamesTheField) {
   scan.lasers[0].ranges_m.assign(3, 1.0f);
   scan.lasers[0].mount.x = 7.3e133;
   EXPECT_NE(validate(scan).error().find("scan.lasers[0].mount is"), std::string::npos);
+  scan.lasers[0].mount.x = 0.0;
+  ASSERT_TRUE(validate(scan).ok());
+  // Regression (fuzz_proto_localize_request, 2026-12-14): a finite but huge
+  // increment made angle_min + i * increment infinite, a NaN wall point.
+  scan.lasers[0].angle_increment_rad = 1e308;
+  EXPECT_NE(validate(scan).error().find("scan.lasers[0].angle_increment is"), std::string::npos);
+  scan.lasers[0].angle_increment_rad = 0.1;
+  scan.lasers[0].angle_min_rad = -1e300;
+  EXPECT_NE(validate(scan).error().find("scan.lasers[0].angle_min is"), std::string::npos);
+  scan.lasers[0].angle_min_rad = -kPi;
+  EXPECT_TRUE(validate(scan).ok());
 }
 
 }  // namespace
