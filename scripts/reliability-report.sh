@@ -243,8 +243,9 @@ if [[ -z "${skip[fault]:-}" ]]; then
   else
     [[ $rc -eq 0 ]] || status=1
     summary=$(grep -E 'tests passed|tests failed' "$out/fault.txt" | tail -1)
-    passed=$(grep -E 'Test +#[0-9]+: .* Passed' "$out/fault.txt" | sed -E 's/.*Test +#[0-9]+: ([^ ]+) .*/- \1/')
-    failed=$(grep -E 'Test +#[0-9]+: .* (Failed|\*\*\*)' "$out/fault.txt" | sed -E 's/.*Test +#[0-9]+: ([^ ]+) .*/- **\1 FAILED**/')
+    # "|| true": no match (no test failed) is not an error under pipefail.
+    passed=$(grep -E 'Test +#[0-9]+: .* Passed' "$out/fault.txt" | sed -E 's/.*Test +#[0-9]+: ([^ ]+) .*/- \1/' || true)
+    failed=$(grep -E 'Test +#[0-9]+: .* (Failed|\*\*\*)' "$out/fault.txt" | sed -E 's/.*Test +#[0-9]+: ([^ ]+) .*/- **\1 FAILED**/' || true)
     fault_md=$(cat <<EOF
 \`ctest -L fault\` in $(realpath --relative-to="$root" "$fault_build" 2>/dev/null || echo "$fault_build"): $summary
 
