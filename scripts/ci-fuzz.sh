@@ -8,10 +8,13 @@
 #                          ASan stage's: it is configured with PSOLOC_BUILD_FUZZERS=ON)
 #   PSOLOC_FUZZ_SECONDS    seconds per target (default 60; targets run nproc at a time)
 #   PSOLOC_FUZZ_TARGETS    space-separated subset of the targets (default: all)
+#   PSOLOC_FUZZ_SEED       libFuzzer -seed (default 1: the same mutation sequence each
+#                          run; a time-bounded run still reaches further on a faster machine)
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=${PSOLOC_FUZZ_BUILD_DIR:-$root/build-asan}
 seconds=${PSOLOC_FUZZ_SECONDS:-60}
+fuzz_seed=${PSOLOC_FUZZ_SEED:-1}
 jobs=$(nproc)
 export CC=${CC:-clang} CXX=${CXX:-clang++}
 
@@ -62,7 +65,7 @@ run_one() {
   # -rss_limit_mb/-malloc_limit_mb: a reader that allocates more than this on a
   # small input is a denial-of-service bug, reported like a crash.
   "$build/tests/fuzz/$target" "$work/corpus/$target" \
-    -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=1024 \
+    -seed="$fuzz_seed" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=1024 \
     -print_final_stats=1 -artifact_prefix="$work/artifacts/$target/" \
     >"$work/logs/$target.log" 2>&1 || rc=$?
   echo "$rc" >"$work/logs/$target.rc"
@@ -72,7 +75,7 @@ echo "fuzz: ${#targets[@]} targets, ${seconds} s each, ${jobs} at a time"
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 export -f run_one
-export build work seconds
+export build work seconds fuzz_seed
 printf '%s\n' "${targets[@]}" | xargs -P "$jobs" -I{} bash -c 'run_one {}'
 
 # One line per target, for people and for scripts (scripts/reliability-report.sh):
