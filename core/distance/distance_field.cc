@@ -144,6 +144,7 @@ void DistanceField::rebuild_kernel() {
   sum_field_.frame_y = frame_y_;
   sum_field_.cos = cos_;
   sum_field_.sin = sin_;
+  sum_field_.yaw = std::atan2(static_cast<double>(sin_), static_cast<double>(cos_));
 }
 
 DistanceField& DistanceField::operator=(const DistanceField& other) {

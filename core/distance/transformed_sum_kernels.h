@@ -26,6 +26,7 @@ struct SumField {
   float hi_fx = 0.0f, hi_fy = 0.0f;  // clamp bounds, just below width - 1, height - 1
   bool rotated = false;              // field frame != map frame (a grid's rotated origin)
   float frame_x = 0.0f, frame_y = 0.0f, cos = 1.0f, sin = 0.0f;  // the field frame
+  double yaw = 0.0;  // atan2(sin, cos), once per field rather than per evaluation
 };
 
 // Everything a kernel's loop reads, folded once per pose.
@@ -53,7 +54,7 @@ inline TransformedSumArgs fold_pose(const SumField& f, double pose_x, double pos
     const double dx = pose_x - f.frame_x, dy = pose_y - f.frame_y;
     fx0 = f.cos * dx + f.sin * dy;
     fy0 = f.cos * dy - f.sin * dx;
-    ftheta = pose_theta - std::atan2(static_cast<double>(f.sin), static_cast<double>(f.cos));
+    ftheta = pose_theta - f.yaw;
   }
   const SinCos sc = fast_sincos(ftheta);
   TransformedSumArgs a;
