@@ -25,6 +25,8 @@ LocalizationStatus from_proto(v1::LocalizationStatus status) {
       return LocalizationStatus::kUnverified;
     case v1::STATUS_LOST:
       return LocalizationStatus::kLost;
+    case v1::STATUS_AMBIGUOUS:
+      return LocalizationStatus::kAmbiguous;
     default:
       return LocalizationStatus::kUnspecified;
   }

@@ -15,6 +15,8 @@ std::string_view to_string(LocalizationStatus status) {
       return "unverified";
     case LocalizationStatus::kLost:
       return "lost";
+    case LocalizationStatus::kAmbiguous:
+      return "ambiguous";
   }
   return "unspecified";
 }

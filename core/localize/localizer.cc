@@ -12,6 +12,8 @@ std::string to_string(LocalizationStatus status) {
       return "UNVERIFIED";
     case LocalizationStatus::kLost:
       return "LOST";
+    case LocalizationStatus::kAmbiguous:
+      return "AMBIGUOUS";
   }
   return "UNKNOWN";
 }

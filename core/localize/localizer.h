@@ -4,6 +4,7 @@
 // returns a pose estimate with its verification status. It does no I/O, so the
 // offline tool, the gRPC server and the tests all drive the same object.
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -19,7 +20,13 @@ enum class LocalizationStatus {
   kLocalized,     // verified by the ALM integrity check (or plain optimizer with ALM off)
   kUnverified,    // best estimate, but the check failed after the capped repeats
   kLost,          // too many consecutive unverified scans: re-initializing (Algorithm 4)
+  // The data fit several distinct places about equally well (a symmetric room, twin
+  // alcoves): no pose is promised; `hypotheses` lists the candidates.
+  kAmbiguous,
 };
+
+// The number of LocalizationStatus values, for per-status tables.
+inline constexpr int kLocalizationStatusCount = 5;
 
 std::string to_string(LocalizationStatus status);
 
@@ -28,6 +35,18 @@ std::string to_string(LocalizationStatus status);
 struct AnchorEstimate {
   double timestamp_s = 0.0;
   Pose2 pose;
+};
+
+// A pose's uncertainty in the map frame: the 3x3 covariance of (x, y, theta),
+// units m^2, m*rad, rad^2.
+using PoseCovariance = Eigen::Matrix3d;
+
+// One place the robot may be, with the evidence for it (multi-hypothesis ALM).
+struct PoseHypothesis {
+  Pose2 pose;  // map frame
+  PoseCovariance covariance = PoseCovariance::Zero();
+  double evidence = 0.0;  // accumulated evidence score (higher is better)
+  double share = 0.0;     // this hypothesis' share of all the evidence, in [0, 1]
 };
 
 struct LocalizationResult {
@@ -39,6 +58,11 @@ struct LocalizationResult {
   int64_t evaluations = 0;  // fitness evaluations for this scan
   double compute_ms = 0.0;  // wall time spent in process()
   std::optional<AnchorEstimate> anchor;
+  // Set on every estimate with a pose once the localizer can say how sure it is.
+  std::optional<PoseCovariance> covariance;
+  // The surviving hypotheses, best first: always filled when kAmbiguous; may hold
+  // the single dominant one otherwise. Empty when the localizer keeps none.
+  std::vector<PoseHypothesis> hypotheses;
   // Candidate poses and best fitness per iteration of the last optimizer run, for
   // rendering the swarm and convergence plots (filled when record_swarm is set).
   std::vector<Pose2> swarm;

@@ -16,6 +16,8 @@ v1::LocalizationStatus to_proto(LocalizationStatus status) {
       return v1::STATUS_UNVERIFIED;
     case LocalizationStatus::kLost:
       return v1::STATUS_LOST;
+    case LocalizationStatus::kAmbiguous:
+      return v1::STATUS_AMBIGUOUS;
   }
   return v1::STATUS_UNSPECIFIED;
 }
@@ -28,6 +30,8 @@ LocalizationStatus from_proto(v1::LocalizationStatus status) {
       return LocalizationStatus::kUnverified;
     case v1::STATUS_LOST:
       return LocalizationStatus::kLost;
+    case v1::STATUS_AMBIGUOUS:
+      return LocalizationStatus::kAmbiguous;
     default:
       return LocalizationStatus::kNeedMoreData;
   }

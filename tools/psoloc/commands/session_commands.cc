@@ -43,6 +43,8 @@ const char* status_name(v1::LocalizationStatus status) {
       return "unverified";
     case v1::STATUS_LOST:
       return "lost";
+    case v1::STATUS_AMBIGUOUS:
+      return "ambiguous";
     default:
       return "-";
   }

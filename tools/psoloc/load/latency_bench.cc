@@ -38,6 +38,8 @@ client::LocalizationStatus to_client(LocalizationStatus status) {
       return client::LocalizationStatus::kUnverified;
     case LocalizationStatus::kLost:
       return client::LocalizationStatus::kLost;
+    case LocalizationStatus::kAmbiguous:
+      return client::LocalizationStatus::kAmbiguous;
   }
   return client::LocalizationStatus::kUnspecified;
 }

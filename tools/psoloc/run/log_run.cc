@@ -111,7 +111,7 @@ Status write_run_outputs(const LogRun& run, const RunOutputs& outputs) {
 }
 
 void print_run_summary(const LogRun& run, std::FILE* out, bool per_scan) {
-  int counts[4] = {0, 0, 0, 0};
+  int counts[kLocalizationStatusCount] = {};
   double compute_ms = 0.0;
   double max_ms = 0.0;
   std::vector<PoseError> errors;
@@ -145,8 +145,10 @@ void print_run_summary(const LogRun& run, std::FILE* out, bool per_scan) {
     }
   }
   const size_t n = run.outcomes.size();
-  std::fprintf(out, "scans %zu: LOCALIZED %d, UNVERIFIED %d, LOST %d, NEED_MORE_DATA %d\n", n,
-               counts[static_cast<int>(LocalizationStatus::kLocalized)],
+  std::fprintf(out,
+               "scans %zu: LOCALIZED %d, AMBIGUOUS %d, UNVERIFIED %d, LOST %d, NEED_MORE_DATA %d\n",
+               n, counts[static_cast<int>(LocalizationStatus::kLocalized)],
+               counts[static_cast<int>(LocalizationStatus::kAmbiguous)],
                counts[static_cast<int>(LocalizationStatus::kUnverified)],
                counts[static_cast<int>(LocalizationStatus::kLost)],
                counts[static_cast<int>(LocalizationStatus::kNeedMoreData)]);

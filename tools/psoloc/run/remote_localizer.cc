@@ -32,6 +32,8 @@ LocalizationStatus to_core(client::LocalizationStatus status) {
       return LocalizationStatus::kUnverified;
     case client::LocalizationStatus::kLost:
       return LocalizationStatus::kLost;
+    case client::LocalizationStatus::kAmbiguous:
+      return LocalizationStatus::kAmbiguous;
     default:
       return LocalizationStatus::kNeedMoreData;
   }

@@ -48,6 +48,7 @@ enum class LocalizationStatus {
   kLocalized,     // verified by the ALM integrity check
   kUnverified,    // best estimate; the check failed after the capped repeats
   kLost,          // re-initializing (kidnapped robot)
+  kAmbiguous,     // several places fit the data about equally: no pose is promised
 };
 
 std::string_view to_string(LocalizationStatus status);
