@@ -171,12 +171,14 @@ void AlmLocalizer::process_initial(const ScanFitness& fitness, double timestamp_
     if (repeat < config_.alm.max_repeats) ++result->repeats;
   }
   // Capped: report the best estimate as unverified and start a fresh pair from
-  // this scan, so a stale anchor's odometry drift cannot block acquisition.
+  // this scan, so a stale anchor's odometry drift cannot block acquisition. The new
+  // anchor is this scan, with this scan's timestamp: a later verified pair reports
+  // its pose at this time, not at the old anchor's.
   result->status = LocalizationStatus::kUnverified;
   result->has_pose = true;
   result->pose = best_second->pose;
   result->fitness = best_second->fitness;
-  anchor_ = Anchor{anchor_->timestamp_s, fitness.points(), Pose2()};
+  anchor_ = Anchor{timestamp_s, fitness.points(), Pose2()};
 }
 
 void AlmLocalizer::process_tracking(const ScanFitness& fitness, LocalizationResult* result) {

@@ -48,6 +48,31 @@ TEST(AlmLocalizer, FirstScanWaitsThenThePairIsVerifiedWithAnAnchor) {
   EXPECT_GT(second.evaluations, 0);
 }
 
+TEST(AlmLocalizer, AnAnchorAfterAFailedFirstPairCarriesItsOwnScansTimestamp) {
+  // Regression: when the first pair fails its check and a later pair is verified,
+  // the anchor is the later pair's first scan and must carry that scan's timestamp
+  // (it was reported with scan 0's, which put scan 1's pose at scan 0's time).
+  LocalizerConfig config = default_preset();
+  config.alm.max_repeats = 2;
+  auto localizer = localizer_for(config);
+  const CarmenLog log = simulated_path(3);
+  ASSERT_GE(log.scans.size(), 3U);
+  std::vector<Pose2> deltas = odometry_deltas(log);
+  // A corrupted odometry delta between scans 0 and 1: no pair can agree with it.
+  deltas[1] = deltas[1] * Pose2(0.0, 0.8, deg_to_rad(60));
+  EXPECT_EQ(localizer->process(log.scans[0].scan, deltas[0]).status,
+            LocalizationStatus::kNeedMoreData);
+  const LocalizationResult failed = localizer->process(log.scans[1].scan, deltas[1]);
+  ASSERT_EQ(failed.status, LocalizationStatus::kUnverified);
+  EXPECT_FALSE(failed.anchor.has_value());
+  const LocalizationResult verified = localizer->process(log.scans[2].scan, deltas[2]);
+  ASSERT_EQ(verified.status, LocalizationStatus::kLocalized);
+  ASSERT_TRUE(verified.anchor.has_value());
+  EXPECT_DOUBLE_EQ(verified.anchor->timestamp_s, log.scans[1].timestamp_s);
+  EXPECT_NE(verified.anchor->timestamp_s, log.scans[0].timestamp_s);
+  EXPECT_THAT(verified.anchor->pose, PoseNear(*log.scans[1].true_pose, 0.05, deg_to_rad(3)));
+}
+
 TEST(AlmLocalizer, TracksTheWholePathWithAlgorithm5) {
   auto localizer = localizer_for(default_preset());
   const CarmenLog log = simulated_path(4);
