@@ -3,6 +3,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 
@@ -73,6 +74,27 @@ Result<Trajectory> read_tum_trajectory(const std::filesystem::path& path) {
   Result<std::string> text = slurp(path);
   if (!text.ok()) return make_error(text.error());
   return parse_tum_trajectory(*text, path.filename().string());
+}
+
+std::string format_tum_trajectory(const Trajectory& trajectory) {
+  std::string text;
+  char line[160];
+  for (const StampedPose& p : trajectory) {
+    const double half = p.pose.theta / 2.0;
+    std::snprintf(line, sizeof line, "%.6f %.6f %.6f 0 0 0 %.9f %.9f\n", p.timestamp_s, p.pose.x,
+                  p.pose.y, std::sin(half), std::cos(half));
+    text += line;
+  }
+  return text;
+}
+
+Status write_tum_trajectory(const Trajectory& trajectory, const std::filesystem::path& path) {
+  std::ofstream out(path, std::ios::binary);
+  if (!out) return make_error(path.string() + ": cannot write");
+  out << format_tum_trajectory(trajectory);
+  out.close();
+  if (!out) return make_error(path.string() + ": write failed");
+  return Status::Ok();
 }
 
 Result<Trajectory> parse_reference_poses(const std::string& text, const std::string& name) {

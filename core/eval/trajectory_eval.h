@@ -29,6 +29,11 @@ using Trajectory = std::vector<StampedPose>;
 // and roll/pitch ignored). Errors name the file and line.
 Result<Trajectory> parse_tum_trajectory(const std::string& text, const std::string& name);
 Result<Trajectory> read_tum_trajectory(const std::filesystem::path& path);
+// The inverse: one `t x y 0 0 0 qz qw` line per pose (a yaw-only quaternion), in
+// the given order, timestamps and positions with 6 decimals (µs, µm).
+std::string format_tum_trajectory(const Trajectory& trajectory);
+// Writes format_tum_trajectory to `path`; the error names the file.
+Status write_tum_trajectory(const Trajectory& trajectory, const std::filesystem::path& path);
 
 // reference_poses/<name>.gfs_reference.txt:
 // `scan_index ipc_timestamp ref_x ref_y ref_theta odom_x odom_y odom_theta gfs_ts`.

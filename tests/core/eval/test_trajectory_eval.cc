@@ -3,6 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -47,6 +48,24 @@ TEST(TrajectoryEval, TumRoundTrip) {
   Result<Trajectory> bad = parse_tum_trajectory("1 2 3\n", "bad.tum");
   ASSERT_FALSE(bad.ok());
   EXPECT_NE(bad.error().find("bad.tum:1"), std::string::npos);
+}
+
+TEST(TrajectoryEval, TumWriterRoundTripsThroughTheReader) {
+  const Trajectory t = circle(20);
+  const std::string text = format_tum_trajectory(t);
+  EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 20);
+  // A yaw-only quaternion: z, qx, qy are 0.
+  EXPECT_EQ(text.substr(0, text.find('\n')).find("100.000000 3.000000 0.000000 0 0 0 "), 0u);
+  Result<Trajectory> read = parse_tum_trajectory(text, "t.tum");
+  ASSERT_TRUE(read.ok()) << read.error();
+  ASSERT_EQ(read->size(), t.size());
+  for (size_t i = 0; i < t.size(); ++i) {
+    EXPECT_NEAR((*read)[i].timestamp_s, t[i].timestamp_s, 1e-6);
+    EXPECT_THAT((*read)[i].pose, PoseNear(t[i].pose, 1e-6, 1e-8));
+  }
+  const Status unwritable = write_tum_trajectory(t, "/nonexistent-dir/t.tum");
+  ASSERT_FALSE(unwritable.ok());
+  EXPECT_NE(unwritable.error().find("/nonexistent-dir/t.tum"), std::string::npos);
 }
 
 TEST(TrajectoryEval, AbsoluteErrorsOfAKnownOffsetAndAlignment) {

@@ -1,7 +1,8 @@
 // `psoloc simulate`: the paper's simulator (section 3.2) as a command. Drives the
-// robot along M1..M7 (or --poses) through the corner-perturbed bundled workspace
-// and writes a CARMEN log (ODOM, ROBOTLASER1 per laser, TRUEPOS) and, on request,
-// the *unperturbed* map the localizer should get.
+// robot along M1..M7 (or --poses) through the corner-perturbed bundled workspace,
+// or along the path of one of the worlds with repeated structure (--world), and
+// writes a CARMEN log (ODOM, ROBOTLASER1 per laser, TRUEPOS) and, on request, the
+// *unperturbed* map the localizer should get and the ground truth as TUM.
 
 #include <CLI/CLI.hpp>
 
@@ -12,9 +13,11 @@
 #include <sstream>
 #include <string>
 
+#include "core/eval/trajectory_eval.h"
 #include "core/io/carmen_writer.h"
 #include "core/io/wall_map_yaml.h"
 #include "core/sim/simulation.h"
+#include "core/sim/worlds/worlds.h"
 #include "tools/psoloc/commands/command_error.h"
 #include "tools/psoloc/commands/commands.h"
 
@@ -25,6 +28,8 @@ namespace {
 struct SimulateOptions {
   std::string out_path;
   std::string map_out_path;
+  std::string truth_out_path;
+  std::string world;
   uint64_t seed = 1;
   double pcl_percent = 0.0;
   double pcc_percent = 0.0;
@@ -67,8 +72,9 @@ std::vector<Pose2> read_poses(const std::string& path) {
 std::string describe(const SimulateOptions& o) {
   char buffer[256];
   std::snprintf(buffer, sizeof buffer,
-                "psoloc simulate --seed %llu --pcl %g --pcc %g --lasers %s --steps-between %d "
+                "psoloc simulate%s%s --seed %llu --pcl %g --pcc %g --lasers %s --steps-between %d "
                 "--obstacle %s --obstacle-distance %g%s%s",
+                o.world.empty() ? "" : " --world ", o.world.c_str(),
                 static_cast<unsigned long long>(o.seed), o.pcl_percent, o.pcc_percent,
                 o.lasers.c_str(), o.steps_between, o.obstacle.c_str(), o.obstacle_distance_m,
                 o.odom_slip ? " --odom-slip" : "", o.odom_drift ? " --odom-drift" : "");
@@ -91,15 +97,31 @@ void run_simulate(const SimulateOptions& options) {
   config.odometry.slip = options.odom_slip;
   config.odometry.drift = options.odom_drift;
   if (!options.poses_path.empty()) config.path = read_poses(options.poses_path);
+  std::string where =
+      "simulated in psoloc's bundled 4 x 3.2 m workspace (a reconstruction of the paper's lab)";
+  std::string unique_note;
+  if (!options.world.empty()) {
+    Result<World> world = world_by_name(options.world);
+    if (!world.ok()) throw CommandError("--world: " + world.error());
+    config.workspace = world->map;
+    config.path = world_path_steps(*world);
+    where = "simulated in world " + world->name + ": " + world->summary;
+    const std::optional<size_t> unique = first_unique_step(*world, config.layout);
+    // The path's own scans; --steps-between adds scans between them.
+    const size_t scan = unique ? *unique * static_cast<size_t>(config.steps_between + 1) : 0;
+    unique_note = unique ? "first unique observation at scan " + std::to_string(scan) +
+                               " (no look-alike explains the scans from there on)"
+                         : "no unique observation: the look-alikes are never ruled out";
+  }
 
   const Result<SimulationResult> sim = run_simulation(config);
   if (!sim.ok()) throw CommandError(sim.error());
 
   CarmenWriteOptions write_options;
   write_options.comments = {
-      describe(options),
-      "simulated in psoloc's bundled 4 x 3.2 m workspace (a reconstruction of the paper's lab)",
+      describe(options), where,
       "message formats: ODOM, ROBOTLASER1 (one line per laser, same timestamp), TRUEPOS"};
+  if (!unique_note.empty()) write_options.comments.push_back(unique_note);
   if (Status s = write_carmen_log(sim->log, options.out_path, write_options); !s.ok()) {
     throw CommandError(s.error());
   }
@@ -109,9 +131,19 @@ void run_simulate(const SimulateOptions& options) {
       throw CommandError(s.error());
     }
   }
-  std::printf("wrote %zu scans (lasers per scan: %zu) to %s%s%s\n", sim->log.scans.size(),
+  if (!options.truth_out_path.empty()) {
+    Trajectory truth;
+    truth.reserve(sim->log.scans.size());
+    for (const LogScan& s : sim->log.scans) truth.push_back({s.timestamp_s, *s.true_pose});
+    if (Status s = write_tum_trajectory(truth, options.truth_out_path); !s.ok()) {
+      throw CommandError(s.error());
+    }
+  }
+  std::printf("wrote %zu scans (lasers per scan: %zu) to %s%s%s%s%s\n", sim->log.scans.size(),
               config.layout.lasers.size(), options.out_path.c_str(),
-              options.map_out_path.empty() ? "" : ", map to ", options.map_out_path.c_str());
+              options.map_out_path.empty() ? "" : ", map to ", options.map_out_path.c_str(),
+              options.truth_out_path.empty() ? "" : ", truth to ", options.truth_out_path.c_str());
+  if (!unique_note.empty()) std::printf("%s\n", unique_note.c_str());
 }
 
 }  // namespace
@@ -121,8 +153,15 @@ void add_simulate_command(CLI::App& app) {
   CLI::App* command = app.add_subcommand(
       "simulate", "Simulate the paper's experiment: a CARMEN log with ground truth (+ map)");
   command->add_option("--out", options->out_path, "Write the CARMEN log here")->required();
+  std::string names;
+  for (const std::string& name : world_names()) names += (names.empty() ? "" : ", ") + name;
+  CLI::Option* world = command->add_option(
+      "--world", options->world,
+      "Simulate this world with repeated structure and drive its path: " + names);
   command->add_option("--map-out", options->map_out_path,
-                      "Write the unperturbed bundled wall map (YAML) here");
+                      "Write the unperturbed wall map (YAML) here: the bundled room or the world");
+  command->add_option("--truth-out", options->truth_out_path,
+                      "Write the ground truth (every scan's true pose) as TUM here");
   command->add_option("--seed", options->seed, "Random seed (same seed, same log)");
   command->add_option("--pcl", options->pcl_percent, "LIDAR perturbation pcL, percent (Eq. 5)")
       ->check(CLI::Range(0.0, 99.0));
@@ -133,7 +172,8 @@ void add_simulate_command(CLI::App& app) {
   command
       ->add_option("--poses", options->poses_path,
                    "Path poses, one 'x y theta_deg' per line (default: M1..M7)")
-      ->check(CLI::ExistingFile);
+      ->check(CLI::ExistingFile)
+      ->excludes(world);
   command
       ->add_option("--steps-between", options->steps_between,
                    "Interpolated scans between consecutive poses")
