@@ -6,12 +6,25 @@
 #include <thread>
 
 #include "core/eval/localization_metrics.h"
+#include "core/eval/trajectory_eval.h"
 
 namespace psoloc {
 
 namespace {
 
-bool has_estimate(const ScanOutcome& o) { return o.result.has_pose; }
+// TUM holds the poses a robot may drive on: LOCALIZED only (--all adds
+// UNVERIFIED). An AMBIGUOUS scan promises no pose, so it never gets a line.
+bool writes_tum_line(const ScanOutcome& o, bool include_unverified) {
+  const LocalizationStatus s = o.result.status;
+  return o.result.has_pose && (s == LocalizationStatus::kLocalized ||
+                               (include_unverified && s == LocalizationStatus::kUnverified));
+}
+
+// The 1-sigma of x (m), y (m) and theta (rad) from the covariance's diagonal.
+std::optional<Eigen::Vector3d> sigmas(const LocalizationResult& r) {
+  if (!r.covariance) return std::nullopt;
+  return r.covariance->diagonal().cwiseMax(0.0).cwiseSqrt();
+}
 
 // The scan whose pose a verified Algorithm 4 pair reports, found by timestamp.
 ScanOutcome* find_anchor(std::vector<ScanOutcome>& outcomes, double timestamp_s) {
@@ -58,18 +71,13 @@ LogRun run_log(Localizer& localizer, const CarmenLog& log, const RunOptions& opt
 
 Status write_run_outputs(const LogRun& run, const RunOutputs& outputs) {
   if (outputs.tum_path) {
-    std::FILE* f = std::fopen(outputs.tum_path->c_str(), "w");
-    if (f == nullptr) return make_error(outputs.tum_path->string() + ": cannot write");
+    Trajectory trajectory;
     for (const ScanOutcome& o : run.outcomes) {
-      const LocalizationStatus s = o.result.status;
-      const bool verified = s == LocalizationStatus::kLocalized;
-      if (!has_estimate(o) || (!verified && !outputs.include_unverified)) continue;
-      // TUM: timestamp x y z qx qy qz qw, a yaw-only quaternion.
-      const Pose2& p = o.result.pose;
-      std::fprintf(f, "%.6f %.6f %.6f 0 0 0 %.9f %.9f\n", o.timestamp_s, p.x, p.y,
-                   std::sin(p.theta / 2.0), std::cos(p.theta / 2.0));
+      if (writes_tum_line(o, outputs.include_unverified)) {
+        trajectory.push_back({o.timestamp_s, o.result.pose});
+      }
     }
-    if (std::fclose(f) != 0) return make_error(outputs.tum_path->string() + ": write failed");
+    if (Status s = write_tum_trajectory(trajectory, *outputs.tum_path); !s.ok()) return s;
   }
   if (outputs.report_path) {
     std::FILE* f = std::fopen(outputs.report_path->c_str(), "w");
@@ -79,7 +87,7 @@ Status write_run_outputs(const LogRun& run, const RunOutputs& outputs) {
                     [](const ScanOutcome& o) { return o.true_pose.has_value(); });
     std::fprintf(f,
                  "scan,timestamp,status,has_pose,x,y,theta,fitness,repeats,evaluations,"
-                 "compute_ms,from_anchor");
+                 "compute_ms,from_anchor,hypotheses,sigma_x,sigma_y,sigma_theta");
     if (with_truth) std::fprintf(f, ",true_x,true_y,true_theta,err_x,err_y,err_theta_deg,err_m");
     std::fprintf(f, "\n");
     for (const ScanOutcome& o : run.outcomes) {
@@ -88,6 +96,12 @@ Status write_run_outputs(const LogRun& run, const RunOutputs& outputs) {
                    o.timestamp_s, to_string(r.status).c_str(), r.has_pose ? 1 : 0, r.pose.x,
                    r.pose.y, r.pose.theta, r.fitness, r.repeats,
                    static_cast<long long>(r.evaluations), r.compute_ms, o.pose_from_anchor ? 1 : 0);
+      std::fprintf(f, ",%zu", r.hypotheses.size());
+      if (const std::optional<Eigen::Vector3d> sigma = sigmas(r)) {
+        std::fprintf(f, ",%.6f,%.6f,%.6f", sigma->x(), sigma->y(), sigma->z());
+      } else {
+        std::fprintf(f, ",,,");
+      }
       if (with_truth) {
         if (o.true_pose) {
           const Pose2& t = *o.true_pose;
@@ -126,12 +140,12 @@ void print_run_summary(const LogRun& run, std::FILE* out, bool per_scan) {
     }
   }
   if (per_scan) {
-    std::fprintf(out, "%6s %14s %-14s %9s %9s %8s %8s %7s %7s %7s\n", "scan", "timestamp", "status",
-                 "x[m]", "y[m]", "th[deg]", "fit[m]", "rep", "ex[cm]", "ey[cm]");
+    std::fprintf(out, "%6s %14s %-14s %4s %9s %9s %8s %8s %7s %7s %7s\n", "scan", "timestamp",
+                 "status", "hyp", "x[m]", "y[m]", "th[deg]", "fit[m]", "rep", "ex[cm]", "ey[cm]");
     for (const ScanOutcome& o : run.outcomes) {
       const LocalizationResult& r = o.result;
-      std::fprintf(out, "%6zu %14.3f %-14s", o.scan_index, o.timestamp_s,
-                   to_string(r.status).c_str());
+      std::fprintf(out, "%6zu %14.3f %-14s %4zu", o.scan_index, o.timestamp_s,
+                   to_string(r.status).c_str(), r.hypotheses.size());
       if (r.has_pose) {
         std::fprintf(out, " %9.4f %9.4f %8.2f %8.4f %7d", r.pose.x, r.pose.y,
                      rad_to_deg(r.pose.theta), r.fitness, r.repeats);
