@@ -2,7 +2,7 @@ cmake_minimum_required(VERSION 3.20)
 project(psoloc VERSION 0.1.0 LANGUAGES CXX)
 
 # psoloc: PSO-ALM global 2D LIDAR localization (core library, gRPC server,
-# thin client SDK and the `psoloc` command line tool).
+# thin client SDK, the `psoloc` command line tool and the `psoloc-lab` experiments).
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -15,7 +15,8 @@ endif()
 option(PSOLOC_WERROR "Treat compiler warnings as errors (CI turns this on)" OFF)
 option(PSOLOC_BUILD_TESTS "Build the unit and integration tests" ON)
 option(PSOLOC_BUILD_BENCHMARKS "Build the Google Benchmark microbenchmarks" ON)
-option(PSOLOC_BUILD_NETWORK "Build the gRPC server, client SDK and network commands" ON)
+option(PSOLOC_BUILD_NETWORK
+  "Build the gRPC server, client SDK, psoloc and psoloc-lab (OFF: the core and its tests only)" ON)
 option(PSOLOC_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
 set(PSOLOC_SANITIZE "" CACHE STRING "Sanitizers to build with: '', 'address,undefined' or 'thread'")
 
@@ -29,6 +30,9 @@ find_package(PNG REQUIRED)
 find_package(Boost 1.74 REQUIRED COMPONENTS iostreams)
 find_package(Threads REQUIRED)
 
+# The programs a user runs (psoloc, psoloc-lab, psoloc-server) land in build/bin.
+set(PSOLOC_BIN_DIR ${PROJECT_BINARY_DIR}/bin)
+
 add_subdirectory(core)
 
 if(PSOLOC_BUILD_NETWORK)
@@ -37,9 +41,9 @@ if(PSOLOC_BUILD_NETWORK)
   add_subdirectory(proto)
   add_subdirectory(server)
   add_subdirectory(client)
+  add_subdirectory(remote)
+  add_subdirectory(tools)
 endif()
-
-add_subdirectory(tools)
 
 if(PSOLOC_BUILD_TESTS)
   enable_testing()

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The main job on the embedded default: install the dependencies, build, start a
-# psoloc-server, upload the bundled workspace map, replay a simulated robot through
+# psoloc-server, upload the bundled workspace map, localize a simulated robot through
 # a session, print its poses and errors, and stop the server.
 #   PSOLOC_SKIP_DEPS=1   skip the apt-get step
 #   PSOLOC_BUILD_DIR=DIR build somewhere else than ./build
@@ -9,8 +9,8 @@ root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 if [[ "${PSOLOC_SKIP_DEPS:-0}" != "1" ]]; then "$root/scripts/install-deps.sh"; fi
 "$root/scripts/build.sh"
 build=${PSOLOC_BUILD_DIR:-$root/build}
-psoloc="$build/tools/psoloc"
-server_bin="$build/server/psoloc-server"
+psoloc="$build/bin/psoloc"
+server_bin="$build/bin/psoloc-server"
 
 work=$(mktemp -d)
 server_pid=""
@@ -37,9 +37,9 @@ address=$(grep -o "ready on [^ ]*" "$work/server.log" | head -n 1 | awk '{print 
 if [[ -z "$address" ]]; then cat "$work/server.log"; echo "server did not start" >&2; exit 1; fi
 echo "server ready on $address"
 
-echo "== upload the map and replay the robot through a session"
+echo "== upload the map and localize the robot through a session"
 "$psoloc" map put --server "$address" workspace "$work/workspace.yaml"
-"$psoloc" replay --server "$address" --map workspace --log "$work/robot.log" \
+"$psoloc" localize --server "$address" --map workspace --log "$work/robot.log" \
   --out "$work/trajectory.tum" --report "$work/report.csv" --per-scan
 
 echo "== stop the server"

@@ -1,12 +1,12 @@
 #!/usr/bin/env bash
-# Regenerates docs/reliability.md (issue 6): the load knee (psoloc bench load
+# Regenerates docs/reliability.md (issue 6): the load knee (psoloc-lab bench load
 # --ramp), loopback latency (bench latency), the soak RSS curve as an SVG
 # (docs/reliability/soak_rss.svg), the fuzz executions and findings
 # (scripts/ci-fuzz.sh) and the fault tests passed (ctest -L fault). Every figure
 # comes from the runs this script makes; raw outputs go to docs/reliability/.
 #
 # Usage: scripts/reliability-report.sh [options]
-#   --build DIR          build with the psoloc binary (default: build)
+#   --build DIR          build with the psoloc-lab binary (default: build)
 #   --load-duration S    seconds per ramp step (default 20)
 #   --ramp-max N         most sessions the ramp tries (default 300)
 #   --latency-scans N    scans timed by bench latency (default 300)
@@ -56,9 +56,9 @@ while [[ $# -gt 0 ]]; do
   esac
 done
 fault_build=${fault_build:-$build}
-psoloc=$build/tools/psoloc
+lab=$build/bin/psoloc-lab
 if [[ -z "${skip[load]:-}" || -z "${skip[latency]:-}" || -z "${skip[soak]:-}" ]]; then
-  [[ -x "$psoloc" ]] || { echo "reliability-report: no psoloc binary at $psoloc (--build)" >&2; exit 1; }
+  [[ -x "$lab" ]] || { echo "reliability-report: no psoloc-lab binary at $lab (--build)" >&2; exit 1; }
 fi
 
 out=$root/docs/reliability
@@ -82,7 +82,7 @@ if [[ -z "${skip[load]:-}" ]]; then
   else
     before=$(load_avg)
     set +e
-    "$psoloc" bench load --ramp --ramp-max "$ramp_max" --duration "$load_duration" \
+    "$lab" bench load --ramp --ramp-max "$ramp_max" --duration "$load_duration" \
       --out "$out/load_ramp.csv" >"$out/load_ramp.txt" 2>&1
     rc=$?
     set -e
@@ -95,7 +95,7 @@ if [[ -z "${skip[load]:-}" ]]; then
         $1, $4, $5, $6, $7, $8, $11, $13, $14, $15, ($19 == 1 ? "yes" : "**no**") }' \
     "$out/load_ramp.csv" 2>/dev/null || true)
   load_md=$(cat <<EOF
-\`psoloc bench load --ramp --ramp-max $ramp_max --duration $load_duration\` (in-process
+\`psoloc-lab bench load --ramp --ramp-max $ramp_max --duration $load_duration\` (in-process
 server with one worker per core, simulated robots at 6.25 Hz open loop, the first 2 s
 of each step left out of the percentiles; load average $before before, $after after).
 
@@ -121,14 +121,14 @@ if [[ -z "${skip[latency]:-}" ]]; then
   else
     before=$(load_avg)
     set +e
-    "$psoloc" bench latency --scans "$latency_scans" --out "$out/latency.csv" >"$out/latency.txt" 2>&1
+    "$lab" bench latency --scans "$latency_scans" --out "$out/latency.csv" >"$out/latency.txt" 2>&1
     rc=$?
     set -e
     after=$(load_avg)
   fi
   [[ $rc -eq 0 ]] || status=1
   latency_md=$(cat <<EOF
-\`psoloc bench latency --scans $latency_scans\` (lockstep over loopback through the SDK,
+\`psoloc-lab bench latency --scans $latency_scans\` (lockstep over loopback through the SDK,
 against the core Localizer on the same scans; load average $before before, $after after):
 
 \`\`\`
@@ -148,7 +148,7 @@ if [[ -z "${skip[soak]:-}" ]]; then
   else
     before=$(load_avg)
     set +e
-    "$psoloc" bench soak --sessions "$soak_sessions" --duration "$soak_duration" \
+    "$lab" bench soak --sessions "$soak_sessions" --duration "$soak_duration" \
       --out "$out/soak_rss.csv" --plot "$out/soak_rss.svg" >"$out/soak.txt" 2>"$out/soak_samples.txt"
     rc=$?
     set -e
@@ -157,7 +157,7 @@ if [[ -z "${skip[soak]:-}" ]]; then
   [[ $rc -eq 0 ]] || status=1
   verdict=$([[ $rc -eq 0 ]] && echo "passed" || echo "**FAILED** (exit $rc)")
   soak_md=$(cat <<EOF
-\`psoloc bench soak --sessions $soak_sessions --duration $soak_duration\`: $verdict
+\`psoloc-lab bench soak --sessions $soak_sessions --duration $soak_duration\`: $verdict
 (in-process server, so the RSS is that of the server and the $soak_sessions clients
 together; load average $before before, $after after).
 

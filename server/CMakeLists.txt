@@ -20,4 +20,5 @@ add_executable(psoloc-server main.cc)
 # is inlined here (boost/asio/detail/impl/scheduler.ipp:325): not our code.
 set_source_files_properties(main.cc PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)
 target_link_libraries(psoloc-server PRIVATE psoloc::server CLI11::CLI11 psoloc::warnings)
+set_target_properties(psoloc-server PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PSOLOC_BIN_DIR})
 install(TARGETS psoloc-server RUNTIME DESTINATION bin)

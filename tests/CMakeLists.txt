@@ -43,14 +43,6 @@ get_filename_component(default_shared "${PROJECT_SOURCE_DIR}/../shared" ABSOLUTE
 set(PSOLOC_SHARED_DIR "${default_shared}" CACHE PATH "The shared/ folder with the public datasets")
 
 psoloc_add_tests(core LIBS psoloc::core psoloc::core_io)
-# tools/psoloc/load: the network benchmarks (need the server); its soak/ is the
-# CI-sized soak, about 65 s: ctest -L soak (or -LE soak to skip it).
-psoloc_add_tests(tools LIBS psoloc::core psoloc::core_io psoloc::cli EXCLUDE tools/psoloc/load)
-if(PSOLOC_BUILD_NETWORK)
-  psoloc_add_tests(tools/psoloc/load LIBS psoloc::core psoloc::core_io psoloc::cli
-    EXCLUDE tools/psoloc/load/soak)
-  psoloc_add_tests(tools/psoloc/load/soak LIBS psoloc::core psoloc::core_io psoloc::cli LABEL soak)
-endif()
 if(PSOLOC_BUILD_NETWORK)
   psoloc_add_tests(server LIBS psoloc::server psoloc::client psoloc::core_io EXCLUDE server/process)
   # The process-level fault tests launch the real psoloc-server binary (and a tiny
@@ -62,6 +54,11 @@ if(PSOLOC_BUILD_NETWORK)
     LABEL fault
     DEPENDS psoloc-server psoloc_test_stream_client)
   psoloc_add_tests(client LIBS psoloc::server psoloc::client psoloc::core_io)
+  psoloc_add_tests(remote LIBS psoloc::remote psoloc::server psoloc::cli_run)
+  psoloc_add_tests(tools/psoloc LIBS psoloc::cli psoloc::server)
+  # tools/lab/load/soak is the CI-sized soak, about 65 s: ctest -L soak (-LE soak skips it).
+  psoloc_add_tests(tools/lab LIBS psoloc::lab EXCLUDE tools/lab/load/soak)
+  psoloc_add_tests(tools/lab/load/soak LIBS psoloc::lab LABEL soak)
 endif()
 
 if(PSOLOC_BUILD_BENCHMARKS)

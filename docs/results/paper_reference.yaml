@@ -1,6 +1,6 @@
 # The published numbers of Bratina et al., "Mobile Robot Localization Based on the
 # PSO Algorithm with Local Minima Avoiding the Fitness Function", Sensors 2025, 25,
-# 6283. `psoloc bench paper` reads this file at run time and prints each value next
+# 6283. `psoloc-lab bench paper` reads this file at run time and prints each value next
 # to psoloc's measurement. Only numbers and table references live here.
 #
 # Each entry: key -> {value, unit, ref}. Keys are what the bench looks up; a key

@@ -1,27 +1,24 @@
-// psoloc: maps, sessions, log replay, simulation, offline localization, benchmarks
-// and rendering, from one command line tool.
+// psoloc: maps, sessions, simulation, localization (offline or through a server),
+// evaluation and rendering, from one command line tool. The experiments live in
+// psoloc-lab (tools/lab/).
 
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
 
-#include "tools/psoloc/commands/command_error.h"
 #include "tools/psoloc/commands/commands.h"
+#include "tools/psoloc/run/command_error.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"psoloc: PSO-ALM global 2D LIDAR localization"};
   app.require_subcommand(1);
   psoloc::add_localize_command(app);
   psoloc::add_simulate_command(app);
-  psoloc::add_bench_command(app);
-  psoloc::add_render_command(app);
-#ifdef PSOLOC_WITH_NETWORK
   psoloc::add_map_command(app);
-  psoloc::add_session_command(app);
-  psoloc::add_replay_command(app);
-#endif
   psoloc::add_map_build_command(app);  // after add_map_command: joins its `map` group
+  psoloc::add_session_command(app);
   psoloc::add_eval_command(app);
+  psoloc::add_render_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

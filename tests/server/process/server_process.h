@@ -34,7 +34,7 @@ inline std::filesystem::path built_binary(const std::string& relative) {
   return exe.parent_path().parent_path() / relative;
 }
 
-inline std::filesystem::path server_binary() { return built_binary("server/psoloc-server"); }
+inline std::filesystem::path server_binary() { return built_binary("bin/psoloc-server"); }
 
 class ServerProcess {
  public:

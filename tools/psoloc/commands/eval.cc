@@ -9,8 +9,8 @@
 
 #include "core/eval/trajectory_eval.h"
 #include "core/io/carmen_log.h"
-#include "tools/psoloc/commands/command_error.h"
 #include "tools/psoloc/commands/commands.h"
+#include "tools/psoloc/run/command_error.h"
 
 namespace psoloc {
 namespace {

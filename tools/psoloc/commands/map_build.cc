@@ -14,8 +14,8 @@
 #include "core/io/wall_map_yaml.h"
 #include "core/mapping/line_extraction.h"
 #include "core/mapping/occupancy_mapping.h"
-#include "tools/psoloc/commands/command_error.h"
 #include "tools/psoloc/commands/commands.h"
+#include "tools/psoloc/run/command_error.h"
 
 namespace psoloc {
 namespace {

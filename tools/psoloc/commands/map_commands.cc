@@ -8,8 +8,8 @@
 
 #include "core/io/map_file.h"
 #include "server/convert/map_convert.h"
-#include "tools/psoloc/commands/command_error.h"
 #include "tools/psoloc/commands/commands.h"
+#include "tools/psoloc/run/command_error.h"
 #include "tools/psoloc/run/server_options.h"
 
 namespace psoloc {
@@ -84,7 +84,8 @@ void run_rm(const MapOptions& options) {
 }  // namespace
 
 void add_map_command(CLI::App& app) {
-  CLI::App* map = app.add_subcommand("map", "Manage the maps on a psoloc server");
+  CLI::App* map =
+      app.add_subcommand("map", "Maps: manage a server's (put, get, ls, rm) or build one (build)");
   map->require_subcommand(1);
 
   auto put = std::make_shared<MapOptions>();

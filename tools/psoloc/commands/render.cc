@@ -14,11 +14,11 @@
 #include "core/io/map_file.h"
 #include "core/localize/make_localizer.h"
 #include "core/scan/beam_selection.h"
-#include "tools/psoloc/commands/command_error.h"
 #include "tools/psoloc/commands/commands.h"
 #include "tools/psoloc/render/estimate_files.h"
 #include "tools/psoloc/render/png_export.h"
 #include "tools/psoloc/render/scene.h"
+#include "tools/psoloc/run/command_error.h"
 #include "tools/psoloc/run/config_options.h"
 
 namespace psoloc {

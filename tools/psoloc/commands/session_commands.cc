@@ -7,8 +7,8 @@
 #include <string>
 
 #include "server/convert/config_convert.h"
-#include "tools/psoloc/commands/command_error.h"
 #include "tools/psoloc/commands/commands.h"
+#include "tools/psoloc/run/command_error.h"
 #include "tools/psoloc/run/config_options.h"
 #include "tools/psoloc/run/server_options.h"
 

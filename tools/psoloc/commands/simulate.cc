@@ -18,8 +18,8 @@
 #include "core/io/wall_map_yaml.h"
 #include "core/sim/simulation.h"
 #include "core/sim/worlds/worlds.h"
-#include "tools/psoloc/commands/command_error.h"
 #include "tools/psoloc/commands/commands.h"
+#include "tools/psoloc/run/command_error.h"
 
 namespace psoloc {
 

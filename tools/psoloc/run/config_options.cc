@@ -1,7 +1,7 @@
 #include "tools/psoloc/run/config_options.h"
 
 #include "core/io/localizer_config_yaml.h"
-#include "tools/psoloc/commands/command_error.h"
+#include "tools/psoloc/run/command_error.h"
 
 namespace psoloc {
 

@@ -1,6 +1,6 @@
 #pragma once
 
-// The localizer options shared by `psoloc localize`, `replay` and `session create`:
+// The localizer options shared by `psoloc localize`, `session create` and `render`:
 // --preset, --config, --optimizer, --no-alm, --seed. They resolve to one
 // LocalizerConfig: preset, then the config file, then the flags.
 

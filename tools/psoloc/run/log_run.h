@@ -1,7 +1,7 @@
 #pragma once
 
 // run_log: feeds a CARMEN log through any Localizer, scan by scan, and collects
-// the per-scan outcomes. `psoloc localize` (in-process core) and `psoloc replay`
+// the per-scan outcomes. `psoloc localize` offline (in-process core) and with --server
 // (RemoteLocalizer over gRPC) share this one code path.
 
 #include <cstdio>

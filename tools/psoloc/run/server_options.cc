@@ -3,7 +3,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "tools/psoloc/commands/command_error.h"
+#include "tools/psoloc/run/command_error.h"
 
 namespace psoloc {
 namespace {

@@ -1,6 +1,6 @@
 #pragma once
 
-// The connection flags shared by the networked commands (map, session, replay):
+// The connection flags shared by the networked commands (map, session, localize --server):
 // --server, --token-file, --tls-ca, --timeout.
 
 #include <CLI/CLI.hpp>

@@ -14,8 +14,8 @@
 #include "core/io/map_file.h"
 #include "core/sim/worlds/worlds.h"
 #include "tests/support/pose_matchers.h"
-#include "tools/psoloc/commands/command_error.h"
 #include "tools/psoloc/commands/commands.h"
+#include "tools/psoloc/run/command_error.h"
 
 namespace psoloc {
 namespace {

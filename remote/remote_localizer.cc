@@ -1,0 +1,142 @@
+#include "remote/remote_localizer.h"
+
+#include <cmath>
+#include <utility>
+
+namespace psoloc {
+
+client::Scan to_client(const Scan& scan) {
+  client::Scan out;
+  out.timestamp_s = scan.timestamp_s;
+  out.lasers.reserve(scan.lasers.size());
+  for (const Laser& laser : scan.lasers) {
+    client::Laser l;
+    l.mount = {laser.mount.x, laser.mount.y, laser.mount.theta};
+    l.angle_min_rad = laser.angle_min_rad;
+    l.angle_increment_rad = laser.angle_increment_rad;
+    l.range_min_m = laser.range_min_m;
+    l.range_max_m = laser.range_max_m;
+    l.ranges_m = laser.ranges_m;
+    out.lasers.push_back(std::move(l));
+  }
+  return out;
+}
+
+namespace {
+
+LocalizationStatus to_core(client::LocalizationStatus status) {
+  switch (status) {
+    case client::LocalizationStatus::kLocalized:
+      return LocalizationStatus::kLocalized;
+    case client::LocalizationStatus::kUnverified:
+      return LocalizationStatus::kUnverified;
+    case client::LocalizationStatus::kLost:
+      return LocalizationStatus::kLost;
+    case client::LocalizationStatus::kAmbiguous:
+      return LocalizationStatus::kAmbiguous;
+    default:
+      return LocalizationStatus::kNeedMoreData;
+  }
+}
+
+LocalizationResult to_core(const client::PoseEstimate& estimate) {
+  LocalizationResult result;
+  result.status = to_core(estimate.status);
+  result.has_pose = estimate.has_pose;
+  result.pose = Pose2(estimate.pose.x, estimate.pose.y, estimate.pose.theta);
+  result.fitness = estimate.fitness_m;
+  result.repeats = static_cast<int>(estimate.repeats);
+  result.evaluations = static_cast<int64_t>(estimate.evaluations);
+  result.compute_ms = estimate.compute_ms;  // server-side compute time
+  if (estimate.anchor) {
+    result.anchor = AnchorEstimate{
+        estimate.anchor->timestamp_s,
+        Pose2(estimate.anchor->pose.x, estimate.anchor->pose.y, estimate.anchor->pose.theta)};
+  }
+  return result;
+}
+
+LocalizationResult failed_result() {
+  LocalizationResult result;
+  result.status = LocalizationStatus::kLost;
+  result.has_pose = false;
+  return result;
+}
+
+}  // namespace
+
+RemoteLocalizer::RemoteLocalizer(client::Client& client, std::string map_name,
+                                 v1::SessionConfig config, RemoteLocalizerOptions options)
+    : client_(client),
+      map_name_(std::move(map_name)),
+      config_(std::move(config)),
+      options_(std::move(options)) {}
+
+Result<std::unique_ptr<RemoteLocalizer>> RemoteLocalizer::create(
+    client::Client& client, const std::string& map_name, const v1::SessionConfig& config,
+    const RemoteLocalizerOptions& options) {
+  std::unique_ptr<RemoteLocalizer> localizer(
+      new RemoteLocalizer(client, map_name, config, options));
+  if (Status s = localizer->open(); !s.ok()) return make_error(s.error());
+  return localizer;
+}
+
+RemoteLocalizer::~RemoteLocalizer() { close(); }
+
+Status RemoteLocalizer::open() {
+  client::SessionOptions session_options;
+  session_options.backoff = options_.backoff;
+  client::StatusOr<std::unique_ptr<client::Session>> session =
+      client_.start_session(map_name_, config_, session_options);
+  if (!session.ok()) {
+    return make_error("create session on map '" + map_name_ + "': " + session.status().to_string());
+  }
+  session_ = std::move(*session);
+  session_id_ = session_->id();
+  return Status::Ok();
+}
+
+void RemoteLocalizer::close() {
+  if (session_ == nullptr) return;
+  session_->close();
+  if (options_.close_on_destroy) (void)client_.close_session(session_id_);
+  session_.reset();
+}
+
+LocalizationResult RemoteLocalizer::process(const Scan& scan, const Pose2& odometry_delta) {
+  if (!error_.ok() || session_ == nullptr) return failed_result();
+  client::StatusOr<uint64_t> sequence = session_->send(
+      to_client(scan),
+      client::OdometryDelta{odometry_delta.x, odometry_delta.y, odometry_delta.theta});
+  if (!sequence.ok()) {
+    error_ = make_error("session " + session_id_ + ": " + sequence.status().to_string());
+    return failed_result();
+  }
+  // Lockstep: nothing else is outstanding, so the next estimate answers this scan;
+  // an older sequence can only be a leftover and is skipped.
+  const auto deadline = std::chrono::steady_clock::now() + options_.answer_timeout;
+  while (true) {
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+        deadline - std::chrono::steady_clock::now());
+    client::StatusOr<client::PoseEstimate> estimate =
+        session_->next_pose(std::max(left, std::chrono::milliseconds(0)));
+    if (!estimate.ok()) {
+      error_ =
+          make_error("session " + session_id_ + ", scan at t=" + std::to_string(scan.timestamp_s) +
+                     ": " + estimate.status().to_string());
+      return failed_result();
+    }
+    if (estimate->sequence >= *sequence) return to_core(*estimate);
+  }
+}
+
+void RemoteLocalizer::reset() {
+  close();
+  if (Status s = open(); !s.ok()) error_ = s;
+}
+
+client::SessionStats RemoteLocalizer::stats() const {
+  return session_ == nullptr ? client::SessionStats{} : session_->stats();
+}
+
+}  // namespace psoloc

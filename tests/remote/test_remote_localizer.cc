@@ -1,0 +1,146 @@
+// RemoteLocalizer: `psoloc localize --server`'s Localizer over a real in-process server. The
+// same log through run_log() gives the same poses as the in-process core.
+#include "remote/remote_localizer.h"
+
+#include <gtest/gtest.h>
+
+#include <memory>
+
+#include "core/localize/make_localizer.h"
+#include "core/sim/simulation.h"
+#include "server/convert/config_convert.h"
+#include "server/convert/map_convert.h"
+#include "server/psoloc_server.h"
+#include "tests/support/pose_matchers.h"
+#include "tools/psoloc/run/log_run.h"
+
+namespace psoloc {
+namespace {
+
+using psoloc::testing::PoseNear;
+
+class RemoteLocalizerTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    ServerOptions options;
+    options.listen = "127.0.0.1:0";
+    options.threads = 2;
+    Result<int> port = server_.start(options);
+    ASSERT_TRUE(port.ok()) << port.error();
+    client::ClientOptions client_options;
+    client_options.address = server_.address();
+    auto c = client::Client::create(client_options);
+    ASSERT_TRUE(c.ok()) << c.status().to_string();
+    client_ = std::move(*c);
+    const Map map = bundled_workspace();
+    ASSERT_TRUE(client_->put_map(to_proto(map, "lab")).ok());
+  }
+
+  // The paper's path with interpolated steps, LIDAR and corner noise: scans where
+  // ALM has real work, small enough for a unit test.
+  static CarmenLog simulated_log() {
+    SimulationConfig config;
+    config.steps_between = 1;
+    config.pcl_percent = 1.0;
+    config.pcc_percent = 1.0;
+    config.seed = 11;
+    Result<SimulationResult> sim = run_simulation(config);
+    EXPECT_TRUE(sim.ok()) << (sim.ok() ? "" : sim.error());
+    return sim.ok() ? sim->log : CarmenLog{};
+  }
+
+  static LocalizerConfig test_config() {
+    LocalizerConfig config = default_preset();
+    config.seed = 42;
+    return config;
+  }
+
+  PsolocServer server_;
+  std::unique_ptr<client::Client> client_;
+};
+
+TEST_F(RemoteLocalizerTest, StreamedLogGivesTheSamePosesAsOffline) {
+  const CarmenLog log = simulated_log();
+  ASSERT_GE(log.scans.size(), 10U);
+  const LocalizerConfig config = test_config();
+
+  Result<std::unique_ptr<Localizer>> offline = make_localizer(Map(bundled_workspace()), config);
+  ASSERT_TRUE(offline.ok()) << offline.error();
+  const LogRun expected = run_log(**offline, log);
+
+  Result<std::unique_ptr<RemoteLocalizer>> remote =
+      RemoteLocalizer::create(*client_, "lab", to_proto(config));
+  ASSERT_TRUE(remote.ok()) << remote.error();
+  const LogRun actual = run_log(**remote, log);
+  ASSERT_TRUE((*remote)->error().ok()) << (*remote)->error().error();
+
+  ASSERT_EQ(actual.outcomes.size(), expected.outcomes.size());
+  int localized = 0;
+  for (size_t i = 0; i < expected.outcomes.size(); ++i) {
+    const LocalizationResult& e = expected.outcomes[i].result;
+    const LocalizationResult& a = actual.outcomes[i].result;
+    SCOPED_TRACE("scan " + std::to_string(i));
+    EXPECT_EQ(a.status, e.status);
+    EXPECT_EQ(a.has_pose, e.has_pose);
+    if (e.has_pose) {
+      EXPECT_THAT(a.pose, PoseNear(e.pose, 1e-9, 1e-9));
+    }
+    EXPECT_NEAR(a.fitness, e.fitness, 1e-9);
+    EXPECT_EQ(a.repeats, e.repeats);
+    EXPECT_EQ(a.evaluations, e.evaluations);
+    EXPECT_EQ(a.anchor.has_value(), e.anchor.has_value());
+    if (e.status == LocalizationStatus::kLocalized) ++localized;
+  }
+  // The comparison is only meaningful if the run localizes at all.
+  EXPECT_GT(localized, 0);
+  // Lockstep: one scan in flight at a time, so neither side coalesced anything.
+  EXPECT_EQ((*remote)->stats().coalesced, 0U);
+  EXPECT_EQ((*remote)->stats().answered, log.scans.size());
+}
+
+TEST_F(RemoteLocalizerTest, UnknownMapIsAnErrorNamingIt) {
+  Result<std::unique_ptr<RemoteLocalizer>> remote =
+      RemoteLocalizer::create(*client_, "nowhere", to_proto(test_config()));
+  ASSERT_FALSE(remote.ok());
+  EXPECT_NE(remote.error().find("nowhere"), std::string::npos) << remote.error();
+  EXPECT_NE(remote.error().find("NOT_FOUND"), std::string::npos) << remote.error();
+}
+
+TEST_F(RemoteLocalizerTest, ServerLossSetsErrorAndProcessReturnsAtOnce) {
+  RemoteLocalizerOptions options;
+  options.backoff.initial_delay = std::chrono::milliseconds(5);
+  options.backoff.max_delay = std::chrono::milliseconds(20);
+  options.backoff.max_attempts = 2;
+  Result<std::unique_ptr<RemoteLocalizer>> remote =
+      RemoteLocalizer::create(*client_, "lab", to_proto(test_config()), options);
+  ASSERT_TRUE(remote.ok()) << remote.error();
+  const CarmenLog log = simulated_log();
+  ASSERT_FALSE(log.scans.empty());
+  LocalizationResult first = (*remote)->process(log.scans[0].scan, Pose2());
+  ASSERT_TRUE((*remote)->error().ok()) << (*remote)->error().error();
+  EXPECT_NE(first.status, LocalizationStatus::kLost);
+
+  server_.shutdown();
+  LocalizationResult lost = (*remote)->process(log.scans[1].scan, Pose2(0.1, 0.0, 0.0));
+  EXPECT_EQ(lost.status, LocalizationStatus::kLost);
+  EXPECT_FALSE(lost.has_pose);
+  ASSERT_FALSE((*remote)->error().ok());
+  EXPECT_NE((*remote)->error().error().find((*remote)->session_id()), std::string::npos);
+  // Later calls fail fast with the same error.
+  EXPECT_EQ((*remote)->process(log.scans[1].scan, Pose2()).status, LocalizationStatus::kLost);
+}
+
+TEST_F(RemoteLocalizerTest, ResetOpensAFreshSession) {
+  Result<std::unique_ptr<RemoteLocalizer>> remote =
+      RemoteLocalizer::create(*client_, "lab", to_proto(test_config()));
+  ASSERT_TRUE(remote.ok()) << remote.error();
+  const std::string before = (*remote)->session_id();
+  (*remote)->reset();
+  ASSERT_TRUE((*remote)->error().ok()) << (*remote)->error().error();
+  EXPECT_NE((*remote)->session_id(), before);
+  EXPECT_EQ(client_->get_session(before).status().code, client::StatusCode::kNotFound);
+  EXPECT_TRUE(client_->get_session((*remote)->session_id()).ok());
+}
+
+}  // namespace
+}  // namespace psoloc

@@ -1,0 +1,115 @@
+// `psoloc localize` through its command line: offline, and with --server through
+// a session on an in-process server. Both write the same trajectory for the same
+// log, config and seed.
+
+#include <gtest/gtest.h>
+#include <CLI/CLI.hpp>
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "server/psoloc_server.h"
+#include "tools/psoloc/commands/commands.h"
+#include "tools/psoloc/run/command_error.h"
+
+namespace psoloc {
+namespace {
+
+void run_cli(const std::vector<std::string>& args) {
+  CLI::App app{"psoloc"};
+  add_localize_command(app);
+  add_simulate_command(app);
+  add_map_command(app);
+  std::vector<const char*> argv{"psoloc"};
+  for (const std::string& a : args) argv.push_back(a.c_str());
+  app.parse(static_cast<int>(argv.size()), argv.data());
+}
+
+std::string read_text(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// The report with its compute_ms column (the 11th) blanked.
+std::string without_compute_ms(const std::string& csv) {
+  std::stringstream in(csv);
+  std::string out;
+  for (std::string line; std::getline(in, line);) {
+    std::stringstream fields(line);
+    int column = 0;
+    for (std::string field; std::getline(fields, field, ','); ++column) {
+      out += (column == 10 ? std::string("-") : field) + ",";
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+class LocalizeCommandTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() /
+           ("psoloc_localize_cmd_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    std::filesystem::create_directories(dir_);
+    run_cli({"simulate", "--out", path("robot.log"), "--map-out", path("room.yaml"), "--seed", "5",
+             "--pcl", "1", "--steps-between", "1"});
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+
+  std::filesystem::path dir_;
+};
+
+TEST_F(LocalizeCommandTest, WithServerWritesTheSameTrajectoryAsOffline) {
+  PsolocServer server;
+  ServerOptions options;
+  options.listen = "127.0.0.1:0";
+  options.threads = 2;
+  ASSERT_TRUE(server.start(options).ok());
+  const std::string address = server.address();
+
+  run_cli({"localize", "--map", path("room.yaml"), "--log", path("robot.log"), "--seed", "9",
+           "--out", path("offline.tum"), "--report", path("offline.csv")});
+  run_cli({"map", "put", "--server", address, "room", path("room.yaml")});
+  run_cli({"localize", "--server", address, "--map", "room", "--log", path("robot.log"), "--seed",
+           "9", "--out", path("remote.tum"), "--report", path("remote.csv")});
+
+  const std::string offline = read_text(path("offline.tum"));
+  EXPECT_FALSE(offline.empty());
+  EXPECT_EQ(read_text(path("remote.tum")), offline);
+  // Every report column but compute_ms (measured on each side) is equal too.
+  EXPECT_EQ(without_compute_ms(read_text(path("remote.csv"))),
+            without_compute_ms(read_text(path("offline.csv"))));
+  server.shutdown();
+}
+
+TEST_F(LocalizeCommandTest, ServerOnlyFlagsNeedServer) {
+  EXPECT_THROW(run_cli({"localize", "--map", path("room.yaml"), "--log", path("robot.log"),
+                        "--rate", "1.0"}),
+               CLI::ParseError);
+  EXPECT_THROW(run_cli({"localize", "--map", path("room.yaml"), "--log", path("robot.log"),
+                        "--keep-session"}),
+               CLI::ParseError);
+}
+
+TEST_F(LocalizeCommandTest, OfflineMissingMapFileIsRefusedNamingTheFlag) {
+  try {
+    run_cli({"localize", "--map", path("nowhere.yaml"), "--log", path("robot.log")});
+    FAIL() << "a missing map file was accepted";
+  } catch (const CommandError& e) {
+    EXPECT_NE(std::string(e.what()).find("--map"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("nowhere.yaml"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace psoloc
