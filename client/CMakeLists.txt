@@ -104,6 +104,6 @@ else()
         -DPSOLOC_WORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_test
         -DPSOLOC_GENERATOR=${CMAKE_GENERATOR}
         -P ${PROJECT_SOURCE_DIR}/tests/client/install_test.cmake)
-    set_tests_properties(client_install_package PROPERTIES LABELS slow TIMEOUT 900)
+    set_tests_properties(client_install_package PROPERTIES LABELS "system;slow" TIMEOUT 900)
   endif()
 endif()

@@ -4,22 +4,50 @@ include(GoogleTest)
 
 add_subdirectory(support)
 
-# psoloc_add_tests(<folder> LIBS <libs...> [EXCLUDE <subfolders...>] [LABEL <label>]
+# Test tiers. Every test has exactly one of these ctest labels:
+#   unit         one piece of one library, in one process: no sockets, no child
+#                processes, no whole experiment. Seconds. `ctest --test-dir build -L unit
+#                -j2` is the inner loop (well under 2 minutes on 2 cores).
+#   integration  pieces together in one process: a real gRPC server on loopback with
+#                the SDK, a command run end to end, a localizer over a whole log, a
+#                benchmark's quick run.
+#   system       the built programs as separate processes (psoloc-server started,
+#                killed, cut off from its clients), the soak, the client package
+#                installed and consumed.
+# Extra labels name what else a test is: fault (process fault injection), soak,
+# slow. CI (scripts/test.sh) runs every tier; scripts/check-test-tiers.sh fails
+# when a test has no tier.
+#
+# How to give a new test its tier: a test file gets the TIER of the
+# psoloc_add_tests call whose folder holds it, unless it is listed in a
+# psoloc_test_tier() call below (paths relative to tests/; a listed file that does
+# not exist is an error, so the lists cannot go stale).
+
+# psoloc_test_tier(<tier> <files...>): these test files get <tier>, not their folder's.
+macro(psoloc_test_tier tier)
+  foreach(file ${ARGN})
+    if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${file})
+      message(FATAL_ERROR "psoloc_test_tier: tests/${file} does not exist")
+    endif()
+    set(psoloc_tier_${file} ${tier})
+  endforeach()
+endmacro()
+
+# psoloc_add_tests(<folder> TIER <unit|integration|system> LIBS <libs...>
+#                  [EXCLUDE <subfolders...>] [LABELS <extra labels...>]
 #                  [DEPENDS <targets...>])
-# EXCLUDE skips subfolders (given relative to tests/) that get their own call;
-# LABEL is the ctest label of every test (one: gtest_discover_tests would need a
-# list escaped); DEPENDS are built before the tests
-# (e.g. the psoloc-server binary the process tests launch).
+# Every <folder>/**/test_*.cc becomes one executable, each TEST one ctest test.
+# EXCLUDE skips subfolders (relative to tests/) that get their own call; DEPENDS
+# are built before the tests (e.g. the psoloc-server binary the process tests launch).
 function(psoloc_add_tests folder)
-  cmake_parse_arguments(ARG "" "LABEL" "LIBS;EXCLUDE;DEPENDS" ${ARGN})
+  cmake_parse_arguments(ARG "" "TIER" "LIBS;EXCLUDE;DEPENDS;LABELS" ${ARGN})
+  if(NOT ARG_TIER MATCHES "^(unit|integration|system)$")
+    message(FATAL_ERROR "psoloc_add_tests(${folder}): TIER must be unit, integration or system")
+  endif()
   file(GLOB_RECURSE test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/test_*.cc)
   foreach(excluded IN LISTS ARG_EXCLUDE)
     list(FILTER test_sources EXCLUDE REGEX "^${CMAKE_CURRENT_SOURCE_DIR}/${excluded}/")
   endforeach()
-  set(labels "")
-  if(ARG_LABEL)
-    set(labels LABELS ${ARG_LABEL})
-  endif()
   foreach(source IN LISTS test_sources)
     file(RELATIVE_PATH rel ${CMAKE_CURRENT_SOURCE_DIR} ${source})
     string(REGEX REPLACE "\\.cc$" "" name ${rel})
@@ -30,11 +58,22 @@ function(psoloc_add_tests folder)
     if(ARG_DEPENDS)
       add_dependencies(${name} ${ARG_DEPENDS})
     endif()
-    # One variable per property: gtest_discover_tests splits a list value at its ';'.
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
-      PROPERTIES ${labels}
-                 ENVIRONMENT "PSOLOC_SHARED_DIR=${PSOLOC_SHARED_DIR}"
+      PROPERTIES ENVIRONMENT "PSOLOC_SHARED_DIR=${PSOLOC_SHARED_DIR}"
                  ENVIRONMENT_MODIFICATION "PSOLOC_BINARY_DIR=set:${PROJECT_BINARY_DIR}")
+    # The labels are a list, which gtest_discover_tests' PROPERTIES cannot carry
+    # (it splits values at ';'): a script ctest reads after the discovered tests
+    # sets them on ${name}_TESTS, the list the discovery defines.
+    set(tier ${ARG_TIER})
+    if(DEFINED psoloc_tier_${rel})
+      set(tier ${psoloc_tier_${rel}})
+    endif()
+    set(labels ${tier} ${ARG_LABELS})
+    set(labels_file ${CMAKE_CURRENT_BINARY_DIR}/${name}_labels.cmake)
+    file(WRITE ${labels_file} "if(DEFINED ${name}_TESTS)\n"
+         "  set_tests_properties(\${${name}_TESTS} PROPERTIES LABELS \"${labels}\")\n"
+         "endif()\n")
+    set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${labels_file})
   endforeach()
 endfunction()
 
@@ -42,23 +81,52 @@ endfunction()
 get_filename_component(default_shared "${PROJECT_SOURCE_DIR}/../shared" ABSOLUTE)
 set(PSOLOC_SHARED_DIR "${default_shared}" CACHE PATH "The shared/ folder with the public datasets")
 
-psoloc_add_tests(core LIBS psoloc::core psoloc::core_io)
+# Exceptions to the folder tiers below.
+psoloc_test_tier(integration
+  core/localize/test_pso_alm_end_to_end.cc    # 20 seeds x the paper's path, whole localizer
+  core/localize/test_real_log_tracking.cc     # tracking along a slice of the Intel log
+  client/test_client.cc                       # the SDK against an in-process server
+  client/test_session.cc
+  tools/lab/load/test_latency_bench.cc        # through an in-process server
+  tools/lab/load/test_load_run.cc
+  tools/lab/real/test_real_bench.cc           # bench real --quick on the public logs
+)
+psoloc_test_tier(unit
+  server/convert/test_config_convert.cc       # converters, storage and the session
+  server/convert/test_estimate_convert.cc     # layer on fake localizers: no gRPC server
+  server/convert/test_map_convert.cc
+  server/convert/test_scan_convert.cc
+  server/storage/test_map_name.cc
+  server/storage/test_map_store.cc
+  server/session/test_session.cc
+  server/session/test_session_manager.cc
+)
+
+psoloc_add_tests(core TIER unit LIBS psoloc::core psoloc::core_io)
 if(PSOLOC_BUILD_NETWORK)
-  psoloc_add_tests(server LIBS psoloc::server psoloc::client psoloc::core_io EXCLUDE server/process)
+  psoloc_add_tests(server TIER integration LIBS psoloc::server psoloc::client psoloc::core_io
+    EXCLUDE server/process)
   # The process-level fault tests launch the real psoloc-server binary (and a tiny
   # SDK streaming client they can SIGKILL): ctest -L fault.
   add_executable(psoloc_test_stream_client server/process/stream_client_main.cc)
   target_link_libraries(psoloc_test_stream_client PRIVATE psoloc::client psoloc::warnings)
-  psoloc_add_tests(server/process
+  psoloc_add_tests(server/process TIER system
     LIBS psoloc::server psoloc::client psoloc::test_process
-    LABEL fault
+    LABELS fault
     DEPENDS psoloc-server psoloc_test_stream_client)
-  psoloc_add_tests(client LIBS psoloc::server psoloc::client psoloc::core_io)
-  psoloc_add_tests(remote LIBS psoloc::remote psoloc::server psoloc::cli_run)
-  psoloc_add_tests(tools/psoloc LIBS psoloc::cli psoloc::server)
-  # tools/lab/load/soak is the CI-sized soak, about 65 s: ctest -L soak (-LE soak skips it).
-  psoloc_add_tests(tools/lab LIBS psoloc::lab EXCLUDE tools/lab/load/soak)
-  psoloc_add_tests(tools/lab/load/soak LIBS psoloc::lab LABEL soak)
+  psoloc_add_tests(client TIER unit LIBS psoloc::server psoloc::client psoloc::core_io)
+  psoloc_add_tests(remote TIER integration LIBS psoloc::remote psoloc::server psoloc::cli_run)
+  # The user commands run end to end; their libraries (run/, render/) are units.
+  psoloc_add_tests(tools/psoloc/commands TIER integration LIBS psoloc::cli psoloc::server)
+  psoloc_add_tests(tools/psoloc TIER unit LIBS psoloc::cli psoloc::server
+    EXCLUDE tools/psoloc/commands)
+  # The benchmarks' quick runs; their machinery (load/ statistics, schedules) are units.
+  psoloc_add_tests(tools/lab/paper TIER integration LIBS psoloc::lab)
+  psoloc_add_tests(tools/lab/commands TIER integration LIBS psoloc::lab)
+  psoloc_add_tests(tools/lab TIER unit LIBS psoloc::lab
+    EXCLUDE tools/lab/paper tools/lab/commands tools/lab/load/soak)
+  # The CI-sized soak, about 65 s: ctest -L soak (-LE soak skips it).
+  psoloc_add_tests(tools/lab/load/soak TIER system LIBS psoloc::lab LABELS soak)
 endif()
 
 if(PSOLOC_BUILD_BENCHMARKS)
