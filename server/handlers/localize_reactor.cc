@@ -148,7 +148,7 @@ class LocalizeReactor final : public LocalizeStreamReactor,
     ++scans_;
     spdlog::debug("session={} event=scan seq={}", session_id_, request.sequence());
     attached_session()->submit(
-        ScanRequest{request.sequence(), request.timestamp(), std::move(scan).value(), *delta});
+        ScanRequest{request.sequence(), request.timestamp(), std::move(scan).value(), *delta, {}});
     return grpc::Status::OK;
   }
 

@@ -11,12 +11,14 @@
 namespace psoloc {
 
 Session::Session(std::string id, std::string map_name, const LocalizerConfig& config,
-                 std::unique_ptr<Localizer> localizer, const boost::asio::any_io_executor& pool)
+                 std::unique_ptr<Localizer> localizer, const boost::asio::any_io_executor& pool,
+                 std::shared_ptr<SessionTap> tap)
     : id_(std::move(id)),
       map_name_(std::move(map_name)),
       config_proto_(to_proto(config)),
       localizer_(std::move(localizer)),
       strand_(boost::asio::make_strand(pool)),
+      tap_(std::move(tap)),
       last_activity_(Clock::now()) {}
 
 grpc::Status Session::attach(std::shared_ptr<EstimateSink> sink) {
@@ -45,6 +47,8 @@ void Session::submit(ScanRequest request) {
   std::lock_guard<std::mutex> lock(mutex_);
   counters_.set_scans(counters_.scans() + 1);
   last_activity_ = Clock::now();
+  request.received_at = last_activity_;
+  if (tap_ != nullptr) tap_->scan_received();
   if (closed_) return;
   if (!busy_) {
     busy_ = true;
@@ -60,6 +64,7 @@ void Session::submit(ScanRequest request) {
     pending_ = std::move(request);
     ++pending_dropped_;
     counters_.set_dropped(counters_.dropped() + 1);
+    if (tap_ != nullptr) tap_->scan_dropped();
   } else {
     pending_ = std::move(request);
     pending_dropped_ = 0;
@@ -82,7 +87,8 @@ void Session::run_current() {
   }
   const auto start = Clock::now();
   LocalizationResult result = localizer_->process(request.scan, request.odometry_delta);
-  const double elapsed_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+  const auto end = Clock::now();
+  const double elapsed_ms = std::chrono::duration<double, std::milli>(end - start).count();
   if (result.compute_ms <= 0.0) result.compute_ms = elapsed_ms;
 
   Estimate estimate{request.sequence, request.timestamp_s, std::move(result), dropped};
@@ -108,8 +114,17 @@ void Session::run_current() {
       "compute_ms={:.1f}",
       id_, estimate.sequence, to_string(estimate.result.status), dropped, estimate.result.fitness,
       estimate.result.repeats, estimate.result.compute_ms);
-  if (sink != nullptr && sink->deliver(estimate)) return;  // delivered() continues
-  delivered(false);
+  const bool sent = sink != nullptr && sink->deliver(estimate);  // then delivered() continues
+  if (tap_ != nullptr) {
+    // After deliver(): neither the estimate nor the scan is needed here any more.
+    auto observed = std::make_shared<ObservedEstimate>();
+    observed->estimate = std::move(estimate);
+    observed->scan = std::move(request.scan);
+    observed->latency_ms =
+        std::chrono::duration<double, std::milli>(end - request.received_at).count();
+    tap_->estimate_ready(std::move(observed));
+  }
+  if (!sent) delivered(false);
 }
 
 void Session::delivered(bool ok) {
@@ -118,10 +133,12 @@ void Session::delivered(bool ok) {
     std::lock_guard<std::mutex> lock(mutex_);
     if (ok) {
       counters_.set_answered(counters_.answered() + 1);
+      if (tap_ != nullptr) tap_->estimate_answered();
     } else {
       // Nobody received this estimate: count it (and what it covered) in the next one.
       carried_dropped_ += 1 + inflight_dropped_;
       counters_.set_dropped(counters_.dropped() + 1);
+      if (tap_ != nullptr) tap_->scan_dropped();
     }
     inflight_dropped_ = 0;
     advance_locked(&callbacks);
@@ -166,6 +183,7 @@ void Session::close(const grpc::Status& reason) {
     sink = std::move(sink_);
   }
   spdlog::info("session={} event=close reason=\"{}\"", id_, reason.error_message());
+  if (tap_ != nullptr) tap_->closed();
   if (sink != nullptr) sink->finish(reason);
   // Released on the strand, so a computation in progress finishes first.
   boost::asio::post(strand_, [self = shared_from_this()] { self->localizer_.reset(); });

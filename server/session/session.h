@@ -29,6 +29,7 @@
 #include "core/localize/localizer_config.h"
 #include "psoloc/v1/session_service.pb.h"
 #include "server/session/estimate_sink.h"
+#include "server/session/session_tap.h"
 
 namespace psoloc {
 
@@ -37,14 +38,17 @@ struct ScanRequest {
   double timestamp_s = 0.0;
   Scan scan;
   Pose2 odometry_delta;  // since the previous scan sent to this session, robot frame
+  std::chrono::steady_clock::time_point received_at;  // set by Session::submit
 };
 
 class Session : public std::enable_shared_from_this<Session> {
  public:
   using Clock = std::chrono::steady_clock;
 
+  // `tap` (may be null) watches the session for the operator's view and the metrics.
   Session(std::string id, std::string map_name, const LocalizerConfig& config,
-          std::unique_ptr<Localizer> localizer, const boost::asio::any_io_executor& pool);
+          std::unique_ptr<Localizer> localizer, const boost::asio::any_io_executor& pool,
+          std::shared_ptr<SessionTap> tap = nullptr);
 
   const std::string& id() const { return id_; }
   const std::string& map_name() const { return map_name_; }
@@ -80,6 +84,7 @@ class Session : public std::enable_shared_from_this<Session> {
   const v1::SessionConfig config_proto_;
   std::unique_ptr<Localizer> localizer_;  // touched only on the strand
   boost::asio::strand<boost::asio::any_io_executor> strand_;
+  const std::shared_ptr<SessionTap> tap_;
 
   mutable std::mutex mutex_;  // guards everything below
   bool closed_ = false;

@@ -42,7 +42,10 @@ std::shared_ptr<Session> SessionManager::commit(const std::string& map_name,
   --reserved_;
   std::string id = make_session_id();
   while (sessions_.count(id) != 0) id = make_session_id();
-  auto session = std::make_shared<Session>(id, map_name, config, std::move(localizer), pool_);
+  std::shared_ptr<SessionTap> tap =
+      options_.observer != nullptr ? options_.observer->open(id, map_name, config) : nullptr;
+  auto session =
+      std::make_shared<Session>(id, map_name, config, std::move(localizer), pool_, std::move(tap));
   if (stopped_) {
     if (--map_users_[map_name] <= 0) map_users_.erase(map_name);
     session->close(grpc::Status(grpc::StatusCode::UNAVAILABLE, "server is shutting down"));

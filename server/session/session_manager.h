@@ -23,6 +23,8 @@ namespace psoloc {
 struct SessionManagerOptions {
   size_t max_sessions = 64;       // open (and being created) sessions
   double idle_timeout_s = 300.0;  // s without a stream or a scan; 0 = never expire
+  // Taps every new session (the operator's view and metrics); null: nobody watches.
+  std::shared_ptr<SessionObserver> observer;
 };
 
 class SessionManager {
