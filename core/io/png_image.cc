@@ -84,11 +84,15 @@ Result<Image8> parse_png(std::string_view bytes, const std::string& name) {
   return finish_read(png, bytes.size(), name);
 }
 
-Status write_png(const std::filesystem::path& path, const Image8& image) {
+namespace {
+
+// The image's header for libpng's simplified writer; an error when the buffer does not
+// match the dimensions.
+Result<png_image> writer_header(const Image8& image) {
   if (image.channels < 1 || image.channels > 4 ||
       image.pixels.size() != static_cast<size_t>(image.width) * static_cast<size_t>(image.height) *
                                  static_cast<size_t>(image.channels)) {
-    return make_error(path.string() + ": write_png: bad image dimensions");
+    return make_error("bad image dimensions");
   }
   png_image png;
   std::memset(&png, 0, sizeof(png));
@@ -96,10 +100,35 @@ Status write_png(const std::filesystem::path& path, const Image8& image) {
   png.width = static_cast<png_uint_32>(image.width);
   png.height = static_cast<png_uint_32>(image.height);
   png.format = format_for(image.channels);
-  if (png_image_write_to_file(&png, path.c_str(), 0, image.pixels.data(), 0, nullptr) == 0) {
-    return make_error(path.string() + ": cannot write PNG: " + png.message);
+  return png;
+}
+
+}  // namespace
+
+Status write_png(const std::filesystem::path& path, const Image8& image) {
+  Result<png_image> png = writer_header(image);
+  if (!png.ok()) return make_error(path.string() + ": write_png: " + png.error());
+  if (png_image_write_to_file(&*png, path.c_str(), 0, image.pixels.data(), 0, nullptr) == 0) {
+    return make_error(path.string() + ": cannot write PNG: " + png->message);
   }
   return Status::Ok();
+}
+
+Result<std::string> encode_png(const Image8& image) {
+  Result<png_image> png = writer_header(image);
+  if (!png.ok()) return make_error("encode_png: " + png.error());
+  // First call sizes the buffer, second fills it.
+  png_alloc_size_t size = 0;
+  if (png_image_write_to_memory(&*png, nullptr, &size, 0, image.pixels.data(), 0, nullptr) == 0) {
+    return make_error(std::string("encode_png: ") + png->message);
+  }
+  std::string bytes(size, '\0');
+  if (png_image_write_to_memory(&*png, bytes.data(), &size, 0, image.pixels.data(), 0, nullptr) ==
+      0) {
+    return make_error(std::string("encode_png: ") + png->message);
+  }
+  bytes.resize(size);
+  return bytes;
 }
 
 }  // namespace psoloc

@@ -19,5 +19,7 @@ Result<Image8> parse_png(std::string_view bytes, const std::string& name);
 
 // Writes an 8-bit PNG with image.channels channels (tests and tools).
 Status write_png(const std::filesystem::path& path, const Image8& image);
+// The same PNG as bytes in memory (the HTTP view sends grids this way).
+Result<std::string> encode_png(const Image8& image);
 
 }  // namespace psoloc
