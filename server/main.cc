@@ -23,6 +23,9 @@ int main(int argc, char** argv) {
   CLI::App app{"psoloc-server: PSO-ALM global 2D LIDAR localization over gRPC"};
   app.add_option("--listen", options.listen, "host:port to listen on (port 0 picks one)")
       ->capture_default_str();
+  app.add_option("--http", options.http.listen,
+                 "host:port of the operator's HTTP port: web view, JSON API, estimate "
+                 "streams, /metrics, /healthz, /readyz (off unless given; port 0 picks one)");
   app.add_option("--data-dir", options.data_dir,
                  "directory of the stored maps (created if missing; empty = memory only)");
   app.add_option("--tls-cert", options.tls_cert_file, "PEM certificate chain (enables TLS)")
@@ -94,6 +97,7 @@ int main(int argc, char** argv) {
     return 1;
   }
   spdlog::info("psoloc-server ready on {}", server.address());
+  if (server.http_port() != 0) spdlog::info("psoloc-server http on {}", server.http_address());
   spdlog::default_logger()->flush();
 
   io.run();  // until a signal arrives

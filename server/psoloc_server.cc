@@ -11,6 +11,10 @@
 #include <spdlog/spdlog.h>
 
 #include "core/localize/make_localizer.h"
+#include "server/http/grpc_metrics_interceptor.h"
+#include "server/http/http_server.h"
+#include "server/http/server_metrics.h"
+#include "server/http/session_feed.h"
 #include "server/service/map_service.h"
 #include "server/service/service_context.h"
 #include "server/service/session_service.h"
@@ -76,9 +80,26 @@ Result<int> PsolocServer::start(const ServerOptions& options) {
                           ? options_.threads
                           : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   pool_ = std::make_unique<boost::asio::thread_pool>(static_cast<size_t>(threads));
+  const bool with_http = !options_.http.listen.empty();
+  if (with_http) {
+    metrics_ = std::make_unique<ServerMetrics>(PSOLOC_VERSION, PSOLOC_GIT_COMMIT);
+    feed_ = std::make_shared<SessionFeed>(metrics_.get());
+  }
   sessions_ = std::make_unique<SessionManager>(
       pool_->get_executor(),
-      SessionManagerOptions{options_.limits.max_sessions, options_.idle_timeout_s});
+      SessionManagerOptions{options_.limits.max_sessions, options_.idle_timeout_s, feed_});
+  if (with_http) {
+    Result<std::unique_ptr<HttpServer>> http = HttpServer::start(
+        options_.http,
+        HttpServerParts{*maps_, *sessions_, *feed_, *metrics_, [this] { return ready_.load(); },
+                        options_.token, options_.tls_cert_file, options_.tls_key_file});
+    if (!http.ok()) {
+      sessions_->stop(grpc::Status(grpc::StatusCode::CANCELLED, "server failed to start"));
+      pool_->join();
+      return make_error(http.error());
+    }
+    http_ = std::move(http).value();
+  }
   LocalizerFactory factory = options_.localizer_factory;
   if (!factory) factory = make_localizer;
   ctx_.reset(new ServiceContext{*maps_,
@@ -108,9 +129,15 @@ Result<int> PsolocServer::start(const ServerOptions& options) {
   builder.AddChannelArgument(GRPC_ARG_KEEPALIVE_TIMEOUT_MS, 10'000);
   builder.AddChannelArgument(GRPC_ARG_HTTP2_MIN_RECV_PING_INTERVAL_WITHOUT_DATA_MS, 10'000);
   builder.AddChannelArgument(GRPC_ARG_KEEPALIVE_PERMIT_WITHOUT_CALLS, 1);
+  if (metrics_ != nullptr) {
+    std::vector<std::unique_ptr<grpc::experimental::ServerInterceptorFactoryInterface>> creators;
+    creators.push_back(make_rpc_metrics_interceptor_factory(*metrics_));
+    builder.experimental().SetInterceptorCreators(std::move(creators));
+  }
   server_ = builder.BuildAndStart();
   if (server_ == nullptr || selected_port == 0) {
     server_.reset();
+    http_.reset();  // stops it
     sessions_->stop(grpc::Status(grpc::StatusCode::CANCELLED, "server failed to start"));
     pool_->join();
     return make_error("cannot listen on " + options_.listen);
@@ -119,6 +146,11 @@ Result<int> PsolocServer::start(const ServerOptions& options) {
   port_ = selected_port;
   address_ = with_port(options_.listen, port_);
   running_ = true;
+  ready_ = true;
+  if (http_ != nullptr) {
+    spdlog::info("psoloc-server: http on {}://{} (web view, /api/v1, /metrics)",
+                 http_->tls() ? "https" : "http", http_->address());
+  }
   spdlog::info(
       "psoloc-server: maps={} threads={} max_sessions={} max_concurrent_localize_once={} "
       "idle_timeout_s={} tls={} auth={}",
@@ -126,6 +158,12 @@ Result<int> PsolocServer::start(const ServerOptions& options) {
       options_.limits.max_concurrent_localize_once, options_.idle_timeout_s,
       !options_.tls_cert_file.empty(), ctx_->auth.enabled());
   return port_;
+}
+
+int PsolocServer::http_port() const { return http_ != nullptr ? http_->port() : 0; }
+
+std::string PsolocServer::http_address() const {
+  return http_ != nullptr ? http_->address() : std::string();
 }
 
 bool PsolocServer::on_worker_pool() const {
@@ -136,6 +174,7 @@ void PsolocServer::shutdown() {
   std::lock_guard<std::mutex> lock(lifecycle_mutex_);
   if (!running_) return;
   running_ = false;
+  ready_ = false;
   spdlog::info("psoloc-server: shutting down (deadline {} s)", options_.shutdown_deadline_s);
   if (auto* health = server_->GetHealthCheckService()) health->Shutdown();
   const grpc::Status stopping(grpc::StatusCode::CANCELLED, "the server is shutting down");
@@ -148,11 +187,17 @@ void PsolocServer::shutdown() {
   server_->Shutdown(deadline);  // returns once every call has finished
   server_->Wait();
   pool_->join();  // computations of closed sessions end; nothing new is posted
+  // The HTTP port last: its viewers saw their sessions close, and with the pool
+  // joined no localization thread still holds one.
+  if (http_ != nullptr) http_->stop();
+  http_.reset();
   server_.reset();
   session_service_.reset();
   map_service_.reset();
   ctx_.reset();
   sessions_.reset();
+  feed_.reset();
+  metrics_.reset();
   maps_.reset();
   pool_.reset();
   spdlog::info("psoloc-server: stopped");

@@ -4,6 +4,7 @@
 // reflection) in one object, so tests run it in-process on port 0 and main.cc only
 // parses flags and waits for a signal.
 
+#include <atomic>
 #include <boost/asio/thread_pool.hpp>
 #include <memory>
 #include <mutex>
@@ -17,7 +18,10 @@
 
 namespace psoloc {
 
+class HttpServer;
 class MapStore;
+class ServerMetrics;
+class SessionFeed;
 class SessionManager;
 class MapServiceImpl;
 class SessionServiceImpl;
@@ -41,6 +45,11 @@ class PsolocServer {
   int port() const { return port_; }
   // options.listen with the bound port, e.g. "127.0.0.1:50051".
   const std::string& address() const { return address_; }
+  // The HTTP port (options.http.listen with the bound port), or 0 / "" without --http.
+  int http_port() const;
+  std::string http_address() const;
+  // Serving gRPC and not shutting down (GET /readyz).
+  bool ready() const { return ready_.load(); }
 
   // True on one of the worker pool's threads (tests check no compute runs on a
   // gRPC thread).
@@ -54,7 +63,12 @@ class PsolocServer {
   ServerOptions options_;
   std::unique_ptr<boost::asio::thread_pool> pool_;
   std::unique_ptr<MapStore> maps_;
+  // With --http: the metrics and the sessions' taps (declared before sessions_, so
+  // they outlive every session), and the HTTP port.
+  std::unique_ptr<ServerMetrics> metrics_;
+  std::shared_ptr<SessionFeed> feed_;
   std::unique_ptr<SessionManager> sessions_;
+  std::unique_ptr<HttpServer> http_;
   StreamRegistry streams_;
   std::unique_ptr<ServiceContext> ctx_;
   std::unique_ptr<MapServiceImpl> map_service_;
@@ -62,6 +76,7 @@ class PsolocServer {
   std::unique_ptr<grpc::Server> server_;
   std::mutex lifecycle_mutex_;
   bool running_ = false;
+  std::atomic<bool> ready_{false};
   int port_ = 0;
   std::string address_;
 };

@@ -13,6 +13,7 @@
 #include "core/localize/localizer.h"
 #include "core/localize/localizer_config.h"
 #include "core/map/map.h"
+#include "server/http/http_options.h"
 
 namespace psoloc {
 
@@ -44,6 +45,9 @@ struct ServerOptions {
   double idle_timeout_s = 300.0;           // s; 0 = sessions never expire
   double shutdown_deadline_s = 5.0;        // s granted to in-flight calls at shutdown
   ServerLimits limits;
+  // The operator's HTTP port (web view, JSON API, streams, /metrics); off unless
+  // http.listen is set. It takes the token and TLS files above.
+  HttpOptions http;
   // Builds session localizers; empty = make_localizer (tests inject slow fakes).
   LocalizerFactory localizer_factory;
 };
