@@ -18,7 +18,7 @@ FROM debian:bookworm-slim AS runtime
 RUN apt-get update -qq \
  && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends \
       libgrpc++1.51 libprotobuf32 libspdlog1.10 libfmt9 libyaml-cpp0.7 libpng16-16 \
-      libboost-iostreams1.74.0 librsvg2-2 libcairo2 ca-certificates \
+      libboost-iostreams1.74.0 librsvg2-2 libcairo2 libssl3 ca-certificates \
  && rm -rf /var/lib/apt/lists/*
 COPY --from=build /opt/psoloc /opt/psoloc
 ENV PATH=/opt/psoloc/bin:$PATH
@@ -26,6 +26,8 @@ RUN useradd --system --home /var/lib/psoloc psoloc && mkdir -p /var/lib/psoloc \
  && chown psoloc /var/lib/psoloc
 USER psoloc
 VOLUME /var/lib/psoloc
-EXPOSE 50051
-# Listens on all interfaces inside the container; publish the port explicitly.
-ENTRYPOINT ["psoloc-server", "--listen", "0.0.0.0:50051", "--data-dir", "/var/lib/psoloc"]
+EXPOSE 50051 8080
+# Listens on all interfaces inside the container; publish the ports explicitly. 8080 is
+# the operator's HTTP port (web view, /metrics, /healthz).
+ENTRYPOINT ["psoloc-server", "--listen", "0.0.0.0:50051", "--http", "0.0.0.0:8080", \
+            "--data-dir", "/var/lib/psoloc"]

@@ -8,6 +8,7 @@ services:
     image: psoloc-server:latest
     ports:
       - "127.0.0.1:50051:50051"
+      - "127.0.0.1:8080:8080"  # the operator's web view and /metrics
     volumes:
       - psoloc-maps:/var/lib/psoloc
     healthcheck:

@@ -14,8 +14,12 @@ packages=(
   libcli11-dev librsvg2-dev libcairo2-dev
   # network: gRPC + Protobuf (server, client SDK)
   libgrpc++-dev libprotobuf-dev protobuf-compiler protobuf-compiler-grpc
-  # tests and benchmarks
+  # the HTTP port's TLS (Boost.Asio ssl over OpenSSL)
+  libssl-dev
+  # tests and benchmarks; the HTTP port's tests: a WebSocket client, the Prometheus
+  # text parser, and a real browser (headless)
   libgtest-dev libgmock-dev libbenchmark-dev openssl
+  python3 python3-websocket python3-prometheus-client chromium
   # sanitizers, fuzzing and static checks
   clang libclang-rt-14-dev clang-format clang-tidy
 )

@@ -100,6 +100,13 @@ psoloc_test_tier(unit
   server/storage/test_map_store.cc
   server/session/test_session.cc
   server/session/test_session_manager.cc
+  server/http/test_api_json.cc                # the HTTP port's pieces without a socket
+  server/http/test_http_auth.cc
+  server/http/test_json_writer.cc
+  server/http/test_live_session.cc
+  server/http/test_metrics_writer.cc
+  server/http/test_request_target.cc
+  server/http/test_router.cc
 )
 
 psoloc_add_tests(core TIER unit LIBS psoloc::core psoloc::core_io)
@@ -127,6 +134,8 @@ if(PSOLOC_BUILD_NETWORK)
     EXCLUDE tools/lab/paper tools/lab/commands tools/lab/load/soak)
   # The CI-sized soak, about 65 s: ctest -L soak (-LE soak skips it).
   psoloc_add_tests(tools/lab/load/soak TIER system LIBS psoloc::lab LABELS soak)
+  # The HTTP port as a user meets it (Python, real processes and a browser).
+  include(server/http/python_tests.cmake)
 endif()
 
 if(PSOLOC_BUILD_BENCHMARKS)
