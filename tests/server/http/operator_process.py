@@ -40,7 +40,7 @@ class Server:
         self.log_path = os.path.join(self.dir, "server.log")
         self.log = open(self.log_path, "w")
         self.process = subprocess.Popen(
-            [os.path.join(build, "server", "psoloc-server"), "--listen", "127.0.0.1:0",
+            [os.path.join(build, "bin", "psoloc-server"), "--listen", "127.0.0.1:0",
              "--http", "127.0.0.1:0", *extra],
             stdout=self.log, stderr=subprocess.STDOUT)
         self.grpc = self.http = None
@@ -66,7 +66,7 @@ class Server:
             return response.read().decode()
 
     def psoloc(self, *args, background=False):
-        command = [os.path.join(self.build, "tools", "psoloc"), *args]
+        command = [os.path.join(self.build, "bin", "psoloc"), *args]
         if background:
             return subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
         done = subprocess.run(command, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
@@ -74,6 +74,11 @@ class Server:
         if done.returncode != 0:
             raise RuntimeError(" ".join(command) + " failed:\n" + done.stdout)
         return done.stdout
+
+    def replay(self, map_name, log, rate):
+        """`psoloc localize --server` of a log through a new session, in the background."""
+        return self.psoloc("localize", "--server", self.grpc, "--map", map_name, "--log", log,
+                           "--rate", str(rate), background=True)
 
     def simulate(self, seed=7, steps_between=10):
         """A simulated CARMEN log and its wall map in the bundled room: (log, map, scans)."""

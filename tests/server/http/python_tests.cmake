@@ -16,5 +16,5 @@ add_test(NAME server_http_browser_page
 set_tests_properties(server_http_replay_stream_and_metrics PROPERTIES
   LABELS system SKIP_RETURN_CODE 77 TIMEOUT 180)
 set_tests_properties(server_http_browser_page PROPERTIES
-  LABELS system SKIP_RETURN_CODE 77 TIMEOUT 240
+  LABELS system SKIP_RETURN_CODE 77 TIMEOUT 240 RUN_SERIAL TRUE  # a browser is heavy
   ENVIRONMENT "PSOLOC_SCREENSHOT=${PROJECT_BINARY_DIR}/operator-view.png")

@@ -126,13 +126,11 @@ def main():
         log, room, scans = server.simulate(steps_between=20)
         server.psoloc("map", "put", "room", room, "--server", server.grpc)
         # Two robots on one map: the same route, the second 4 s behind, paced at 8x.
-        replays = [server.psoloc("replay", "--server", server.grpc, "--map", "room", "--log", log,
-                                 "--rate", "8", background=True)]
+        replays = [server.replay("room", log, 8)]
         op.wait_for(lambda: len(json.loads(server.get("/api/v1/sessions"))["sessions"]) == 1,
                     "the first replay's session")
         time.sleep(4)
-        replays.append(server.psoloc("replay", "--server", server.grpc, "--map", "room", "--log",
-                                     log, "--rate", "8", background=True))
+        replays.append(server.replay("room", log, 8))
         sessions = op.wait_for(
             lambda: [s for s in json.loads(server.get("/api/v1/sessions"))["sessions"]
                      if s["last"] is not None and s["last"]["status"] == "LOCALIZED"]

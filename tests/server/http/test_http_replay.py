@@ -22,8 +22,7 @@ def main():
         log, room, scans = server.simulate()
         server.psoloc("map", "put", "room", room, "--server", server.grpc)
         # Paced at 20x the log's rate (one scan per simulated second): a few seconds.
-        replay = server.psoloc("replay", "--server", server.grpc, "--map", "room", "--log", log,
-                               "--rate", "20", background=True)
+        replay = server.replay("room", log, 20)
         session = op.wait_for(lambda: json.loads(server.get("/api/v1/sessions"))["sessions"],
                               "the replay's session")[0]["id"]
         ws = websocket.create_connection(

@@ -70,6 +70,7 @@ TEST(HttpServer, StreamsEstimatesInOrderAtMostTwentyPerSecondAndCountsTheSkipped
 
   testing::StreamClient viewer(port, id);
   ASSERT_TRUE(viewer.connected()) << viewer.handshake_status();
+  const auto connected = std::chrono::steady_clock::now();
   constexpr int kScans = 200;
   std::vector<std::string> messages;
   std::vector<std::chrono::steady_clock::time_point> arrivals;
@@ -105,9 +106,10 @@ TEST(HttpServer, StreamsEstimatesInOrderAtMostTwentyPerSecondAndCountsTheSkipped
   }
   EXPECT_EQ(static_cast<double>(messages.size()) + skipped,
             previous_index - testing::json_number(messages.front(), "index") + 1);
-  // 20 Hz at most: n messages need at least (n - 1) / 20 s.
-  const double span_s = std::chrono::duration<double>(arrivals.back() - arrivals.front()).count();
-  EXPECT_GE(span_s, (static_cast<double>(messages.size()) - 1.0) / 20.0 * 0.9) << messages.size();
+  // 20 Hz at most: every message was sent between the connection and the last arrival,
+  // at least 50 ms apart (network delays only lengthen that span).
+  const double span_s = std::chrono::duration<double>(arrivals.back() - connected).count();
+  EXPECT_LE(static_cast<double>(messages.size()), 1.0 + 20.0 * span_s) << span_s << " s";
   EXPECT_EQ(metric_value(port, "psoloc_http_viewers"), 1.0);
 }
 

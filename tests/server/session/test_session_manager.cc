@@ -29,7 +29,7 @@ class SessionManagerTest : public ::testing::Test {
 };
 
 TEST_F(SessionManagerTest, CapsOpenSessionsAndTracksMapUse) {
-  SessionManager manager(pool_.get_executor(), {2, 0.0});
+  SessionManager manager(pool_.get_executor(), {2, 0.0, nullptr});
   auto a = create(manager, "room");
   ASSERT_NE(a, nullptr);
   ASSERT_TRUE(manager.reserve("grid").ok());  // reserved slots count too
@@ -52,7 +52,7 @@ TEST_F(SessionManagerTest, CapsOpenSessionsAndTracksMapUse) {
 }
 
 TEST_F(SessionManagerTest, IdleSessionsExpireAndReleaseEverything) {
-  SessionManager manager(pool_.get_executor(), {8, 0.05});
+  SessionManager manager(pool_.get_executor(), {8, 0.05, nullptr});
   auto session = create(manager, "room");
   ASSERT_NE(session, nullptr);
   const std::string id = session->id();
@@ -65,7 +65,7 @@ TEST_F(SessionManagerTest, IdleSessionsExpireAndReleaseEverything) {
 }
 
 TEST_F(SessionManagerTest, AttachedSessionsDoNotExpire) {
-  SessionManager manager(pool_.get_executor(), {8, 0.01});
+  SessionManager manager(pool_.get_executor(), {8, 0.01, nullptr});
   auto attached = create(manager, "room");
   auto idle = create(manager, "room");
   auto sink = std::make_shared<testing::RecordingSink>();
