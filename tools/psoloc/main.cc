@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   psoloc::add_map_command(app);
   psoloc::add_map_build_command(app);  // after add_map_command: joins its `map` group
   psoloc::add_session_command(app);
+  psoloc::add_session_watch_command(app);  // after add_session_command: joins its group
   psoloc::add_eval_command(app);
   psoloc::add_render_command(app);
   try {

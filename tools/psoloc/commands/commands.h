@@ -21,6 +21,8 @@ void add_map_command(CLI::App& app);       // map put|get|ls|rm on a server
 // when add_map_command already made it, else creates it: call it after add_map_command.
 void add_map_build_command(CLI::App& app);
 void add_session_command(CLI::App& app);  // session create|ls|show|close
-void add_render_command(CLI::App& app);   // map + scan + truth/estimate -> SVG
+// `session watch` (a live view). Joins the `session` group: call it after add_session_command.
+void add_session_watch_command(CLI::App& app);
+void add_render_command(CLI::App& app);  // map + scan + truth/estimate -> SVG
 
 }  // namespace psoloc
