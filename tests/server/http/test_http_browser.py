@@ -115,6 +115,29 @@ PIXELS = """(() => {
 })()"""
 
 
+# Draws one frame with the first stream's estimate made AMBIGUOUS with two hypotheses
+# and covariances; returns "" or the error it raised.
+AMBIGUOUS_FRAME = """(() => {
+  try {
+    const stream = [...state.streams.values()][0];
+    const m = JSON.parse(JSON.stringify(stream.last));
+    const cov = [0.04, 0.01, 0, 0.01, 0.02, 0, 0, 0, 0.01];
+    m.status = 'AMBIGUOUS';
+    m.covariance = cov;
+    m.hypotheses = [{pose: m.pose, covariance: cov, evidence: 3, share: 0.6},
+                    {pose: {x: m.pose.x + 1, y: m.pose.y, theta: -m.pose.theta},
+                     covariance: [0.01, 0, 0, 0, 0.09, 0, 0, 0, 0.02], evidence: 2, share: 0.4}];
+    stream.last = m;
+    draw();
+    renderCards();
+    const drawn = psolocView.drawnRobots.filter(r => !r.solid).length;
+    return drawn >= 1 ? '' : 'the AMBIGUOUS estimate was not drawn';
+  } catch (e) {
+    return 'drawing an AMBIGUOUS estimate: ' + e.message;
+  }
+})()"""
+
+
 def hex_rgb(color):
     return [int(color[i:i + 2], 16) for i in (1, 3, 5)]
 
@@ -145,9 +168,12 @@ def main():
             time.sleep(1.0)  # a few more stream messages: trails and scans
             pixels = browser.evaluate(PIXELS)
             shot = base64.b64decode(browser.call("Page.captureScreenshot", format="png")["data"])
-            # Errors reported while the page ran, then the page's own list.
-            browser.evaluate("1")
-            errors = browser.errors + pixels["errors"]
+            # The localizer may not fill covariances and hypotheses yet: draw one frame
+            # with an AMBIGUOUS estimate that has both (after the screenshot), so their
+            # drawing code runs in the browser too.
+            ambiguous = browser.evaluate(AMBIGUOUS_FRAME)
+            browser.evaluate("1")  # collect the errors reported meanwhile
+            errors = browser.errors + pixels["errors"] + ([ambiguous] if ambiguous else [])
         finally:
             browser.close()
         for replay in replays:
