@@ -3,9 +3,9 @@
 #   asan  ASan + UBSan (+ LeakSanitizer): builds everything and runs the whole ctest
 #         suite but client_install_package: that test configures and builds the
 #         client standalone in Release (no sanitizer reaches it) and took 400 s of
-#         the 485 s Release suite on 2 cores; the Release suite runs it. The same build directory also gets the libFuzzer targets
-#         (PSOLOC_BUILD_FUZZERS=ON), so scripts/ci-fuzz.sh reuses it instead of
-#         compiling the tree a third time.
+#         the 485 s Release suite on 2 cores; the Release suite runs it. The same
+#         build directory also gets the libFuzzer targets (PSOLOC_BUILD_FUZZERS=ON),
+#         so scripts/ci-fuzz.sh reuses it instead of compiling the tree a third time.
 #   tsan  ThreadSanitizer: builds and runs the server's session concurrency tests.
 # Usage: scripts/ci-sanitizers.sh [asan|tsan|all|configure-asan]   (default all;
 #        configure-asan only configures the ASan tree, for scripts/ci-fuzz.sh)
