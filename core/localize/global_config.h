@@ -42,20 +42,51 @@ struct GlobalSearchConfig {
   // Multi-hypothesis ALM: every tracked hypothesis follows the odometry, is refined on
   // each scan and must pass the ALM check (AlmConfig margins) or it is dropped.
   int max_hypotheses = 40;
-  int refine_iterations = 16;    // pattern search per hypothesis per scan
-  double score_smoothing = 0.3;  // EMA weight of the newest scan's fitness
-  double drop_ratio = 2.5;       // dropped when its score > best * drop_ratio
+  int refine_iterations = 16;  // pattern search per hypothesis per scan
+  // Evidence (hypothesis_set.h): each scan adds to every hypothesis the log-likelihood
+  // ratio of its fit against the best one's, in nats.
+  //  - Residual model: Laplace with a scale common to the scan's beams and unknown
+  //    (Jeffreys prior), so a scan at mean residual f has likelihood ~ f^-n and two
+  //    places compare by n * ln(f_a / f_b), whatever the noise level.
+  //  - evidence_floor_m: fits below this mean truncated residual are all "as good as
+  //    the sensor and map allow" (ranges +-5 % at 1-2 m give 2-4 cm mean residual, a
+  //    5 cm grid ~1 cm): a near-perfect best (0.001 m in simulation) does not make a
+  //    twin at 0.003 m three times worse.
+  //  - evidence_beams: n. The beams of one scan are not independent: neighbouring
+  //    beams on one wall share its map error, a person hides a run of them, a laser
+  //    has one bias. A scan is worth a handful of independent residuals (one per wall
+  //    it sees), not its beam count.
+  //  - One scan moves a hypothesis' evidence by at most dominance_nats /
+  //    evidence_min_scans: a single corrupted scan never decides.
+  //  - evidence_window_scans: older evidence is forgotten with factor 1 - 1/window,
+  //    so a set does not freeze on what it saw long ago, and a symmetric place's
+  //    random fit differences cannot add up to a verdict.
+  double evidence_floor_m = 0.03;
+  double evidence_beams = 5.0;
+  int evidence_min_scans = 3;
+  int evidence_window_scans = 20;
+  // Verdicts, in nats of evidence behind the best: dominance_nats = ln(1000), the
+  // best is 1000 times likelier than every other (LOCALIZED possible, else
+  // AMBIGUOUS); drop_nats = ln(10^6), a hypothesis that far behind is dropped.
+  double dominance_nats = 6.907755278982137;
+  double drop_nats = 13.815510557964274;
   // The fix (first verified pose): the best hypothesis must be
   //  - older than min_scans scans and min_travel_m / min_rotation_rad of odometry,
-  //  - seen through at least min_searches global searches that found nothing as good,
-  //  - unambiguous: every other hypothesis scores > best * ambiguity_ratio,
-  //  - a good explanation: score <= max_fix_fitness_m.
+  //  - seen through at least min_searches global searches,
+  //  - dominant: dominance_nats ahead of every other hypothesis,
+  //  - a good explanation: latest fitness <= max_fix_fitness_m.
   int min_scans = 6;
   double min_travel_m = 1.0;
   double min_rotation_rad = 1.0471975511965976;  // 60 deg of turning counts as well
   int min_searches = 2;
-  double ambiguity_ratio = 1.6;
   double max_fix_fitness_m = 0.15;
+  // Failure detection while tracking: every background_search_every_scans scans a
+  // global search with background_seed_samples seeds (0 = off) looks for places that
+  // explain the scan as well as the track. They join behind the track by drop_nats
+  // (its verified history) and are followed like acquisition hypotheses; once the
+  // track no longer dominates them all, it is downgraded and acquisition resumes.
+  int background_search_every_scans = 10;
+  int background_seed_samples = 3000;
 };
 
 Result<GlobalTracker> parse_global_tracker(const std::string& name);

@@ -8,7 +8,6 @@
 #include "core/distance/distance_field.h"
 #include "core/localize/alm_check.h"
 #include "core/localize/alm_localizer.h"
-#include "core/localize/global_search.h"
 #include "core/localize/local_refinement.h"
 #include "core/localize/make_localizer.h"
 #include "core/localize/monte_carlo_localizer.h"
@@ -19,17 +18,6 @@ namespace {
 
 // Fewer wall points than this cannot pin down three degrees of freedom.
 constexpr size_t kMinWallPoints = 3;
-
-// Scores (mean truncated distance, m) below this are all "as good as the sensor and
-// map allow": the ratio tests compare against max(best, kScoreFloorM). Without it a
-// near-perfect best (0.001 m in simulation) made a twin at 0.003 m look 3x worse,
-// and a symmetric room was verified on the wrong side (test_global_localizer.cc).
-constexpr double kScoreFloorM = 0.03;
-
-bool same_place(const Pose2& a, const Pose2& b, const GlobalSearchConfig& config) {
-  return std::hypot(a.x - b.x, a.y - b.y) < config.separation_m &&
-         std::abs(angle_diff(a.theta, b.theta)) < config.separation_rad;
-}
 
 LocalizerConfig tracker_config(const LocalizerConfig& config) {
   LocalizerConfig tracker = config;
@@ -82,7 +70,8 @@ GlobalLocalizer::GlobalLocalizer(Map map, LocalizerConfig config,
       space_(std::move(space)),
       swarm_(std::move(swarm)),
       alm_tracker_(std::move(alm_tracker)),
-      rng_(config_.seed) {}
+      rng_(config_.seed),
+      hypotheses_(config_.global) {}
 
 void GlobalLocalizer::reset() {
   rng_ = Rng(config_.seed);
@@ -90,6 +79,7 @@ void GlobalLocalizer::reset() {
   first_scan_ = true;
   scans_since_search_ = 0;
   hypotheses_.clear();
+  track_id_ = 0;
   pending_start_.reset();
   tracker_ = nullptr;
   mcl_tracker_.reset();
@@ -107,6 +97,14 @@ void GlobalLocalizer::start_tracking(const Pose2& pose) {
     pending_start_ = pose;
   }
   tracking_ = true;
+  begin_watch(pose, 0.0);
+}
+
+void GlobalLocalizer::begin_watch(const Pose2& pose, double fitness_m) {
+  hypotheses_.clear();
+  scans_since_search_ = 0;
+  const std::vector<uint64_t> ids = hypotheses_.add({Hypothesis{pose, fitness_m}});
+  track_id_ = ids.empty() ? 0 : ids.front();
 }
 
 LocalizationResult GlobalLocalizer::process(const Scan& scan, const Pose2& odometry_delta) {
@@ -127,7 +125,10 @@ LocalizationResult GlobalLocalizer::process(const Scan& scan, const Pose2& odome
       tracking_ = false;
       tracker_ = nullptr;
       hypotheses_.clear();
+      track_id_ = 0;
       scans_since_search_ = 0;
+    } else {
+      watch(scan, delta, &result);
     }
   } else {
     acquire(scan, delta, &result);
@@ -137,129 +138,144 @@ LocalizationResult GlobalLocalizer::process(const Scan& scan, const Pose2& odome
   return result;
 }
 
+GlobalSearchResult GlobalLocalizer::search(const Scan& scan, const ScanFitness& fitness,
+                                           int seed_samples) {
+  const GlobalSearchConfig& global = config_.global;
+  FitnessConfig search_config = config_.fitness;
+  search_config.truncate_m = global.search_truncate_m;
+  ScanFitness search_fitness(*distance_, space_.get(), search_config);
+  BeamSelection beams = config_.beams;
+  beams.max_beams_per_laser = global.beams;
+  search_fitness.set_points(select_wall_points(scan, beams));
+  GlobalSearchConfig sized = global;
+  sized.seed_samples = seed_samples;
+  sized.seeds = std::min(global.seeds, seed_samples);
+  return global_search(search_fitness, fitness, *space_, *swarm_, sized, rng_.derive_seed());
+}
+
 void GlobalLocalizer::acquire(const Scan& scan, const Pose2& delta, LocalizationResult* result) {
   const GlobalSearchConfig& global = config_.global;
   ScanFitness fitness(*distance_, space_.get(), config_.fitness);
   fitness.set_points(select_wall_points(scan, config_.beams));
   if (fitness.point_count() < kMinWallPoints) {
-    for (Tracked& t : hypotheses_) t.pose = t.pose * delta;  // nothing to check against
+    hypotheses_.move(delta);  // nothing to check against
   } else {
     update_hypotheses(fitness, delta, &result->evaluations);
     // A restart every search_every_scans scans, and at once when nothing is tracked.
     if (hypotheses_.empty() || ++scans_since_search_ >= global.search_every_scans) {
-      FitnessConfig search_config = config_.fitness;
-      search_config.truncate_m = global.search_truncate_m;
-      ScanFitness search_fitness(*distance_, space_.get(), search_config);
-      BeamSelection beams = config_.beams;
-      beams.max_beams_per_laser = global.beams;
-      search_fitness.set_points(select_wall_points(scan, beams));
-      const GlobalSearchResult found =
-          global_search(search_fitness, fitness, *space_, *swarm_, global, rng_.derive_seed());
+      const GlobalSearchResult found = search(scan, fitness, global.seed_samples);
       result->evaluations += found.evaluations;
-      for (Tracked& t : hypotheses_) ++t.searches_survived;
-      add_hypotheses(found.hypotheses);
+      hypotheses_.count_search();
+      hypotheses_.add(found.hypotheses);
       scans_since_search_ = 0;
     }
   }
-  if (const Tracked* fix = fix_candidate()) {
+  result->hypotheses = hypotheses_.report();
+  if (const TrackedHypothesis* fix = fix_candidate()) {
     const Pose2 pose = fix->pose;
-    const double score = fix->score_m;
-    hypotheses_.clear();
+    const double fit = fix->fitness_m;
     if (Status s = start_tracker(pose, scan); !s.ok()) {
       result->status = LocalizationStatus::kUnverified;
       result->has_pose = true;
       result->pose = pose;
-      result->fitness = score;
+      result->fitness = fit;
       return;
     }
+    begin_watch(pose, fit);
     result->status = LocalizationStatus::kLocalized;
     result->has_pose = true;
     result->pose = pose;
     result->fitness = fitness.evaluate(pose);
+    result->hypotheses = hypotheses_.report();
     return;
   }
   if (hypotheses_.empty()) {
     result->status = LocalizationStatus::kNeedMoreData;
     return;
   }
-  result->status = LocalizationStatus::kUnverified;
+  // Several places and none dominant: say so. One place not yet proven: a guess.
+  result->status =
+      hypotheses_.size() >= 2 ? LocalizationStatus::kAmbiguous : LocalizationStatus::kUnverified;
   result->has_pose = true;
-  result->pose = hypotheses_.front().pose;
-  result->fitness = hypotheses_.front().score_m;
+  result->pose = hypotheses_.hypotheses().front().pose;
+  result->fitness = hypotheses_.hypotheses().front().fitness_m;
+}
+
+void GlobalLocalizer::watch(const Scan& scan, const Pose2& delta, LocalizationResult* result) {
+  const GlobalSearchConfig& global = config_.global;
+  if (global.background_seed_samples <= 0 || !result->has_pose) return;
+  ScanFitness fitness(*distance_, space_.get(), config_.fitness);
+  fitness.set_points(select_wall_points(scan, config_.beams));
+  if (fitness.point_count() < kMinWallPoints) {
+    hypotheses_.move(delta);
+    return;
+  }
+  if (hypotheses_.find(track_id_) == nullptr) begin_watch(result->pose, result->fitness);
+  update_hypotheses(fitness, delta, &result->evaluations, track_id_, result->pose);
+  if (++scans_since_search_ >= global.background_search_every_scans) {
+    const GlobalSearchResult found = search(scan, fitness, global.background_seed_samples);
+    result->evaluations += found.evaluations;
+    hypotheses_.count_search();
+    // A rival must out-fit a verified track: it joins drop_nats behind, so only a
+    // place that explains this scan at least as well joins at all.
+    hypotheses_.add(found.hypotheses, global.drop_nats);
+    scans_since_search_ = 0;
+  }
+  const TrackedHypothesis* dominant = hypotheses_.dominant();
+  if (dominant != nullptr && dominant->id == track_id_) {
+    if (hypotheses_.size() > 1) result->hypotheses = hypotheses_.report();
+    return;
+  }
+  // Beaten, or no longer ahead by the margin: the track is no longer a promise.
+  // Acquisition goes on from the set as it stands (the track keeps its history).
+  tracking_ = false;
+  tracker_ = nullptr;
+  track_id_ = 0;
+  scans_since_search_ = 0;
+  result->hypotheses = hypotheses_.report();
+  result->status =
+      hypotheses_.size() >= 2 ? LocalizationStatus::kAmbiguous : LocalizationStatus::kUnverified;
+  if (!hypotheses_.empty()) {
+    result->pose = hypotheses_.hypotheses().front().pose;
+    result->fitness = hypotheses_.hypotheses().front().fitness_m;
+  }
 }
 
 void GlobalLocalizer::update_hypotheses(const ScanFitness& fitness, const Pose2& delta,
-                                        int64_t* evaluations) {
+                                        int64_t* evaluations, uint64_t track_id,
+                                        const Pose2& track) {
   const GlobalSearchConfig& global = config_.global;
   RefinementConfig refinement;
   refinement.iterations = global.refine_iterations;
   refinement.initial_step_m = 0.05;
   refinement.initial_step_rad = 0.02;
-  std::vector<Tracked> kept;
-  kept.reserve(hypotheses_.size());
-  for (Tracked t : hypotheses_) {
+  hypotheses_.update(delta, [&](const TrackedHypothesis& t) -> std::optional<Hypothesis> {
+    if (track_id != 0 && t.id == track_id) {
+      // The tracker placed and checked it already.
+      ++*evaluations;
+      return Hypothesis{track, fitness.evaluate(track)};
+    }
     const Pose2 predicted = t.pose * delta;
     Hypothesis h{predicted, fitness.evaluate(predicted)};
     ++*evaluations;
     h = refine_pose(fitness, h, refinement, evaluations);
     // The ALM check of section 2.3: the refined motion must agree with the odometry.
-    if (!check_motion(t.pose, h.pose, delta, config_.alm).passed) continue;
-    if (!std::isfinite(h.fitness)) continue;
-    t.pose = h.pose;
-    t.score_m = (1.0 - global.score_smoothing) * t.score_m + global.score_smoothing * h.fitness;
-    ++t.age_scans;
-    t.travelled_m += delta.translation_norm();
-    t.rotated_rad += std::abs(delta.theta);
-    // Two hypotheses that converged onto one pose: keep the older (it is first).
-    const bool duplicate = std::any_of(kept.begin(), kept.end(), [&](const Tracked& k) {
-      return same_place(k.pose, t.pose, global);
-    });
-    if (!duplicate) kept.push_back(t);
-  }
-  hypotheses_ = std::move(kept);
-  std::stable_sort(hypotheses_.begin(), hypotheses_.end(),
-                   [](const Tracked& a, const Tracked& b) { return a.score_m < b.score_m; });
-  if (!hypotheses_.empty()) {
-    const double limit = std::max(hypotheses_.front().score_m, kScoreFloorM) * global.drop_ratio;
-    std::erase_if(hypotheses_, [limit](const Tracked& t) { return t.score_m > limit; });
-  }
+    if (!check_motion(t.pose, h.pose, delta, config_.alm).passed) return std::nullopt;
+    return h;
+  });
 }
 
-void GlobalLocalizer::add_hypotheses(const std::vector<Hypothesis>& found) {
+const TrackedHypothesis* GlobalLocalizer::fix_candidate() const {
   const GlobalSearchConfig& global = config_.global;
-  for (const Hypothesis& h : found) {
-    if (!std::isfinite(h.fitness)) continue;
-    const bool known = std::any_of(hypotheses_.begin(), hypotheses_.end(), [&](const Tracked& t) {
-      return same_place(t.pose, h.pose, global);
-    });
-    if (known) continue;
-    Tracked t;
-    t.pose = h.pose;
-    t.score_m = h.fitness;
-    hypotheses_.push_back(t);
-  }
-  std::stable_sort(hypotheses_.begin(), hypotheses_.end(),
-                   [](const Tracked& a, const Tracked& b) { return a.score_m < b.score_m; });
-  if (static_cast<int>(hypotheses_.size()) > global.max_hypotheses) {
-    hypotheses_.resize(static_cast<size_t>(global.max_hypotheses));
-  }
-}
-
-const GlobalLocalizer::Tracked* GlobalLocalizer::fix_candidate() const {
-  if (hypotheses_.empty()) return nullptr;
-  const GlobalSearchConfig& global = config_.global;
-  const Tracked& best = hypotheses_.front();  // sorted by score
-  if (best.age_scans < global.min_scans) return nullptr;
-  if (best.travelled_m < global.min_travel_m && best.rotated_rad < global.min_rotation_rad) {
+  const TrackedHypothesis* best = hypotheses_.dominant();
+  if (best == nullptr) return nullptr;
+  if (best->age_scans < global.min_scans) return nullptr;
+  if (best->travelled_m < global.min_travel_m && best->rotated_rad < global.min_rotation_rad) {
     return nullptr;
   }
-  if (best.searches_survived < global.min_searches) return nullptr;
-  if (best.score_m > global.max_fix_fitness_m) return nullptr;
-  const double rival_limit = std::max(best.score_m, kScoreFloorM) * global.ambiguity_ratio;
-  for (size_t i = 1; i < hypotheses_.size(); ++i) {
-    if (hypotheses_[i].score_m <= rival_limit) return nullptr;
-  }
-  return &best;
+  if (best->searches_survived < global.min_searches) return nullptr;
+  if (best->fitness_m > global.max_fix_fitness_m) return nullptr;
+  return best;
 }
 
 Status GlobalLocalizer::start_tracker(const Pose2& pose, const Scan& scan) {

@@ -3,17 +3,24 @@
 // GlobalLocalizer: PSO-ALM global localization at building scale, then tracking.
 //  - Acquisition: a global search (global_search.h) on the first scan and again
 //    every search_every_scans scans (restarts). Its distinct minima join a set of
-//    tracked hypotheses. Multi-hypothesis ALM: on every scan each hypothesis is
-//    moved by the odometry, refined on the scan, and kept only if the refined pose
-//    passes the ALM check of section 2.3 against the odometry (Algorithm 4's test,
-//    applied to every scan instead of one pair) and scores near the best.
-//  - The fix: the best hypothesis becomes verified only once it is old, has moved,
-//    has outlived several restarts and no other hypothesis explains the scans nearly
-//    as well (GlobalSearchConfig). Until then: kUnverified with the best guess. A
-//    symmetric building therefore stays unverified rather than picking a side.
+//    tracked hypotheses (hypothesis_set.h). Multi-hypothesis ALM: on every scan each
+//    hypothesis is moved by the odometry, refined on the scan, and kept only if the
+//    refined pose passes the ALM check of section 2.3 against the odometry
+//    (Algorithm 4's test, applied to every scan instead of one pair); each gathers
+//    evidence from how well it explains the scans.
+//  - The fix: the best hypothesis becomes verified (kLocalized) only once it is old,
+//    has moved, has outlived several restarts and leads every other by the
+//    dominance margin (GlobalSearchConfig::dominance_nats, 1000:1). With two or more
+//    hypotheses and no such lead: kAmbiguous with all of them, never a pick. A
+//    symmetric building therefore stays ambiguous for as long as it looks the same.
 //  - Tracking: the fix is handed to the tracker (PSO-ALM Algorithm 5 or, with
 //    GlobalTracker::kMcl, the MCL baseline: the hybrid). kLost from the tracker
 //    starts a new acquisition.
+//  - Failure detection while tracking: the track stays in the hypothesis set, and a
+//    cheap background search (background_*) adds the places that explain a scan at
+//    least as well, behind the track by drop_nats. They are followed like acquisition
+//    hypotheses; once the track no longer dominates, it is downgraded (kAmbiguous)
+//    and acquisition goes on from the set as it stands.
 
 #include <memory>
 #include <optional>
@@ -22,7 +29,8 @@
 #include "core/common/random.h"
 #include "core/common/result.h"
 #include "core/fitness/fitness.h"
-#include "core/localize/hypotheses.h"
+#include "core/localize/global_search.h"
+#include "core/localize/hypothesis_set.h"
 #include "core/localize/localizer.h"
 #include "core/localize/localizer_config.h"
 #include "core/map/map.h"
@@ -47,25 +55,24 @@ class GlobalLocalizer final : public Localizer {
 
   bool localized() const { return tracking_; }
   size_t hypothesis_count() const { return hypotheses_.size(); }
+  const HypothesisSet& hypotheses() const { return hypotheses_; }
 
  private:
-  struct Tracked {
-    Pose2 pose;
-    double score_m = 0.0;  // EMA of the fitness, m
-    int age_scans = 0;     // scans survived since it joined
-    int searches_survived = 0;
-    double travelled_m = 0.0;
-    double rotated_rad = 0.0;
-  };
-
   GlobalLocalizer(Map map, LocalizerConfig config, std::unique_ptr<NearestWallDistance> distance,
                   std::unique_ptr<SearchSpace> space, std::unique_ptr<Optimizer> swarm,
                   std::unique_ptr<Localizer> alm_tracker);
 
   void acquire(const Scan& scan, const Pose2& delta, LocalizationResult* result);
-  void update_hypotheses(const ScanFitness& fitness, const Pose2& delta, int64_t* evaluations);
-  void add_hypotheses(const std::vector<Hypothesis>& found);
-  const Tracked* fix_candidate() const;
+  // Failure detection on a tracked scan: follows the track and its rivals, runs the
+  // background search when due, and downgrades `result` when the track is beaten.
+  void watch(const Scan& scan, const Pose2& delta, LocalizationResult* result);
+  // Moves and re-fits every hypothesis except `track_id` (the tracker's own, placed
+  // at `track`); drops those failing the ALM check.
+  void update_hypotheses(const ScanFitness& fitness, const Pose2& delta, int64_t* evaluations,
+                         uint64_t track_id = 0, const Pose2& track = Pose2());
+  GlobalSearchResult search(const Scan& scan, const ScanFitness& fitness, int seed_samples);
+  const TrackedHypothesis* fix_candidate() const;
+  void begin_watch(const Pose2& pose, double fitness_m);
   // Hands a verified pose of `scan` to the tracker.
   Status start_tracker(const Pose2& pose, const Scan& scan);
   // Builds the hybrid's MCL around `pose` and weighs `scan` with it.
@@ -84,7 +91,8 @@ class GlobalLocalizer final : public Localizer {
   bool tracking_ = false;
   bool first_scan_ = true;
   int scans_since_search_ = 0;
-  std::vector<Tracked> hypotheses_;
+  HypothesisSet hypotheses_;
+  uint64_t track_id_ = 0;               // the tracker's hypothesis in hypotheses_ while tracking_
   std::optional<Pose2> pending_start_;  // start_tracking() with the MCL tracker
 };
 

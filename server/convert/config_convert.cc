@@ -166,14 +166,19 @@ v1::SessionConfig::GlobalSearch global_to_proto(const GlobalSearchConfig& g) {
   p.set_separation_rotation(g.separation_rad);
   p.set_max_hypotheses(to_u32(g.max_hypotheses));
   p.set_refine_iterations(to_u32(g.refine_iterations));
-  p.set_score_smoothing(g.score_smoothing);
-  p.set_drop_ratio(g.drop_ratio);
   p.set_min_scans(to_u32(g.min_scans));
   p.set_min_travel(g.min_travel_m);
   p.set_min_rotation(g.min_rotation_rad);
   p.set_min_searches(to_u32(g.min_searches));
-  p.set_ambiguity_ratio(g.ambiguity_ratio);
   p.set_max_fix_fitness(g.max_fix_fitness_m);
+  p.set_evidence_floor(g.evidence_floor_m);
+  p.set_evidence_beams(g.evidence_beams);
+  p.set_evidence_min_scans(to_u32(g.evidence_min_scans));
+  p.set_evidence_window_scans(to_u32(g.evidence_window_scans));
+  p.set_dominance_nats(g.dominance_nats);
+  p.set_drop_nats(g.drop_nats);
+  p.set_background_search_every_scans(to_u32(g.background_search_every_scans));
+  p.set_background_seed_samples(to_u32(g.background_seed_samples));
   return p;
 }
 
@@ -215,17 +220,25 @@ void global_from_proto(const v1::SessionConfig::GlobalSearch& p, Overrider& o,
   o.present(p.has_max_hypotheses(), p.max_hypotheses(), "global.max_hypotheses", &g.max_hypotheses);
   o.present(p.has_refine_iterations(), p.refine_iterations(), "global.refine_iterations",
             &g.refine_iterations);
-  o.present(p.has_score_smoothing(), p.score_smoothing(), "global.score_smoothing",
-            &g.score_smoothing);
-  o.present(p.has_drop_ratio(), p.drop_ratio(), "global.drop_ratio", &g.drop_ratio);
   o.present(p.has_min_scans(), p.min_scans(), "global.min_scans", &g.min_scans);
   o.present(p.has_min_travel(), p.min_travel(), "global.min_travel", &g.min_travel_m);
   o.present(p.has_min_rotation(), p.min_rotation(), "global.min_rotation", &g.min_rotation_rad);
   o.present(p.has_min_searches(), p.min_searches(), "global.min_searches", &g.min_searches);
-  o.present(p.has_ambiguity_ratio(), p.ambiguity_ratio(), "global.ambiguity_ratio",
-            &g.ambiguity_ratio);
   o.present(p.has_max_fix_fitness(), p.max_fix_fitness(), "global.max_fix_fitness",
             &g.max_fix_fitness_m);
+  o.present(p.has_evidence_floor(), p.evidence_floor(), "global.evidence_floor",
+            &g.evidence_floor_m);
+  o.present(p.has_evidence_beams(), p.evidence_beams(), "global.evidence_beams", &g.evidence_beams);
+  o.present(p.has_evidence_min_scans(), p.evidence_min_scans(), "global.evidence_min_scans",
+            &g.evidence_min_scans);
+  o.present(p.has_evidence_window_scans(), p.evidence_window_scans(),
+            "global.evidence_window_scans", &g.evidence_window_scans);
+  o.present(p.has_dominance_nats(), p.dominance_nats(), "global.dominance_nats", &g.dominance_nats);
+  o.present(p.has_drop_nats(), p.drop_nats(), "global.drop_nats", &g.drop_nats);
+  o.present(p.has_background_search_every_scans(), p.background_search_every_scans(),
+            "global.background_search_every_scans", &g.background_search_every_scans);
+  o.present(p.has_background_seed_samples(), p.background_seed_samples(),
+            "global.background_seed_samples", &g.background_seed_samples);
 }
 
 v1::SessionConfig::Mcl mcl_to_proto(const MclConfig& m) {

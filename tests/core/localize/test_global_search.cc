@@ -94,8 +94,8 @@ TEST(GlobalSearchConfig, ValidateNamesTheField) {
   config.copies_per_seed = 0;
   EXPECT_THAT(validate(config).error(), ::testing::HasSubstr("global.copies_per_seed"));
   config = GlobalSearchConfig{};
-  config.ambiguity_ratio = 0.5;
-  EXPECT_THAT(validate(config).error(), ::testing::HasSubstr("global.ambiguity_ratio"));
+  config.drop_nats = config.dominance_nats - 1.0;
+  EXPECT_THAT(validate(config).error(), ::testing::HasSubstr("global.drop_nats"));
   EXPECT_FALSE(parse_global_tracker("x").ok());
   EXPECT_EQ(to_string(*parse_global_tracker("mcl")), "mcl");
 }

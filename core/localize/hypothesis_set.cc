@@ -1,0 +1,156 @@
+#include "core/localize/hypothesis_set.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace psoloc {
+namespace {
+
+bool same_basin(const Pose2& a, const Pose2& b, const GlobalSearchConfig& config) {
+  return std::hypot(a.x - b.x, a.y - b.y) < config.separation_m &&
+         std::abs(angle_diff(a.theta, b.theta)) < config.separation_rad;
+}
+
+}  // namespace
+
+double HypothesisSet::scan_evidence(double fitness_m, double best_fitness_m) const {
+  const double floor = config_.evidence_floor_m;
+  return -config_.evidence_beams *
+         std::log(std::max(fitness_m, floor) / std::max(best_fitness_m, floor));
+}
+
+double HypothesisSet::best_fitness() const {
+  double best = std::numeric_limits<double>::infinity();
+  for (const TrackedHypothesis& h : hypotheses_) best = std::min(best, h.fitness_m);
+  return best;
+}
+
+void HypothesisSet::update(const Pose2& delta, const Observer& observe) {
+  std::vector<TrackedHypothesis> kept;
+  kept.reserve(hypotheses_.size());
+  for (TrackedHypothesis h : hypotheses_) {
+    const std::optional<Hypothesis> seen = observe(h);
+    if (!seen || !std::isfinite(seen->fitness)) continue;  // failed the ALM check
+    h.pose = seen->pose;
+    h.fitness_m = seen->fitness;
+    ++h.age_scans;
+    h.travelled_m += delta.translation_norm();
+    h.rotated_rad += std::abs(delta.theta);
+    kept.push_back(h);
+  }
+  hypotheses_ = std::move(kept);
+  const double best = best_fitness();
+  const double cap = config_.dominance_nats / config_.evidence_min_scans;
+  const double keep = 1.0 - 1.0 / config_.evidence_window_scans;
+  for (TrackedHypothesis& h : hypotheses_) {
+    // Only the scans' part is forgotten; the handicap stays.
+    const double scans = h.evidence + h.handicap_nats;
+    h.evidence = keep * scans + std::max(scan_evidence(h.fitness_m, best), -cap) - h.handicap_nats;
+  }
+  settle();
+}
+
+void HypothesisSet::move(const Pose2& delta) {
+  for (TrackedHypothesis& h : hypotheses_) {
+    h.pose = h.pose * delta;
+    h.travelled_m += delta.translation_norm();
+    h.rotated_rad += std::abs(delta.theta);
+  }
+}
+
+std::vector<uint64_t> HypothesisSet::add(const std::vector<Hypothesis>& found,
+                                         double handicap_nats) {
+  std::vector<Hypothesis> sorted;
+  for (const Hypothesis& h : found) {
+    if (std::isfinite(h.fitness)) sorted.push_back(h);
+  }
+  std::stable_sort(sorted.begin(), sorted.end(),
+                   [](const Hypothesis& a, const Hypothesis& b) { return a.fitness < b.fitness; });
+  std::vector<uint64_t> joined;
+  if (sorted.empty()) return joined;
+  // Judged against the set's best fit on the same scan; an empty set against the
+  // best newcomer.
+  const double reference = hypotheses_.empty() ? sorted.front().fitness : best_fitness();
+  for (const Hypothesis& h : sorted) {
+    const bool known = std::any_of(
+        hypotheses_.begin(), hypotheses_.end(),
+        [&](const TrackedHypothesis& t) { return same_basin(t.pose, h.pose, config_); });
+    if (known) continue;
+    TrackedHypothesis t;
+    t.pose = h.pose;
+    t.fitness_m = h.fitness;
+    t.handicap_nats = handicap_nats;
+    t.evidence = scan_evidence(h.fitness, reference) - handicap_nats;
+    if (t.evidence < -config_.drop_nats) continue;
+    t.id = next_id_++;
+    joined.push_back(t.id);
+    hypotheses_.push_back(t);
+  }
+  settle();
+  // A newcomer may have been cut by the count limit.
+  std::erase_if(joined, [this](uint64_t id) { return find(id) == nullptr; });
+  return joined;
+}
+
+void HypothesisSet::count_search() {
+  for (TrackedHypothesis& h : hypotheses_) ++h.searches_survived;
+}
+
+void HypothesisSet::settle() {
+  if (hypotheses_.empty()) return;
+  double top = -std::numeric_limits<double>::infinity();
+  for (const TrackedHypothesis& h : hypotheses_) top = std::max(top, h.evidence);
+  for (TrackedHypothesis& h : hypotheses_) h.evidence -= top;
+  // Best first; on equal evidence the better fit, then the older.
+  std::stable_sort(hypotheses_.begin(), hypotheses_.end(),
+                   [](const TrackedHypothesis& a, const TrackedHypothesis& b) {
+                     if (a.evidence != b.evidence) return a.evidence > b.evidence;
+                     if (a.fitness_m != b.fitness_m) return a.fitness_m < b.fitness_m;
+                     return a.age_scans > b.age_scans;
+                   });
+  // Two hypotheses that converged into one basin are one: the better one stays.
+  std::vector<TrackedHypothesis> kept;
+  for (const TrackedHypothesis& h : hypotheses_) {
+    if (h.evidence < -config_.drop_nats) break;  // sorted: the rest are further behind
+    if (static_cast<int>(kept.size()) >= config_.max_hypotheses) break;
+    const bool duplicate = std::any_of(kept.begin(), kept.end(), [&](const TrackedHypothesis& k) {
+      return same_basin(k.pose, h.pose, config_);
+    });
+    if (!duplicate) kept.push_back(h);
+  }
+  hypotheses_ = std::move(kept);
+}
+
+const TrackedHypothesis* HypothesisSet::find(uint64_t id) const {
+  for (const TrackedHypothesis& h : hypotheses_) {
+    if (h.id == id) return &h;
+  }
+  return nullptr;
+}
+
+const TrackedHypothesis* HypothesisSet::dominant() const {
+  if (hypotheses_.empty()) return nullptr;
+  if (hypotheses_.size() == 1) return &hypotheses_.front();
+  // Sorted and shifted: the best is at 0, the runner-up second.
+  if (hypotheses_.front().evidence - hypotheses_[1].evidence < config_.dominance_nats) {
+    return nullptr;
+  }
+  return &hypotheses_.front();
+}
+
+std::vector<PoseHypothesis> HypothesisSet::report() const {
+  std::vector<PoseHypothesis> out;
+  double total = 0.0;
+  for (const TrackedHypothesis& h : hypotheses_) total += std::exp(h.evidence);
+  for (const TrackedHypothesis& h : hypotheses_) {
+    PoseHypothesis p;
+    p.pose = h.pose;
+    p.evidence = h.evidence;
+    p.share = total > 0.0 ? std::exp(h.evidence) / total : 0.0;
+    out.push_back(p);
+  }
+  return out;
+}
+
+}  // namespace psoloc

@@ -1,0 +1,90 @@
+#pragma once
+
+// HypothesisSet: multi-hypothesis ALM's bookkeeping (issue 10). The places the
+// robot may be, each followed through the odometry and re-fitted on every scan,
+// each with its accumulated evidence (GlobalSearchConfig: the residual model, the
+// floor, the window, the margins). The set only keeps score; the localizer decides
+// what a verdict means (GlobalLocalizer: the fix, AMBIGUOUS, failure detection).
+//  - update(): every hypothesis is observed on the new scan (moved by the odometry,
+//    refined, ALM-checked by the caller); those that fail are gone. Evidence:
+//    E <- (1 - 1/window) * E + max(r, -cap) with r = -n * ln(max(f, floor) /
+//    max(f_best, floor)) <= 0, then shifted so the best is at 0. Hypotheses that
+//    converged into one basin merge (the better evidence stays), those behind by
+//    more than drop_nats are dropped. Best first.
+//  - add(): newcomers from a global search join, unless their basin is known, with
+//    the evidence of the one scan they were found on (uncapped: it is all there is),
+//    minus an optional handicap that is never forgotten (a verified track's history:
+//    a rival found while tracking must out-fit the track, not merely match it).
+//  - dominant(): the best, when it leads every other by dominance_nats.
+// Cost: O(k^2) per update and add for k hypotheses (k <= max_hypotheses).
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <vector>
+
+#include "core/geometry/pose2.h"
+#include "core/localize/global_config.h"
+#include "core/localize/hypotheses.h"
+#include "core/localize/localizer.h"
+
+namespace psoloc {
+
+struct TrackedHypothesis {
+  Pose2 pose;              // map frame, after the latest scan
+  double fitness_m = 0.0;  // Eq. (3) (truncated) at `pose` on the latest scan
+  // Nats relative to the best (the best is 0, others < 0): the forgetting sum of
+  // scan evidence minus the constant handicap it joined with.
+  double evidence = 0.0;
+  double handicap_nats = 0.0;
+  int age_scans = 0;  // scans observed since it joined
+  int searches_survived = 0;
+  double travelled_m = 0.0;  // odometry since it joined
+  double rotated_rad = 0.0;
+  uint64_t id = 0;  // unique within the set's lifetime, to follow one hypothesis
+};
+
+class HypothesisSet {
+ public:
+  explicit HypothesisSet(const GlobalSearchConfig& config) : config_(config) {}
+
+  // Observes every hypothesis on a new scan: `observe` gets the hypothesis (pose
+  // before the odometry step) and returns its new pose and fitness, or nothing when
+  // it no longer fits the odometry (the ALM check) and must go. `delta` is the
+  // odometry step, for the travel counters.
+  using Observer = std::function<std::optional<Hypothesis>(const TrackedHypothesis&)>;
+  void update(const Pose2& delta, const Observer& observe);
+  // Moves every hypothesis by the odometry without a scan to check it against.
+  void move(const Pose2& delta);
+  // Newcomers found on the latest scan (fitness on that scan). Each joins with
+  // evidence r(fitness) - handicap_nats unless it is in a known basin or would
+  // start past drop_nats. Returns the ids given to the newcomers that joined.
+  std::vector<uint64_t> add(const std::vector<Hypothesis>& found, double handicap_nats = 0.0);
+  // A global search ran: every hypothesis has survived one more.
+  void count_search();
+  void clear() { hypotheses_.clear(); }
+
+  bool empty() const { return hypotheses_.empty(); }
+  size_t size() const { return hypotheses_.size(); }
+  const std::vector<TrackedHypothesis>& hypotheses() const { return hypotheses_; }  // best first
+  const TrackedHypothesis* find(uint64_t id) const;
+  // The best hypothesis when every other is at least dominance_nats behind it (a
+  // set of one dominates); nullptr otherwise.
+  const TrackedHypothesis* dominant() const;
+  // For LocalizationResult::hypotheses: best first, share = exp(E) / sum exp(E).
+  std::vector<PoseHypothesis> report() const;
+
+  // The evidence one scan gives a fit f against the scan's best f_best (<= 0),
+  // before the per-scan cap.
+  double scan_evidence(double fitness_m, double best_fitness_m) const;
+
+ private:
+  double best_fitness() const;
+  void settle();  // shift to best = 0, merge, drop, sort, cap the count
+
+  GlobalSearchConfig config_;
+  std::vector<TrackedHypothesis> hypotheses_;
+  uint64_t next_id_ = 1;
+};
+
+}  // namespace psoloc

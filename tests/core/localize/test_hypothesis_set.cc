@@ -1,0 +1,192 @@
+// HypothesisSet bookkeeping: merge, propagate, drop, dominance, the evidence model.
+
+#include "core/localize/hypothesis_set.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <vector>
+
+namespace psoloc {
+namespace {
+
+GlobalSearchConfig config() { return GlobalSearchConfig{}; }
+
+// An observer that moves each hypothesis by the odometry and scores it with the
+// fitness its id was given (ids are handed out 1, 2, ... in join order).
+HypothesisSet::Observer moved_with(const Pose2& delta, const std::map<uint64_t, double>& fits) {
+  return [delta, fits](const TrackedHypothesis& t) -> std::optional<Hypothesis> {
+    const auto it = fits.find(t.id);
+    if (it == fits.end()) return std::nullopt;  // "failed the ALM check"
+    return Hypothesis{t.pose * delta, it->second};
+  };
+}
+
+TEST(HypothesisSet, NewcomersInAKnownBasinMergeAndTheBestIsFirst) {
+  HypothesisSet set(config());
+  set.add({{Pose2(1.0, 1.0, 0.0), 0.02}, {Pose2(5.0, 1.0, 3.0), 0.02}});
+  ASSERT_EQ(set.size(), 2u);
+  // Within separation_m and separation_rad of the first: the same place.
+  const std::vector<uint64_t> joined = set.add({{Pose2(1.1, 1.0, 0.05), 0.01}});
+  EXPECT_TRUE(joined.empty());
+  EXPECT_EQ(set.size(), 2u);
+  // Two hypotheses that converged into one basin after an update are one.
+  set.update(Pose2(), [](const TrackedHypothesis&) -> std::optional<Hypothesis> {
+    return Hypothesis{Pose2(2.0, 2.0, 0.0), 0.02};
+  });
+  EXPECT_EQ(set.size(), 1u);
+}
+
+TEST(HypothesisSet, PropagatesByTheOdometryAndCountsTheTravel) {
+  HypothesisSet set(config());
+  set.add({{Pose2(1.0, 1.0, kPi / 2), 0.02}});
+  const Pose2 step(0.2, 0.0, 0.1);
+  for (int i = 0; i < 3; ++i) set.update(step, moved_with(step, {{1, 0.02}}));
+  const TrackedHypothesis& h = set.hypotheses().front();
+  const Pose2 expected = Pose2(1.0, 1.0, kPi / 2) * step * step * step;
+  EXPECT_NEAR(h.pose.x, expected.x, 1e-12);
+  EXPECT_NEAR(h.pose.y, expected.y, 1e-12);
+  EXPECT_NEAR(h.travelled_m, 0.6, 1e-12);
+  EXPECT_NEAR(h.rotated_rad, 0.3, 1e-12);
+  EXPECT_EQ(h.age_scans, 3);
+  // Moving without a scan moves, but does not age.
+  set.move(step);
+  EXPECT_EQ(set.hypotheses().front().age_scans, 3);
+  EXPECT_NEAR(set.hypotheses().front().travelled_m, 0.8, 1e-12);
+}
+
+TEST(HypothesisSet, AHypothesisFailingTheCheckIsGone) {
+  HypothesisSet set(config());
+  set.add({{Pose2(1.0, 1.0, 0.0), 0.02}, {Pose2(5.0, 1.0, 3.0), 0.02}});
+  set.update(Pose2(), moved_with(Pose2(), {{2, 0.02}}));
+  ASSERT_EQ(set.size(), 1u);
+  EXPECT_EQ(set.hypotheses().front().id, 2u);
+}
+
+TEST(HypothesisSet, EqualFitsNeverDominateHoweverLong) {
+  // The symmetric room: both twins explain every scan (below the floor, and above
+  // it with a little noise): no verdict, ever.
+  HypothesisSet set(config());
+  set.add({{Pose2(1.0, 1.0, 0.0), 0.005}, {Pose2(5.0, 3.0, kPi), 0.006}});
+  for (int i = 0; i < 1000; ++i) {
+    const double noise = 0.002 * std::sin(0.7 * i);  // +-5 % around 0.04 m
+    set.update(Pose2(), moved_with(Pose2(), {{1, 0.04 + noise}, {2, 0.04 - noise}}));
+    ASSERT_EQ(set.size(), 2u) << "scan " << i;
+    ASSERT_EQ(set.dominant(), nullptr) << "scan " << i;
+  }
+  const std::vector<PoseHypothesis> report = set.report();
+  ASSERT_EQ(report.size(), 2u);
+  EXPECT_NEAR(report[0].share + report[1].share, 1.0, 1e-12);
+  EXPECT_GT(report[1].share, 0.2);
+}
+
+TEST(HypothesisSet, AConsistentlyWorseFitLosesAfterTheMinimumScansThenIsDropped) {
+  const GlobalSearchConfig c = config();
+  HypothesisSet set(c);
+  set.add({{Pose2(1.0, 1.0, 0.0), 0.03}, {Pose2(5.0, 3.0, kPi), 0.03}});
+  int dominated_at = -1;
+  int dropped_at = -1;
+  for (int i = 1; i <= 60 && dropped_at < 0; ++i) {
+    // Twice the residual: 5 * ln 2 = 3.5 nats, capped at ln(1000) / 3 per scan.
+    set.update(Pose2(), moved_with(Pose2(), {{1, 0.03}, {2, 0.06}}));
+    if (dominated_at < 0 && set.dominant() != nullptr) dominated_at = i;
+    if (set.size() == 1) dropped_at = i;
+  }
+  // No fewer scans than evidence_min_scans decide, and not many more.
+  EXPECT_GE(dominated_at, c.evidence_min_scans);
+  EXPECT_LE(dominated_at, c.evidence_min_scans + 2);
+  ASSERT_GT(dropped_at, dominated_at);
+  EXPECT_EQ(set.hypotheses().front().id, 1u);
+}
+
+TEST(HypothesisSet, DominanceMarginIsTheConfiguredOdds) {
+  GlobalSearchConfig c = config();
+  c.evidence_min_scans = 1;  // one scan may decide here: the margin alone is tested
+  c.evidence_window_scans = 1000000;
+  HypothesisSet set(c);
+  set.add({{Pose2(1.0, 1.0, 0.0), 0.03}, {Pose2(5.0, 3.0, kPi), 0.03}});
+  // A fit ratio giving just under the margin, then just over it.
+  const double under = std::exp(0.99 * c.dominance_nats / c.evidence_beams);
+  set.update(Pose2(), moved_with(Pose2(), {{1, 0.03}, {2, 0.03 * under}}));
+  EXPECT_EQ(set.dominant(), nullptr);
+  EXPECT_NEAR(set.hypotheses()[1].evidence, -0.99 * c.dominance_nats, 1e-6);
+  set.update(Pose2(), moved_with(Pose2(), {{1, 0.03}, {2, 0.03 * std::exp(0.02)}}));
+  ASSERT_NE(set.dominant(), nullptr);
+  EXPECT_EQ(set.dominant()->id, 1u);
+}
+
+TEST(HypothesisSet, OldEvidenceIsForgottenSoTheSetDoesNotFreeze) {
+  const GlobalSearchConfig c = config();
+  HypothesisSet set(c);
+  set.add({{Pose2(1.0, 1.0, 0.0), 0.03}, {Pose2(5.0, 3.0, kPi), 0.03}});
+  // Hypothesis 2 falls behind (not dropped), then the scans turn in its favour.
+  for (int i = 0; i < 3; ++i) set.update(Pose2(), moved_with(Pose2(), {{1, 0.03}, {2, 0.06}}));
+  ASSERT_EQ(set.size(), 2u);
+  int leads_after = -1;
+  for (int i = 1; i <= 20; ++i) {
+    set.update(Pose2(), moved_with(Pose2(), {{1, 0.06}, {2, 0.03}}));
+    if (set.hypotheses().front().id == 2u) {
+      leads_after = i;
+      break;
+    }
+  }
+  EXPECT_GT(leads_after, 0);
+  EXPECT_LE(leads_after, 4);
+}
+
+TEST(HypothesisSet, AHandicappedRivalMustOutFitTheTrack) {
+  const GlobalSearchConfig c = config();
+  HypothesisSet set(c);
+  const uint64_t track = set.add({{Pose2(1.0, 1.0, 0.0), 0.04}}).front();
+  // A rival that fits worse than the track does not join behind its history; one
+  // that fits as well joins drop_nats behind and stays dominated while it only
+  // matches the track.
+  EXPECT_TRUE(set.add({{Pose2(5.0, 3.0, kPi), 0.05}}, c.drop_nats).empty());
+  const std::vector<uint64_t> rival = set.add({{Pose2(5.0, 3.0, kPi), 0.04}}, c.drop_nats);
+  ASSERT_EQ(rival.size(), 1u);
+  for (int i = 0; i < 200; ++i) {
+    set.update(Pose2(), moved_with(Pose2(), {{track, 0.04}, {rival.front(), 0.04}}));
+    ASSERT_NE(set.dominant(), nullptr) << "scan " << i;
+    ASSERT_EQ(set.dominant()->id, track);
+  }
+  // A rival that explains the scans clearly better takes the track's dominance
+  // away within a few scans.
+  int lost_at = -1;
+  for (int i = 1; i <= 10; ++i) {
+    set.update(Pose2(), moved_with(Pose2(), {{track, 0.12}, {rival.front(), 0.04}}));
+    if (set.dominant() == nullptr || set.dominant()->id != track) {
+      lost_at = i;
+      break;
+    }
+  }
+  EXPECT_GT(lost_at, 0);
+  EXPECT_LE(lost_at, 2 * c.evidence_min_scans);
+}
+
+TEST(HypothesisSet, FitsBelowTheFloorAreEquallyGood) {
+  HypothesisSet set(config());
+  EXPECT_EQ(set.scan_evidence(0.003, 0.001), 0.0);
+  EXPECT_LT(set.scan_evidence(0.06, 0.001), 0.0);
+  EXPECT_NEAR(set.scan_evidence(0.06, 0.03), -config().evidence_beams * std::log(2.0), 1e-12);
+}
+
+TEST(HypothesisSet, ReportSharesSumToOneBestFirst) {
+  HypothesisSet set(config());
+  set.add(
+      {{Pose2(1.0, 1.0, 0.0), 0.03}, {Pose2(5.0, 3.0, kPi), 0.04}, {Pose2(3.0, 1.0, 1.0), 0.05}});
+  const std::vector<PoseHypothesis> report = set.report();
+  ASSERT_EQ(report.size(), 3u);
+  double total = 0.0;
+  for (size_t i = 0; i < report.size(); ++i) {
+    total += report[i].share;
+    if (i > 0) {
+      EXPECT_LE(report[i].evidence, report[i - 1].evidence);
+    }
+  }
+  EXPECT_NEAR(total, 1.0, 1e-12);
+  EXPECT_EQ(report[0].evidence, 0.0);
+}
+
+}  // namespace
+}  // namespace psoloc
