@@ -251,9 +251,14 @@ void GlobalLocalizer::update_hypotheses(const ScanFitness& fitness, const Pose2&
   refinement.initial_step_rad = 0.02;
   hypotheses_.update(delta, [&](const TrackedHypothesis& t) -> std::optional<Hypothesis> {
     if (track_id != 0 && t.id == track_id) {
-      // The tracker placed and checked it already.
+      // The tracker placed and checked it already. It is scored like its rivals, by
+      // the fit refined in its basin: the tracker's pose carries a motion prior, and
+      // scoring it there let freely refined rivals out-fit a right track (Intel: 3
+      // false downgrades of 23-31 scans each).
+      Hypothesis h{track, fitness.evaluate(track)};
       ++*evaluations;
-      return Hypothesis{track, fitness.evaluate(track)};
+      h = refine_pose(fitness, h, refinement, evaluations);
+      return Hypothesis{track, h.fitness};
     }
     const Pose2 predicted = t.pose * delta;
     Hypothesis h{predicted, fitness.evaluate(predicted)};

@@ -78,6 +78,11 @@ LocalizerConfig building_preset() {
   config.tracking.continuous = true;
   config.tracking.prior_weight_m = 0.003;
   config.tracking.lost_fitness_m = 0.3;  // full Intel / aces tracks: 99.9 % below 0.15
+  // Failure detection: one background search costs ~17 ms of CPU on Intel (the
+  // 300-particle swarm dominates, whatever the seed count): every 50 scans added
+  // 0.35 ms per tracked scan (full Intel log, loaded machine); every 100 keeps
+  // tracking near its 0.5 ms per scan budget.
+  config.global.background_search_every_scans = 100;
   // Hybrid (global.tracker mcl): start the filter tight around the verified fix.
   config.mcl.initial_std_m = 0.1;
   config.mcl.initial_std_rad = 0.05;
