@@ -29,15 +29,27 @@ double HypothesisSet::best_fitness() const {
 void HypothesisSet::update(const Pose2& delta, const Observer& observe) {
   std::vector<TrackedHypothesis> kept;
   kept.reserve(hypotheses_.size());
+  bool contender_vanished = false;
   for (TrackedHypothesis h : hypotheses_) {
     const std::optional<Hypothesis> seen = observe(h);
-    if (!seen || !std::isfinite(seen->fitness)) continue;  // failed the ALM check
+    if (!seen || !std::isfinite(seen->fitness)) {  // failed the ALM check
+      contender_vanished = contender_vanished || h.evidence > -config_.dominance_nats;
+      continue;
+    }
     h.pose = seen->pose;
     h.fitness_m = seen->fitness;
     ++h.age_scans;
     h.travelled_m += delta.translation_norm();
     h.rotated_rad += std::abs(delta.theta);
     kept.push_back(h);
+  }
+  // A contender that vanished without being out-scored (its refinement slid, a
+  // scan it could not explain) is no evidence for those left: a survivor must
+  // outlive fresh searches before it can be called dominant (door corridor, Pepper:
+  // 15 equal twins failed one scan's check together and the last one was fixed 6 m
+  // off).
+  if (contender_vanished) {
+    for (TrackedHypothesis& h : kept) h.searches_survived = 0;
   }
   hypotheses_ = std::move(kept);
   const double best = best_fitness();
