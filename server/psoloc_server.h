@@ -81,7 +81,4 @@ class PsolocServer {
   std::string address_;
 };
 
-// "host:port" with the port replaced ("[::1]:0" -> "[::1]:41234").
-std::string with_port(const std::string& listen, int port);
-
 }  // namespace psoloc

@@ -9,6 +9,7 @@
 #include <memory>
 #include <string>
 
+#include "core/common/host_port.h"
 #include "core/common/result.h"
 #include "core/localize/localizer.h"
 #include "core/localize/localizer_config.h"
@@ -36,14 +37,15 @@ using LocalizerFactory =
     std::function<Result<std::unique_ptr<Localizer>>(const Map&, const LocalizerConfig&)>;
 
 struct ServerOptions {
-  std::string listen = "127.0.0.1:50051";  // host:port; port 0 picks a free one
-  std::filesystem::path data_dir;          // empty: maps in memory only
-  std::filesystem::path tls_cert_file;     // PEM; with tls_key_file enables TLS
-  std::filesystem::path tls_key_file;      // PEM
-  std::string token;                       // bearer token; empty = no auth. Never logged.
-  int threads = 0;                         // worker pool size; 0 = hardware_concurrency()
-  double idle_timeout_s = 300.0;           // s; 0 = sessions never expire
-  double shutdown_deadline_s = 5.0;        // s granted to in-flight calls at shutdown
+  // host:port (core/common/host_port.h); port 0 picks a free one, none means 50051.
+  std::string listen = "127.0.0.1:" + std::to_string(kDefaultServerPort);
+  std::filesystem::path data_dir;       // empty: maps in memory only
+  std::filesystem::path tls_cert_file;  // PEM; with tls_key_file enables TLS
+  std::filesystem::path tls_key_file;   // PEM
+  std::string token;                    // bearer token; empty = no auth. Never logged.
+  int threads = 0;                      // worker pool size; 0 = hardware_concurrency()
+  double idle_timeout_s = 300.0;        // s; 0 = sessions never expire
+  double shutdown_deadline_s = 5.0;     // s granted to in-flight calls at shutdown
   ServerLimits limits;
   // The operator's HTTP port (web view, JSON API, streams, /metrics); off unless
   // http.listen is set. It takes the token and TLS files above.

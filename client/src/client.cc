@@ -12,16 +12,27 @@
 
 namespace psoloc::client {
 
-std::unique_ptr<grpc::ClientContext> make_context(const Connection& connection,
-                                                  bool with_deadline) {
+std::unique_ptr<grpc::ClientContext> make_context(const Connection& connection, CallKind kind) {
   auto context = std::make_unique<grpc::ClientContext>();
   if (!connection.bearer_token.empty()) {
     context->AddMetadata("authorization", "Bearer " + connection.bearer_token);
   }
-  if (with_deadline) {
+  if (kind != CallKind::kStream) {
     context->set_deadline(std::chrono::system_clock::now() + connection.call_deadline);
   }
+  if (kind == CallKind::kUnary) context->set_wait_for_ready(true);
   return context;
+}
+
+Status unary_status(const Connection& connection, const grpc::Status& status) {
+  if (status.error_code() == grpc::StatusCode::DEADLINE_EXCEEDED &&
+      connection.channel->GetState(false) != GRPC_CHANNEL_READY) {
+    return make_status(StatusCode::kDeadlineExceeded,
+                       "no server ready at " + connection.address + " within the " +
+                           std::to_string(connection.call_deadline.count()) +
+                           " ms deadline (is it running, on this port, with this TLS setting?)");
+  }
+  return from_grpc(status);
 }
 
 class Client::Impl {
@@ -37,8 +48,8 @@ class Client::Impl {
   Status call(Stub* stub,
               grpc::Status (Stub::*method)(grpc::ClientContext*, const Request&, Response*),
               const Request& request, Response* response) {
-    std::unique_ptr<grpc::ClientContext> context = make_context(*connection_, true);
-    return from_grpc((stub->*method)(context.get(), request, response));
+    std::unique_ptr<grpc::ClientContext> context = make_context(*connection_, CallKind::kUnary);
+    return unary_status(*connection_, (stub->*method)(context.get(), request, response));
   }
 
   ClientOptions options_;
@@ -84,6 +95,7 @@ StatusOr<std::unique_ptr<Client>> Client::create(const ClientOptions& options) {
   auto connection = std::make_shared<Connection>();
   connection->channel = grpc::CreateCustomChannel(options.address, credentials, args);
   connection->bearer_token = options.bearer_token;
+  connection->address = options.address;
   connection->call_deadline = options.call_deadline;
   return std::unique_ptr<Client>(
       new Client(std::make_unique<Impl>(options, std::move(connection))));

@@ -195,7 +195,8 @@ StatusOr<uint64_t> Session::Impl::fetch_received_scans() {
   v1::GetSessionRequest request;
   request.set_id(id_);
   v1::GetSessionResponse response;
-  std::unique_ptr<grpc::ClientContext> context = make_context(*connection_, true);
+  std::unique_ptr<grpc::ClientContext> context =
+      make_context(*connection_, CallKind::kSessionProbe);
   if (Status s = from_grpc(stub_->GetSession(context.get(), request, &response)); !s.ok()) {
     return s;
   }
@@ -225,7 +226,7 @@ Status Session::Impl::prepare_locked(std::unique_lock<std::mutex>& lock) {
 
 Status Session::Impl::stream_once(std::unique_lock<std::mutex>& lock,
                                   std::vector<StateChange>* changes) {
-  std::unique_ptr<grpc::ClientContext> context = make_context(*connection_, false);
+  std::unique_ptr<grpc::ClientContext> context = make_context(*connection_, CallKind::kStream);
   active_context_ = context.get();
   stream_ended_ = false;
   if (opened_streams_++ > 0) ++stats_.reconnects;

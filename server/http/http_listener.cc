@@ -7,6 +7,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include "core/common/host_port.h"
 #include "server/http/http_connection.h"
 
 namespace psoloc {
@@ -14,40 +15,19 @@ namespace psoloc {
 namespace beast = boost::beast;
 using tcp = boost::asio::ip::tcp;
 
-Result<std::pair<std::string, uint16_t>> split_host_port(const std::string& host_port) {
-  const size_t colon = host_port.rfind(':');
-  if (colon == std::string::npos || colon + 1 == host_port.size()) {
-    return make_error("'" + host_port + "' is not host:port");
-  }
-  std::string host = host_port.substr(0, colon);
-  const std::string port_text = host_port.substr(colon + 1);
-  if (host.size() >= 2 && host.front() == '[' && host.back() == ']') {
-    host = host.substr(1, host.size() - 2);
-  }
-  if (host.empty()) return make_error("'" + host_port + "' has no host");
-  if (port_text.size() > 5 || port_text.find_first_not_of("0123456789") != std::string::npos) {
-    return make_error("port '" + port_text + "' of '" + host_port + "' is not a number in 0-65535");
-  }
-  const int port = std::stoi(port_text);
-  if (port > 65535) {
-    return make_error("port " + port_text + " of '" + host_port + "' is out of range 0-65535");
-  }
-  return std::pair<std::string, uint16_t>{host, static_cast<uint16_t>(port)};
-}
-
 HttpListener::HttpListener(boost::asio::io_context& io, HttpContext& ctx)
     : io_(io), ctx_(ctx), acceptor_(io) {}
 
 Result<int> HttpListener::listen(const std::string& host_port) {
-  Result<std::pair<std::string, uint16_t>> parts = split_host_port(host_port);
-  if (!parts.ok()) return make_error("--http: " + parts.error());
+  Result<HostPort> parts = parse_host_port(host_port, "--http");
+  if (!parts.ok()) return make_error(parts.error());
   boost::system::error_code ec;
   tcp::resolver resolver(io_);
   const auto endpoints =
-      resolver.resolve(parts->first, std::to_string(parts->second),
+      resolver.resolve(parts->host, std::to_string(parts->port),
                        tcp::resolver::passive | tcp::resolver::numeric_service, ec);
   if (ec || endpoints.empty()) {
-    return make_error("--http: cannot resolve '" + parts->first + "': " + ec.message());
+    return make_error("--http: cannot resolve '" + parts->host + "': " + ec.message());
   }
   const tcp::endpoint endpoint = endpoints.begin()->endpoint();
   acceptor_.open(endpoint.protocol(), ec);

@@ -31,8 +31,4 @@ class HttpListener : public std::enable_shared_from_this<HttpListener> {
   boost::asio::ip::tcp::acceptor acceptor_;
 };
 
-// "host:port" -> (host, port); the error names what is wrong ("port 99999 is out of
-// range 0-65535").
-Result<std::pair<std::string, uint16_t>> split_host_port(const std::string& host_port);
-
 }  // namespace psoloc

@@ -5,6 +5,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include "core/common/host_port.h"
 #include "server/http/http_listener.h"
 
 namespace psoloc {
@@ -67,8 +68,7 @@ Result<std::unique_ptr<HttpServer>> HttpServer::start(const HttpOptions& options
   Result<int> port = server->listener_->listen(options.listen);
   if (!port.ok()) return make_error(port.error());
   server->port_ = *port;
-  const size_t colon = options.listen.rfind(':');
-  server->address_ = options.listen.substr(0, colon) + ":" + std::to_string(*port);
+  server->address_ = with_port(options.listen, static_cast<uint16_t>(*port));
   server->listener_->start();
   server->running_ = true;
   server->thread_ = std::thread([io = &server->io_] {

@@ -3,6 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <future>
+#include <thread>
+
 #include "tests/client/client_test_support.h"
 
 namespace psoloc::client {
@@ -37,6 +41,55 @@ TEST(Client, NoServerIsAStatusNotACrash) {
   EXPECT_TRUE(maps.status().code == StatusCode::kUnavailable ||
               maps.status().code == StatusCode::kDeadlineExceeded)
       << maps.status().to_string();
+}
+
+// A script that starts the server in the background and calls it at once (the
+// README's network example): the call waits for the server (wait-for-ready) up to
+// its deadline instead of failing with UNAVAILABLE.
+TEST(Client, CallMadeBeforeTheServerListensWaitsForIt) {
+  // A port that was free a moment ago: bind 0, note the port, release it.
+  int port = 0;
+  {
+    PsolocServer probe;
+    ServerOptions options;
+    options.listen = "127.0.0.1:0";
+    Result<int> bound = probe.start(options);
+    ASSERT_TRUE(bound.ok()) << bound.error();
+    port = *bound;
+  }
+  const std::string address = "127.0.0.1:" + std::to_string(port);
+  std::unique_ptr<Client> client = make_client(address);
+  ASSERT_NE(client, nullptr);
+  std::promise<StatusOr<std::vector<v1::MapInfo>>> listed;
+  std::thread caller([&] { listed.set_value(client->list_maps()); });
+  // The call is in flight, and has failed its first connection attempts, before
+  // the server exists.
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  PsolocServer server;
+  ServerOptions options;
+  options.listen = address;
+  options.threads = 1;
+  Result<int> started = server.start(options);
+  ASSERT_TRUE(started.ok()) << started.error();
+  caller.join();
+  StatusOr<std::vector<v1::MapInfo>> maps = listed.get_future().get();
+  EXPECT_TRUE(maps.ok()) << maps.status().to_string();
+}
+
+TEST(Client, DeadlineWithNoServerNamesTheAddress) {
+  ClientOptions options;
+  options.address = "127.0.0.1:1";  // nothing listens on port 1
+  options.call_deadline = std::chrono::milliseconds(300);
+  auto client = Client::create(options);
+  ASSERT_TRUE(client.ok());
+  const auto start = std::chrono::steady_clock::now();
+  Status s = (*client)->delete_map("x");
+  const double waited_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_EQ(s.code, StatusCode::kDeadlineExceeded) << s.to_string();
+  EXPECT_NE(s.message.find("127.0.0.1:1"), std::string::npos) << s.message;
+  EXPECT_NE(s.message.find("300 ms"), std::string::npos) << s.message;
+  EXPECT_GE(waited_s, 0.25);  // it waited for the server, it did not fail at once
 }
 
 TEST(Client, MapPutGetListDelete) {

@@ -8,6 +8,7 @@
 #include <memory>
 #include <string>
 
+#include "core/common/host_port.h"
 #include "psoloc/client/client.h"
 
 namespace psoloc {
@@ -15,7 +16,7 @@ namespace psoloc {
 // Named apart from server/server_options.h's ServerOptions (psoloc-server's flags):
 // the bench commands link both, and two classes of one name break the ODR.
 struct ConnectionOptions {
-  std::string address = "127.0.0.1:50051";
+  std::string address = "127.0.0.1:" + std::to_string(kDefaultServerPort);
   std::string token_file;   // bearer token, first line of the file
   std::string tls_ca;       // PEM root certificates; set = TLS
   double timeout_s = 30.0;  // per unary call
