@@ -172,7 +172,26 @@ class Parser {
     if (record == "ROBOTLASER1") return robotlaser(line_number);
     if (record == "TRUEPOS") return truepos(line_number);
     last_was_robotlaser_ = false;
+    if (first_other_line_ == 0) {
+      first_other_line_ = line_number;
+      first_other_record_ = std::string(record.substr(0, 24));
+    }
     return true;  // PARAM, NEFF, SYNC, RLASER, ... are not used
+  }
+
+  // Why a log gave no scan, naming the file and what was expected: an empty file
+  // or one of another format (a TUM trajectory's lines start with a number).
+  std::string no_scans_error(size_t lines) const {
+    const std::string expected = "expected a CARMEN log with FLASER or ROBOTLASER1 laser records";
+    if (lines == 0 && log_.odometry_records == 0 && first_other_line_ == 0) {
+      return name_ + ": empty, " + expected;
+    }
+    std::string error = name_ + ": no laser scans, " + expected;
+    if (first_other_line_ != 0 && log_.odometry_records == 0) {
+      error += "; line " + std::to_string(first_other_line_) + " starts with '" +
+               first_other_record_ + "', not a CARMEN record name (is it another format?)";
+    }
+    return error;
   }
 
   const std::string& error() const { return error_; }
@@ -398,6 +417,8 @@ class Parser {
   double max_flaser_reading_ = 0.0;
   bool last_was_robotlaser_ = false;
   bool stopped_at_limit_ = false;
+  size_t first_other_line_ = 0;     // first line with a record this reader skips
+  std::string first_other_record_;  // its first word
   std::string error_;
 };
 
@@ -424,7 +445,9 @@ Result<CarmenLog> parse_carmen_log(std::string_view text, const std::string& nam
     pos = end + 1;
   }
   if (!parser.error().empty()) return make_error(parser.error());
-  return parser.finish();
+  CarmenLog log = parser.finish();
+  if (log.scans.empty()) return make_error(parser.no_scans_error(line_number));
+  return log;
 }
 
 Result<CarmenLog> read_carmen_log(const std::filesystem::path& path,

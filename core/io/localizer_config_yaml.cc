@@ -7,6 +7,10 @@
 #include <map>
 #include <sstream>
 #include <variant>
+#include <vector>
+
+#include "core/common/close_matches.h"
+#include "core/common/parse_number.h"
 
 namespace psoloc {
 
@@ -64,13 +68,10 @@ const std::map<std::string, Field>& fields() {
                      {},
                      {},
                      [](C& c, const std::string& t) -> Status {
-                       try {
-                         size_t used = 0;
-                         c.seed = std::stoull(t, &used);
-                         if (used != t.size()) throw std::invalid_argument(t);
-                       } catch (const std::exception&) {
-                         return make_error("expected a non-negative integer, got '" + t + "'");
-                       }
+                       // stoull would take "-3" as 18446744073709551613.
+                       Result<uint64_t> seed = parse_unsigned(t, "value");
+                       if (!seed.ok()) return make_error(seed.error());
+                       c.seed = *seed;
                        return Status::Ok();
                      },
                      [](const C& c) { return std::to_string(c.seed); },
@@ -283,6 +284,20 @@ Status apply_scalar(const Field& field, const YAML::Node& node, LocalizerConfig&
   return make_error("unsupported field");
 }
 
+// Where a user finds every key.
+constexpr const char* kConfigKeysReference =
+    "the fields of core/localize/localizer_config.h, dotted as in to_yaml()";
+
+// "population: unknown key; did you mean pso.population or ga.population?" and
+// where every key is listed.
+Status unknown_key_error(const std::string& path) {
+  std::vector<std::string> keys;
+  keys.reserve(fields().size());
+  for (const auto& entry : fields()) keys.push_back(entry.first);
+  return make_error(path + ": unknown key" + did_you_mean(close_matches(path, keys)) +
+                    " (every key: " + std::string(kConfigKeysReference) + ")");
+}
+
 Status apply_node(const YAML::Node& node, const std::string& prefix, LocalizerConfig& config) {
   for (const auto& entry : node) {
     const std::string key = entry.first.as<std::string>();
@@ -293,7 +308,7 @@ Status apply_node(const YAML::Node& node, const std::string& prefix, LocalizerCo
       continue;
     }
     const auto it = fields().find(path);
-    if (it == fields().end()) return make_error(path + ": unknown key");
+    if (it == fields().end()) return unknown_key_error(path);
     if (Status s = apply_scalar(it->second, entry.second, config); !s.ok()) {
       return make_error(path + ": " + s.error());
     }

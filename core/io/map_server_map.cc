@@ -2,10 +2,14 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
 
+#include <spdlog/spdlog.h>
+
+#include "core/common/close_matches.h"
 #include "core/io/number_format.h"
 #include "core/io/pgm_image.h"
 #include "core/io/png_image.h"
@@ -41,6 +45,18 @@ Result<MapServerMetadata> parse_map_server_yaml(const std::string& text, const s
   }
   if (!root.IsMap()) return make_error(name + ": expected a YAML mapping with an 'image' key");
   MapServerMetadata meta;
+  // Warned, not refused as the wall-map reader does: map_server itself ignores
+  // extra keys, so a YAML that works there must load here too.
+  const std::vector<std::string> known = {"image",       "resolution",      "origin", "negate",
+                                          "free_thresh", "occupied_thresh", "mode"};
+  for (const auto& entry : root) {
+    const std::string key = entry.first.IsScalar() ? entry.first.Scalar() : "?";
+    if (std::find(known.begin(), known.end(), key) != known.end()) continue;
+    meta.warnings.push_back(name + ": " + key +
+                            ": unknown map_server key, ignored (known: image, resolution, origin, "
+                            "negate, occupied_thresh, free_thresh, mode)" +
+                            did_you_mean(close_matches(key, known)));
+  }
 
   const YAML::Node image = root["image"];
   if (!image || !image.IsScalar() || image.Scalar().empty()) {
@@ -184,6 +200,7 @@ Result<OccupancyGrid> load_map_server_map(const std::filesystem::path& yaml_path
   text << in.rdbuf();
   auto meta = parse_map_server_yaml(text.str(), yaml_path.string(), yaml_path.parent_path());
   if (!meta.ok()) return make_error(meta.error());
+  for (const std::string& warning : meta->warnings) spdlog::warn("{}", warning);
 
   const std::string where = yaml_path.string() + ": image: ";
   std::ifstream image_in(meta->image, std::ios::binary);

@@ -17,6 +17,7 @@
 #include <filesystem>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "core/common/result.h"
 #include "core/geometry/pose2.h"
@@ -35,6 +36,9 @@ struct MapServerMetadata {
   double occupied_thresh = 0.65;  // probability, 0..1
   double free_thresh = 0.196;     // probability, 0..1
   MapServerMode mode = MapServerMode::kTrinary;
+  // One line per key map_server does not know (a typo such as `negat: 1` would
+  // otherwise be ignored silently); load_map_server_map logs them as warnings.
+  std::vector<std::string> warnings;
 };
 
 // Parses the YAML text; `name` (the file) prefixes errors, `base_dir` resolves `image`.

@@ -300,6 +300,31 @@ TEST(CarmenLog, ReadsGzipAndXzFiles) {
   fs::remove_all(dir);
 }
 
+TEST(CarmenLog, EmptyLogIsAnErrorNamingTheFile) {
+  Result<CarmenLog> empty = parse_carmen_log("", "robot.log");
+  ASSERT_FALSE(empty.ok());
+  EXPECT_EQ(empty.error(),
+            "robot.log: empty, expected a CARMEN log with FLASER or ROBOTLASER1 laser records");
+  Result<CarmenLog> comments = parse_carmen_log("# nothing here\n\n", "robot.log");
+  ASSERT_FALSE(comments.ok());
+  EXPECT_NE(comments.error().find("robot.log: no laser scans"), std::string::npos)
+      << comments.error();
+  Result<CarmenLog> odometry_only =
+      parse_carmen_log("ODOM 0 0 0 0 0 0 1.0 host 1.0\n", "robot.log");
+  ASSERT_FALSE(odometry_only.ok());
+  EXPECT_NE(odometry_only.error().find("no laser scans"), std::string::npos)
+      << odometry_only.error();
+}
+
+TEST(CarmenLog, TumFileIsRefusedAsAnotherFormat) {
+  Result<CarmenLog> tum = parse_carmen_log(
+      "1.000000 0.5 0.25 0 0 0 0.0 1.0\n1.100000 0.6 0.25 0 0 0 0.0 1.0\n", "truth.tum");
+  ASSERT_FALSE(tum.ok());
+  EXPECT_NE(tum.error().find("truth.tum: no laser scans, expected a CARMEN log"), std::string::npos)
+      << tum.error();
+  EXPECT_NE(tum.error().find("line 1 starts with '1.000000'"), std::string::npos) << tum.error();
+}
+
 TEST(CarmenLog, MissingFileFailsNamingIt) {
   const Result<CarmenLog> log = read_carmen_log("/nonexistent/dir/intel.clf");
   ASSERT_FALSE(log.ok());

@@ -28,7 +28,10 @@ TEST(LocalizerConfigYaml, PresetKeyPicksTheBase) {
 TEST(LocalizerConfigYaml, ErrorsNameTheKey) {
   auto typo = parse_localizer_config("alm:\n  max_repeat: 3\n", "c.yaml", default_preset());
   ASSERT_FALSE(typo.ok());
-  EXPECT_EQ(typo.error(), "c.yaml: alm.max_repeat: unknown key");
+  EXPECT_EQ(
+      typo.error().rfind("c.yaml: alm.max_repeat: unknown key; did you mean alm.max_repeats?", 0),
+      0u)
+      << typo.error();
   auto bad = parse_localizer_config("optimizer:\n  pso:\n    population: lots\n", "c.yaml",
                                     default_preset());
   ASSERT_FALSE(bad.ok());
@@ -40,6 +43,30 @@ TEST(LocalizerConfigYaml, ErrorsNameTheKey) {
   auto kind = parse_localizer_config("optimizer: {kind: annealing}\n", "c.yaml", default_preset());
   ASSERT_FALSE(kind.ok());
   EXPECT_NE(kind.error().find("optimizer.kind"), std::string::npos);
+}
+
+TEST(LocalizerConfigYaml, UnknownKeyListsCloseMatchesAndWhereTheKeysAre) {
+  auto bare = parse_localizer_config("population: 40\n", "c.yaml", default_preset());
+  ASSERT_FALSE(bare.ok());
+  EXPECT_NE(bare.error().find("population: unknown key; did you mean "), std::string::npos)
+      << bare.error();
+  EXPECT_NE(bare.error().find("optimizer.pso.population"), std::string::npos) << bare.error();
+  EXPECT_NE(bare.error().find("(every key: "), std::string::npos) << bare.error();
+  auto unrelated = parse_localizer_config("walls: 3\n", "c.yaml", default_preset());
+  ASSERT_FALSE(unrelated.ok());
+  EXPECT_EQ(unrelated.error().find("did you mean"), std::string::npos) << unrelated.error();
+}
+
+TEST(LocalizerConfigYaml, SeedRefusesNegativeAndOverflow) {
+  for (const char* bad : {"-3", "18446744073709551616", "1.5"}) {
+    auto seed =
+        parse_localizer_config(std::string("seed: ") + bad + "\n", "c.yaml", default_preset());
+    ASSERT_FALSE(seed.ok()) << bad;
+    EXPECT_NE(seed.error().find("c.yaml: seed: "), std::string::npos) << seed.error();
+  }
+  auto max = parse_localizer_config("seed: 18446744073709551615\n", "c.yaml", default_preset());
+  ASSERT_TRUE(max.ok()) << max.error();
+  EXPECT_EQ(max->seed, UINT64_MAX);
 }
 
 TEST(LocalizerConfigYaml, DumpReadsBackToTheSameConfig) {

@@ -273,3 +273,27 @@ TEST_F(MapServerMap, ReadsTheIntelDataset) {
 
 }  // namespace
 }  // namespace psoloc
+
+namespace psoloc {
+namespace {
+
+TEST(MapServerYaml, UnknownKeysAreWarnedNamingTheKeyWithACloseMatch) {
+  Result<MapServerMetadata> meta = parse_map_server_yaml(
+      "image: m.pgm\nresolution: 0.1\norigin: [0, 0, 0]\nnegat: 1\ncolour: red\n", "map.yaml", ".");
+  ASSERT_TRUE(meta.ok()) << meta.error();
+  ASSERT_EQ(meta->warnings.size(), 2u);
+  EXPECT_THAT(meta->warnings[0], ::testing::StartsWith("map.yaml: negat: unknown map_server key"));
+  EXPECT_THAT(meta->warnings[0], ::testing::HasSubstr("did you mean negate?"));
+  EXPECT_THAT(meta->warnings[1], ::testing::StartsWith("map.yaml: colour: unknown map_server key"));
+  EXPECT_FALSE(meta->negate);  // the typo changed nothing: that is why it is reported
+
+  Result<MapServerMetadata> clean = parse_map_server_yaml(
+      "image: m.pgm\nresolution: 0.1\norigin: [0, 0, 0]\nnegate: 0\noccupied_thresh: 0.65\n"
+      "free_thresh: 0.196\nmode: trinary\n",
+      "map.yaml", ".");
+  ASSERT_TRUE(clean.ok()) << clean.error();
+  EXPECT_TRUE(clean->warnings.empty());
+}
+
+}  // namespace
+}  // namespace psoloc

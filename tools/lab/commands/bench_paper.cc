@@ -9,6 +9,7 @@
 #include "tools/lab/commands/bench_group.h"
 #include "tools/lab/paper/paper_bench.h"
 #include "tools/psoloc/run/command_error.h"
+#include "tools/psoloc/run/number_option.h"
 
 namespace psoloc {
 
@@ -43,7 +44,8 @@ void add_bench_paper_subcommand(CLI::App& bench) {
       ->add_option("--seeds", options->bench.seeds,
                    "Trials per row (default: 2 with --quick, else 10)")
       ->check(CLI::Range(1, 10000));
-  command->add_option("--seed", options->bench.seed, "Master seed (same seed, same numbers)");
+  command->add_option("--seed", options->bench.seed, "Master seed (same seed, same numbers)")
+      ->check(whole_number_of<uint64_t>());
   command->add_option("--out", options->out_dir, "Output directory (report.md, CSV, SVG)");
   command
       ->add_option("--preset", options->bench.presets,

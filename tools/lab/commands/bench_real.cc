@@ -11,6 +11,7 @@
 #include "tools/lab/commands/bench_group.h"
 #include "tools/lab/real/real_bench.h"
 #include "tools/psoloc/run/command_error.h"
+#include "tools/psoloc/run/number_option.h"
 
 namespace psoloc {
 
@@ -83,7 +84,8 @@ void add_bench_real_subcommand(CLI::App& bench) {
       ->check(CLI::Range(1, 64));
   command->add_flag("--no-tracking", options->no_tracking, "Skip the tracking runs");
   command->add_flag("--no-global", options->no_global, "Skip the global-localization runs");
-  command->add_option("--seed", options->bench.seed, "Master seed (same seed, same numbers)");
+  command->add_option("--seed", options->bench.seed, "Master seed (same seed, same numbers)")
+      ->check(whole_number_of<uint64_t>());
   command->add_flag("--quiet", options->quiet, "No progress output");
   command->callback([options] { run_bench_real(*options); });
 }

@@ -7,6 +7,7 @@
 #include <memory>
 #include <string>
 
+#include "core/eval/reference_format.h"
 #include "core/eval/trajectory_eval.h"
 #include "core/io/carmen_log.h"
 #include "tools/psoloc/commands/commands.h"
@@ -51,12 +52,13 @@ void run_eval(const EvalOptions& options) {
                 100.0 * c.coverage);
   }
   if (!options.reference_path.empty()) {
-    Result<Trajectory> reference = read_reference_poses(options.reference_path);
+    Result<ReferenceTrajectory> reference = read_reference_trajectory(options.reference_path);
     if (!reference.ok()) throw CommandError(reference.error());
     Result<AbsoluteErrors> errors =
-        absolute_errors(*estimate, *reference, options.align, options.tolerance_s);
+        absolute_errors(*estimate, reference->poses, options.align, options.tolerance_s);
     if (!errors.ok()) throw CommandError(options.reference_path + ": " + errors.error());
-    std::printf("reference: %zu poses, %zu matched\n", errors->reference, errors->matched);
+    std::printf("reference (%s): %zu poses, %zu matched\n", to_string(reference->format),
+                errors->reference, errors->matched);
     if (options.align) {
       std::printf("aligned with SE(2) least squares: x %.4f m, y %.4f m, theta %.3f deg\n",
                   errors->alignment.x, errors->alignment.y, rad_to_deg(errors->alignment.theta));
@@ -89,7 +91,8 @@ void add_eval_command(CLI::App& app) {
       ->check(CLI::ExistingFile);
   command
       ->add_option("--reference", options->reference_path,
-                   "Reference poses (reference_poses/<name>.gfs_reference.txt)")
+                   "Reference poses: TUM, or the reference-pose table "
+                   "(reference_poses/<name>.gfs_reference.txt); the format is detected")
       ->check(CLI::ExistingFile);
   command->add_option("--relations", options->relations_path, "Kümmerle <name>.relations")
       ->check(CLI::ExistingFile);

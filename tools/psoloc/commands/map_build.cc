@@ -16,6 +16,7 @@
 #include "core/mapping/occupancy_mapping.h"
 #include "tools/psoloc/commands/commands.h"
 #include "tools/psoloc/run/command_error.h"
+#include "tools/psoloc/run/number_option.h"
 
 namespace psoloc {
 namespace {
@@ -90,7 +91,8 @@ void add_map_build_command(CLI::App& app) {
       ->required();
   build->add_flag("--walls", options->walls,
                   "Extract a wall map (RANSAC lines, merged, corners) instead of a grid");
-  build->add_option("--max-scans", options->max_scans, "Only the first N scans");
+  build->add_option("--max-scans", options->max_scans, "Only the first N scans")
+      ->check(whole_number_of<size_t>());
   build->add_option("--resolution", options->grid.resolution_m, "Grid cell size, m")
       ->capture_default_str();
   build
@@ -105,7 +107,9 @@ void add_map_build_command(CLI::App& app) {
       ->capture_default_str();
   build->add_option("--miss", options->grid.log_odds_miss, "Log-odds added along a beam (< 0)")
       ->capture_default_str();
-  build->add_option("--seed", options->lines.seed, "RANSAC seed (--walls)")->capture_default_str();
+  build->add_option("--seed", options->lines.seed, "RANSAC seed (--walls)")
+      ->check(whole_number_of<uint64_t>())
+      ->capture_default_str();
   build
       ->add_option("--inlier-distance", options->lines.inlier_distance_m,
                    "RANSAC inlier distance, m (--walls)")

@@ -20,6 +20,7 @@
 #include "core/sim/worlds/worlds.h"
 #include "tools/psoloc/commands/commands.h"
 #include "tools/psoloc/run/command_error.h"
+#include "tools/psoloc/run/number_option.h"
 
 namespace psoloc {
 
@@ -162,7 +163,8 @@ void add_simulate_command(CLI::App& app) {
                       "Write the unperturbed wall map (YAML) here: the bundled room or the world");
   command->add_option("--truth-out", options->truth_out_path,
                       "Write the ground truth (every scan's true pose) as TUM here");
-  command->add_option("--seed", options->seed, "Random seed (same seed, same log)");
+  command->add_option("--seed", options->seed, "Random seed (same seed, same log)")
+      ->check(whole_number_of<uint64_t>());
   command->add_option("--pcl", options->pcl_percent, "LIDAR perturbation pcL, percent (Eq. 5)")
       ->check(CLI::Range(0.0, 99.0));
   command->add_option("--pcc", options->pcc_percent, "Corner perturbation pcc, percent (Eq. 4)")

@@ -2,6 +2,7 @@
 
 #include "core/io/localizer_config_yaml.h"
 #include "tools/psoloc/run/command_error.h"
+#include "tools/psoloc/run/number_option.h"
 
 namespace psoloc {
 
@@ -14,7 +15,8 @@ void add_config_options(CLI::App& command, ConfigOptions& options) {
   command.add_option("--optimizer", options.optimizer, "Optimizer")
       ->check(CLI::IsMember({"pso", "ga", "geo", "odometry", "mcl"}));
   command.add_flag("--no-alm", options.no_alm, "Disable the ALM integrity check (vanilla runs)");
-  command.add_option("--seed", options.seed, "Random seed (same seed, same poses)");
+  command.add_option("--seed", options.seed, "Random seed (same seed, same poses)")
+      ->check(whole_number_of<uint64_t>());
 }
 
 LocalizerConfig resolve_config(const ConfigOptions& options) {

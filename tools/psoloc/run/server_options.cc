@@ -3,6 +3,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/common/host_port.h"
+#include "core/io/pem_file.h"
 #include "tools/psoloc/run/command_error.h"
 
 namespace psoloc {
@@ -19,7 +21,10 @@ std::string read_file(const std::string& path, const std::string& flag) {
 }  // namespace
 
 void add_server_options(CLI::App& command, ConnectionOptions& options) {
-  command.add_option("--server", options.address, "Server address host:port")
+  command
+      .add_option(
+          "--server", options.address,
+          "Server address host:port (port " + std::to_string(kDefaultServerPort) + " when omitted)")
       ->capture_default_str();
   command.add_option("--token-file", options.token_file, "File holding the bearer token")
       ->check(CLI::ExistingFile);
@@ -31,8 +36,12 @@ void add_server_options(CLI::App& command, ConnectionOptions& options) {
 }
 
 std::unique_ptr<client::Client> connect_client(const ConnectionOptions& options) {
+  // Validated here, not by gRPC: "localhost" alone would mean port 443 to it, and
+  // "host:99999" would wrap.
+  Result<HostPort> address = parse_host_port(options.address, "--server", kDefaultServerPort);
+  if (!address.ok()) throw CommandError(address.error());
   client::ClientOptions client_options;
-  client_options.address = options.address;
+  client_options.address = address->to_string();
   client_options.call_deadline =
       std::chrono::milliseconds(static_cast<int64_t>(options.timeout_s * 1000.0));
   if (!options.token_file.empty()) {
@@ -42,10 +51,13 @@ std::unique_ptr<client::Client> connect_client(const ConnectionOptions& options)
     if (token.empty()) throw CommandError("--token-file: '" + options.token_file + "' is empty");
     client_options.bearer_token = token;
   }
-  if (!options.tls_ca.empty())
-    client_options.tls_root_cert_pem = read_file(options.tls_ca, "--tls-ca");
+  if (!options.tls_ca.empty()) {
+    Result<std::string> pem = read_pem_file(options.tls_ca, PemKind::kCertificate, "--tls-ca");
+    if (!pem.ok()) throw CommandError(pem.error());
+    client_options.tls_root_cert_pem = *pem;
+  }
   client::StatusOr<std::unique_ptr<client::Client>> client = client::Client::create(client_options);
-  if (!client.ok()) throw_status("connect to " + options.address, client.status());
+  if (!client.ok()) throw_status("connect to " + client_options.address, client.status());
   return std::move(*client);
 }
 
