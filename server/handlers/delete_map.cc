@@ -2,6 +2,8 @@
 
 #include "server/handlers/handlers.h"
 #include "server/handlers/unary.h"
+#include "server/session/session.h"
+#include "server/session/session_manager.h"
 #include "server/storage/map_name.h"
 
 namespace psoloc {
@@ -14,8 +16,18 @@ grpc::ServerUnaryReactor* handle_delete_map(ServiceContext& ctx, grpc::CallbackS
     if (Status s = validate_map_name(name); !s.ok()) return invalid_argument(s.error());
     std::lock_guard<std::mutex> lease(ctx.map_lease_mutex);
     if (ctx.sessions.map_in_use(name)) {
+      // Name the blockers, so the user can close them (`psoloc session close ID`).
+      std::string ids;
+      for (const std::shared_ptr<Session>& session : ctx.sessions.list()) {
+        if (session->map_name() != name) continue;
+        ids += (ids.empty() ? "" : ", ") + session->id();
+      }
       return {grpc::StatusCode::FAILED_PRECONDITION,
-              "map '" + name + "' is used by an open session; close its sessions first"};
+              "map '" + name + "' is used by open session" +
+                  (ids.empty() ? std::string(" (being created)")
+                               : (ids.find(',') != std::string::npos ? "s " : " ") + ids) +
+                  (ids.find(',') != std::string::npos ? "; close them" : "; close it") +
+                  " first (psoloc session close ID)"};
     }
     Result<bool> removed = ctx.maps.remove(name);
     if (!removed.ok()) return {grpc::StatusCode::INTERNAL, removed.error()};

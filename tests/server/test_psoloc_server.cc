@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+
+#include <grpcpp/generic/generic_stub.h>
 #include <fstream>
 #include <future>
 #include <sstream>
@@ -302,7 +304,8 @@ TEST(PsolocServer, MapsPersistAcrossRestartsAndInUseMapsCannotBeDeleted) {
     v1::DeleteMapResponse deleted;
     const grpc::Status in_use = h.maps().DeleteMap(&c1, del, &deleted);
     EXPECT_EQ(in_use.error_code(), grpc::StatusCode::FAILED_PRECONDITION);
-    EXPECT_NE(in_use.error_message().find("used by an open session"), std::string::npos);
+    EXPECT_NE(in_use.error_message().find("used by open session " + id), std::string::npos)
+        << in_use.error_message();
 
     // Replacing is allowed; the open session keeps its own copy and keeps working.
     ASSERT_TRUE(h.put_map(testing::grid_map("lab"), &put).ok());
@@ -487,6 +490,52 @@ TEST(PsolocServer, TlsNeedsCertAndKey) {
   Result<int> port = server.start(options);
   ASSERT_FALSE(port.ok());
   EXPECT_EQ(port.error(), "TLS needs both --tls-cert and --tls-key");
+}
+
+// grpcurl and similar tools list and call the services through server reflection.
+// Asked here with a generic call, as grpcurl does: no generated reflection stubs.
+TEST(PsolocServer, ServesReflectionListingEveryService) {
+  ServerHarness h;
+  ASSERT_TRUE(h.ok()) << h.error();
+  grpc::GenericStub stub(h.channel());
+  grpc::ClientContext context;
+  context.set_deadline(std::chrono::system_clock::now() + std::chrono::seconds(10));
+  grpc::CompletionQueue queue;
+  const auto step = [&queue](auto&& start) {
+    void* tag = nullptr;
+    bool ok = false;
+    start(reinterpret_cast<void*>(1));
+    return queue.Next(&tag, &ok) && ok;
+  };
+  std::unique_ptr<grpc::GenericClientAsyncReaderWriter> call = stub.PrepareCall(
+      &context, "/grpc.reflection.v1alpha.ServerReflection/ServerReflectionInfo", &queue);
+  ASSERT_TRUE(step([&](void* tag) { call->StartCall(tag); }));
+  // ServerReflectionRequest{list_services: ""}: field 7, length-delimited, empty.
+  const std::string list_services("\x3a\x00", 2);
+  grpc::Slice slice(list_services);
+  grpc::ByteBuffer request(&slice, 1);
+  ASSERT_TRUE(step([&](void* tag) { call->Write(request, tag); }));
+  ASSERT_TRUE(step([&](void* tag) { call->WritesDone(tag); }));
+  grpc::ByteBuffer response;
+  ASSERT_TRUE(step([&](void* tag) { call->Read(&response, tag); }));
+  std::vector<grpc::Slice> slices;
+  ASSERT_TRUE(response.Dump(&slices).ok());
+  std::string bytes;
+  for (const grpc::Slice& s : slices)
+    bytes.append(reinterpret_cast<const char*>(s.begin()), s.size());
+  for (const char* service :
+       {"psoloc.v1.MapService", "psoloc.v1.SessionService", "grpc.health.v1.Health",
+        "grpc.reflection.v1alpha.ServerReflection"}) {
+    EXPECT_NE(bytes.find(service), std::string::npos) << service;
+  }
+  grpc::Status status;
+  ASSERT_TRUE(step([&](void* tag) { call->Finish(&status, tag); }));
+  EXPECT_TRUE(status.ok()) << status.error_message();
+  queue.Shutdown();
+  void* tag = nullptr;
+  bool ok = false;
+  while (queue.Next(&tag, &ok)) {
+  }
 }
 
 TEST(PsolocServer, GracefulShutdownWithCallsInFlight) {

@@ -38,15 +38,28 @@ ScanOutcome* find_anchor(std::vector<ScanOutcome>& outcomes, double timestamp_s)
 
 LogRun run_log(Localizer& localizer, const CarmenLog& log, const RunOptions& options) {
   LogRun run;
+  run.log_scans = log.scans.size();
   run.outcomes.reserve(log.scans.size());
   const std::vector<Pose2> deltas = odometry_deltas(log);
   const auto start = std::chrono::steady_clock::now();
+  const auto stopped = [&] { return options.stop != nullptr && options.stop->load(); };
   for (size_t i = 0; i < log.scans.size(); ++i) {
     const LogScan& scan = log.scans[i];
     if (options.rate > 0.0 && i > 0) {
-      // Pace by the log's own clock, scaled.
+      // Pace by the log's own clock, scaled; in slices, so a stop during a long gap
+      // in the log is seen at once.
       const double due_s = (scan.timestamp_s - log.scans.front().timestamp_s) / options.rate;
-      std::this_thread::sleep_until(start + std::chrono::duration<double>(due_s));
+      const auto due = start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                   std::chrono::duration<double>(due_s));
+      constexpr auto kSlice = std::chrono::milliseconds(50);
+      while (!stopped() && std::chrono::steady_clock::now() + kSlice < due) {
+        std::this_thread::sleep_for(kSlice);
+      }
+      if (!stopped()) std::this_thread::sleep_until(due);
+    }
+    if (stopped()) {
+      run.interrupted = true;
+      break;
     }
     ScanOutcome outcome;
     outcome.scan_index = scan.index;
@@ -59,9 +72,11 @@ LogRun run_log(Localizer& localizer, const CarmenLog& log, const RunOptions& opt
         anchor->result.has_pose = true;
         anchor->result.pose = outcome.result.anchor->pose;
         anchor->pose_from_anchor = true;
+        if (options.on_outcome) options.on_outcome(*anchor);
       }
     }
     run.outcomes.push_back(std::move(outcome));
+    if (options.on_outcome) options.on_outcome(run.outcomes.back());
     if (options.on_progress) options.on_progress(i + 1, log.scans.size());
   }
   run.wall_ms =
@@ -124,6 +139,27 @@ Status write_run_outputs(const LogRun& run, const RunOutputs& outputs) {
   return Status::Ok();
 }
 
+void print_scan_header(std::FILE* out) {
+  std::fprintf(out, "%6s %14s %-14s %4s %9s %9s %8s %8s %7s %7s %7s\n", "scan", "timestamp",
+               "status", "hyp", "x[m]", "y[m]", "th[deg]", "fit[m]", "rep", "ex[cm]", "ey[cm]");
+}
+
+void print_scan_line(const ScanOutcome& o, std::FILE* out) {
+  const LocalizationResult& r = o.result;
+  std::fprintf(out, "%6zu %14.3f %-14s %4zu", o.scan_index, o.timestamp_s,
+               to_string(r.status).c_str(), r.hypotheses.size());
+  if (r.has_pose) {
+    std::fprintf(out, " %9.4f %9.4f %8.2f %8.4f %7d", r.pose.x, r.pose.y, rad_to_deg(r.pose.theta),
+                 r.fitness, r.repeats);
+    if (o.true_pose) {
+      const PoseError e = pose_error(r.pose, *o.true_pose);
+      std::fprintf(out, " %7.2f %7.2f  dw %.2f deg", 100.0 * e.dx_m, 100.0 * e.dy_m,
+                   rad_to_deg(e.dtheta_rad));
+    }
+  }
+  std::fprintf(out, "%s\n", o.pose_from_anchor ? "  anchor" : "");
+}
+
 void print_run_summary(const LogRun& run, std::FILE* out, bool per_scan) {
   int counts[kLocalizationStatusCount] = {};
   double compute_ms = 0.0;
@@ -140,25 +176,14 @@ void print_run_summary(const LogRun& run, std::FILE* out, bool per_scan) {
     }
   }
   if (per_scan) {
-    std::fprintf(out, "%6s %14s %-14s %4s %9s %9s %8s %8s %7s %7s %7s\n", "scan", "timestamp",
-                 "status", "hyp", "x[m]", "y[m]", "th[deg]", "fit[m]", "rep", "ex[cm]", "ey[cm]");
-    for (const ScanOutcome& o : run.outcomes) {
-      const LocalizationResult& r = o.result;
-      std::fprintf(out, "%6zu %14.3f %-14s %4zu", o.scan_index, o.timestamp_s,
-                   to_string(r.status).c_str(), r.hypotheses.size());
-      if (r.has_pose) {
-        std::fprintf(out, " %9.4f %9.4f %8.2f %8.4f %7d", r.pose.x, r.pose.y,
-                     rad_to_deg(r.pose.theta), r.fitness, r.repeats);
-        if (o.true_pose) {
-          const PoseError e = pose_error(r.pose, *o.true_pose);
-          std::fprintf(out, " %7.2f %7.2f  dw %.2f deg", 100.0 * e.dx_m, 100.0 * e.dy_m,
-                       rad_to_deg(e.dtheta_rad));
-        }
-      }
-      std::fprintf(out, "\n");
-    }
+    print_scan_header(out);
+    for (const ScanOutcome& o : run.outcomes) print_scan_line(o, out);
   }
   const size_t n = run.outcomes.size();
+  if (run.interrupted) {
+    std::fprintf(out, "interrupted after %zu of %zu scans: the outputs hold those\n", n,
+                 run.log_scans);
+  }
   std::fprintf(out,
                "scans %zu: LOCALIZED %d, AMBIGUOUS %d, UNVERIFIED %d, LOST %d, NEED_MORE_DATA %d\n",
                n, counts[static_cast<int>(LocalizationStatus::kLocalized)],

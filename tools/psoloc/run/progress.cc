@@ -60,11 +60,19 @@ void Progress::tick(size_t count) {
   done_ += count;
   if (out_ == nullptr || finished_) return;
   if (tty_) {
-    print(false);
+    const auto now = std::chrono::steady_clock::now();
+    if (!drawn_ || now - last_draw_ >= kRedrawInterval || done_ >= total_) print(false);
   } else if (done_ >= next_plain_report_ && done_ < total_) {
     print(false);
     next_plain_report_ = done_ + std::max<size_t>(1, total_ / 10);
   }
+}
+
+void Progress::clear_line() {
+  if (out_ == nullptr || !tty_ || !drawn_ || finished_) return;
+  std::fprintf(out_, "\r\033[K");
+  std::fflush(out_);
+  drawn_ = false;
 }
 
 void Progress::finish() {
@@ -79,6 +87,8 @@ void Progress::print(bool final_line) {
   const std::string line = format_line(label_, done_, total_, elapsed, tty_);
   if (tty_) {
     std::fprintf(out_, "\r%s\033[K%s", line.c_str(), final_line ? "\n" : "");
+    drawn_ = !final_line;
+    last_draw_ = std::chrono::steady_clock::now();
   } else {
     std::fprintf(out_, "%s\n", line.c_str());
   }

@@ -19,6 +19,9 @@ class Progress {
   Progress& operator=(const Progress&) = delete;
 
   void tick(size_t count = 1);
+  // On a TTY, erases the bar so a line printed to the same terminal (stdout) does
+  // not land in its middle; the next tick redraws it.
+  void clear_line();
   // Prints the final line once (the destructor calls it too).
   void finish();
 
@@ -40,6 +43,11 @@ class Progress {
   bool finished_ = false;
   size_t next_plain_report_ = 0;
   std::chrono::steady_clock::time_point start_;
+  // A TTY redraw at most every kRedrawInterval: an offline run does thousands of
+  // scans a second, and redrawing for each would cost more than the run.
+  static constexpr std::chrono::milliseconds kRedrawInterval{100};
+  std::chrono::steady_clock::time_point last_draw_{};
+  bool drawn_ = false;  // the bar is on the terminal's current line
 };
 
 }  // namespace psoloc

@@ -158,3 +158,76 @@ TEST_F(LogRunOutputs, PerScanPrintsTheHypothesisCount) {
 
 }  // namespace
 }  // namespace psoloc
+
+namespace psoloc {
+namespace {
+
+// A pair: scan 0 waits (NEED_MORE_DATA), scan 1 is verified and carries scan 0's pose
+// as the anchor; --per-scan shows scan 0's line again, verified, when scan 1 arrives.
+TEST(LogRunLive, OutcomesArriveAsEachEstimateDoesWithTheAnchorBeforeItsPair) {
+  Result<SimulationResult> sim = run_simulation(SimulationConfig{});
+  ASSERT_TRUE(sim.ok()) << sim.error();
+  CarmenLog log = sim->log;
+  log.scans.resize(3);
+  LocalizationResult waiting;
+  LocalizationResult verified = with_pose(LocalizationStatus::kLocalized, 2.0);
+  verified.anchor = AnchorEstimate{log.scans[0].timestamp_s, Pose2(1.0, 1.0, 0.0)};
+  ScriptedLocalizer localizer({waiting, verified, with_pose(LocalizationStatus::kLocalized, 3.0)});
+
+  std::vector<std::pair<size_t, bool>> seen;  // (scan index, from anchor) in call order
+  std::vector<size_t> progress;
+  RunOptions options;
+  options.on_outcome = [&](const ScanOutcome& o) {
+    seen.emplace_back(o.scan_index, o.pose_from_anchor);
+    if (o.pose_from_anchor) {
+      EXPECT_EQ(o.result.status, LocalizationStatus::kLocalized);
+      EXPECT_NEAR(o.result.pose.x, 1.0, 1e-12);
+    }
+  };
+  options.on_progress = [&](size_t done, size_t) {
+    progress.push_back(done);
+    EXPECT_EQ(seen.size(), done + (done >= 2 ? 1 : 0));  // the line came before the tick
+  };
+  const LogRun run = run_log(localizer, log, options);
+  EXPECT_EQ(seen, (std::vector<std::pair<size_t, bool>>{{log.scans[0].index, false},
+                                                        {log.scans[0].index, true},
+                                                        {log.scans[1].index, false},
+                                                        {log.scans[2].index, false}}));
+  EXPECT_EQ(progress, (std::vector<size_t>{1, 2, 3}));
+  EXPECT_FALSE(run.interrupted);
+  EXPECT_EQ(run.log_scans, 3u);
+}
+
+TEST(LogRunLive, StopEndsTheRunAfterTheScanInProgress) {
+  Result<SimulationResult> sim = run_simulation(SimulationConfig{});
+  ASSERT_TRUE(sim.ok()) << sim.error();
+  CarmenLog log = sim->log;
+  log.scans.resize(5);
+  ScriptedLocalizer localizer(
+      std::vector<LocalizationResult>(5, with_pose(LocalizationStatus::kLocalized, 1.0)));
+  std::atomic<bool> stop{false};
+  RunOptions options;
+  options.stop = &stop;
+  options.rate = 1000.0;  // paced, so the stop is also seen while waiting
+  options.on_outcome = [&](const ScanOutcome& o) {
+    if (o.scan_index == log.scans[1].index) stop = true;  // "Ctrl-C" during scan 1
+  };
+  const LogRun run = run_log(localizer, log, options);
+  EXPECT_TRUE(run.interrupted);
+  EXPECT_EQ(run.outcomes.size(), 2u);
+  EXPECT_EQ(run.log_scans, 5u);
+  const std::filesystem::path text =
+      std::filesystem::temp_directory_path() / ("psoloc_interrupted_" + std::to_string(::getpid()));
+  std::FILE* f = std::fopen(text.c_str(), "w");
+  ASSERT_NE(f, nullptr);
+  print_run_summary(run, f);
+  std::fclose(f);
+  std::ifstream in(text);
+  std::stringstream all;
+  all << in.rdbuf();
+  EXPECT_NE(all.str().find("interrupted after 2 of 5 scans"), std::string::npos) << all.str();
+  std::filesystem::remove(text);
+}
+
+}  // namespace
+}  // namespace psoloc
