@@ -21,6 +21,7 @@ option(PSOLOC_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
 set(PSOLOC_SANITIZE "" CACHE STRING "Sanitizers to build with: '', 'address,undefined' or 'thread'")
 
 include(cmake/Warnings.cmake)
+include(cmake/BuildInfo.cmake)
 include(cmake/Sanitizers.cmake)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

@@ -23,28 +23,21 @@ target_include_directories(psoloc_server PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(psoloc_server
   PUBLIC psoloc::core psoloc::proto gRPC::grpc++ gRPC::grpc++_reflection Boost::headers
          spdlog::spdlog Threads::Threads
-  PRIVATE psoloc::core_io ZLIB::ZLIB OpenSSL::SSL OpenSSL::Crypto psoloc::warnings)
-# psoloc_build_info on /metrics. The commit is the one configured from.
-execute_process(COMMAND git -C ${PROJECT_SOURCE_DIR} rev-parse --short=12 HEAD
-                OUTPUT_VARIABLE psoloc_git_commit OUTPUT_STRIP_TRAILING_WHITESPACE
-                ERROR_QUIET)
-if(NOT psoloc_git_commit)
-  set(psoloc_git_commit "unknown")
-endif()
-# Only the one file that uses them, so a new commit recompiles one file.
-set_source_files_properties(psoloc_server.cc PROPERTIES COMPILE_DEFINITIONS
-  "PSOLOC_VERSION=\"${PROJECT_VERSION}\";PSOLOC_GIT_COMMIT=\"${psoloc_git_commit}\"")
+  PRIVATE psoloc::core_io psoloc::build_info ZLIB::ZLIB OpenSSL::SSL OpenSSL::Crypto
+          psoloc::warnings)
 set_target_properties(psoloc_server PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # GCC 12's -Wnull-dereference false positive in Boost.Asio's scheduler (see main.cc
 # below) also fires where the HTTP port runs its io_context and sockets.
 set_source_files_properties(
   http/http_connection.cc http/http_listener.cc http/http_server.cc http/stream_viewer.cc
+  bind_error.cc
   PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)
 
 add_executable(psoloc-server main.cc)
 # GCC 12 reports -Wnull-dereference inside Boost.Asio's scheduler once io_context::run
 # is inlined here (boost/asio/detail/impl/scheduler.ipp:325): not our code.
 set_source_files_properties(main.cc PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)
-target_link_libraries(psoloc-server PRIVATE psoloc::server CLI11::CLI11 psoloc::warnings)
+target_link_libraries(psoloc-server PRIVATE psoloc::server psoloc::build_info CLI11::CLI11
+                      psoloc::warnings)
 set_target_properties(psoloc-server PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PSOLOC_BIN_DIR})
 install(TARGETS psoloc-server RUNTIME DESTINATION bin)

@@ -7,12 +7,14 @@
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <future>
 #include <thread>
 
 #include <spdlog/spdlog.h>
 #include <CLI/CLI.hpp>
 
+#include "psoloc/build_info.h"
 #include "server/auth/token_auth.h"
 #include "server/psoloc_server.h"
 
@@ -21,6 +23,7 @@ int main(int argc, char** argv) {
   std::string token_file;
   std::string log_level = "info";
   CLI::App app{"psoloc-server: PSO-ALM global 2D LIDAR localization over gRPC"};
+  app.set_version_flag("--version", psoloc::build_info::version_line("psoloc-server"));
   app.add_option("--listen", options.listen, "host:port to listen on (port 0 picks one)")
       ->capture_default_str();
   app.add_option("--http", options.http.listen,
@@ -98,6 +101,11 @@ int main(int argc, char** argv) {
   }
   spdlog::info("psoloc-server ready on {}", server.address());
   if (server.http_port() != 0) spdlog::info("psoloc-server http on {}", server.http_address());
+  spdlog::info("psoloc-server {} data_dir={} http={}", psoloc::build_info::version_line("version"),
+               options.data_dir.empty()
+                   ? std::string("none (maps in memory only)")
+                   : std::filesystem::absolute(options.data_dir).lexically_normal().string(),
+               server.http_port() != 0 ? server.http_address() : std::string("off"));
   spdlog::default_logger()->flush();
 
   io.run();  // until a signal arrives

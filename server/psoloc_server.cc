@@ -10,7 +10,12 @@
 #include <grpcpp/health_check_service_interface.h>
 #include <spdlog/spdlog.h>
 
+#include "psoloc/build_info.h"
+
+#include "core/common/host_port.h"
+#include "core/io/pem_file.h"
 #include "core/localize/make_localizer.h"
+#include "server/bind_error.h"
 #include "server/http/grpc_metrics_interceptor.h"
 #include "server/http/http_server.h"
 #include "server/http/server_metrics.h"
@@ -25,22 +30,15 @@ namespace psoloc {
 
 namespace {
 
-Result<std::string> read_pem(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return make_error("cannot read " + path.string());
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
-}
-
 Result<std::shared_ptr<grpc::ServerCredentials>> make_credentials(const ServerOptions& options) {
   const bool has_cert = !options.tls_cert_file.empty();
   const bool has_key = !options.tls_key_file.empty();
   if (!has_cert && !has_key) return grpc::InsecureServerCredentials();
   if (has_cert != has_key) return make_error("TLS needs both --tls-cert and --tls-key");
-  Result<std::string> cert = read_pem(options.tls_cert_file);
+  Result<std::string> cert =
+      read_pem_file(options.tls_cert_file, PemKind::kCertificate, "--tls-cert");
   if (!cert.ok()) return make_error(cert.error());
-  Result<std::string> key = read_pem(options.tls_key_file);
+  Result<std::string> key = read_pem_file(options.tls_key_file, PemKind::kPrivateKey, "--tls-key");
   if (!key.ok()) return make_error(key.error());
   grpc::SslServerCredentialsOptions ssl;
   ssl.pem_key_cert_pairs.push_back({*key, *cert});
@@ -48,12 +46,6 @@ Result<std::shared_ptr<grpc::ServerCredentials>> make_credentials(const ServerOp
 }
 
 }  // namespace
-
-std::string with_port(const std::string& listen, int port) {
-  const auto colon = listen.rfind(':');
-  const std::string host = colon == std::string::npos ? listen : listen.substr(0, colon);
-  return host + ":" + std::to_string(port);
-}
 
 PsolocServer::PsolocServer() = default;
 
@@ -69,6 +61,8 @@ Result<int> PsolocServer::start(const ServerOptions& options) {
   if (options_.limits.max_concurrent_localize_once == 0) {
     return make_error("max_concurrent_localize_once must be >= 1");
   }
+  Result<HostPort> listen = parse_host_port(options_.listen, "--listen", kDefaultServerPort);
+  if (!listen.ok()) return make_error(listen.error());
   Result<std::shared_ptr<grpc::ServerCredentials>> credentials = make_credentials(options_);
   if (!credentials.ok()) return make_error(credentials.error());
 
@@ -82,7 +76,7 @@ Result<int> PsolocServer::start(const ServerOptions& options) {
   pool_ = std::make_unique<boost::asio::thread_pool>(static_cast<size_t>(threads));
   const bool with_http = !options_.http.listen.empty();
   if (with_http) {
-    metrics_ = std::make_unique<ServerMetrics>(PSOLOC_VERSION, PSOLOC_GIT_COMMIT);
+    metrics_ = std::make_unique<ServerMetrics>(build_info::kVersion, build_info::kGitCommit);
     feed_ = std::make_shared<SessionFeed>(metrics_.get());
   }
   sessions_ = std::make_unique<SessionManager>(
@@ -114,11 +108,24 @@ Result<int> PsolocServer::start(const ServerOptions& options) {
   map_service_ = std::make_unique<MapServiceImpl>(*ctx_);
   session_service_ = std::make_unique<SessionServiceImpl>(*ctx_);
 
+  // A port already taken is refused before gRPC tries it (and prints its own raw
+  // error lines); the check after BuildAndStart still covers a race.
+  if (listen->port != 0) {
+    if (const std::string reason = bind_failure_reason(*listen); !reason.empty()) {
+      http_.reset();  // stops it
+      sessions_->stop(grpc::Status(grpc::StatusCode::CANCELLED, "server failed to start"));
+      pool_->join();
+      return make_error("--listen: cannot listen on " + listen->to_string() + ": " + reason);
+    }
+  }
   grpc::EnableDefaultHealthCheckService(true);
   grpc::reflection::InitProtoReflectionServerBuilderPlugin();
   grpc::ServerBuilder builder;
   int selected_port = 0;
-  builder.AddListeningPort(options_.listen, *credentials, &selected_port);
+  builder.AddListeningPort(listen->to_string(), *credentials, &selected_port);
+  // gRPC sets SO_REUSEPORT by default: a second server on this port would then start
+  // too, and the kernel would spread connections over both at random.
+  builder.AddChannelArgument(GRPC_ARG_ALLOW_REUSEPORT, 0);
   builder.RegisterService(map_service_.get());
   builder.RegisterService(session_service_.get());
   builder.SetMaxReceiveMessageSize(options_.limits.max_message_bytes);
@@ -140,11 +147,13 @@ Result<int> PsolocServer::start(const ServerOptions& options) {
     http_.reset();  // stops it
     sessions_->stop(grpc::Status(grpc::StatusCode::CANCELLED, "server failed to start"));
     pool_->join();
-    return make_error("cannot listen on " + options_.listen);
+    const std::string reason = bind_failure_reason(*listen);
+    return make_error("--listen: cannot listen on " + listen->to_string() +
+                      (reason.empty() ? std::string() : ": " + reason));
   }
   sessions_->start_expiry();
   port_ = selected_port;
-  address_ = with_port(options_.listen, port_);
+  address_ = with_port(listen->to_string(), static_cast<uint16_t>(port_));
   running_ = true;
   ready_ = true;
   if (http_ != nullptr) {

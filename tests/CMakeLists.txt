@@ -100,6 +100,7 @@ psoloc_test_tier(unit
   server/storage/test_map_store.cc
   server/session/test_session.cc
   server/session/test_session_manager.cc
+  server/session/test_latency_histogram.cc
   server/http/test_api_json.cc                # the HTTP port's pieces without a socket
   server/http/test_http_auth.cc
   server/http/test_json_writer.cc
@@ -126,7 +127,11 @@ if(PSOLOC_BUILD_NETWORK)
   # The user commands run end to end; their libraries (run/, render/) are units.
   psoloc_add_tests(tools/psoloc/commands TIER integration LIBS psoloc::cli psoloc::server)
   psoloc_add_tests(tools/psoloc TIER unit LIBS psoloc::cli psoloc::server
-    EXCLUDE tools/psoloc/commands)
+    EXCLUDE tools/psoloc/commands tools/psoloc/process)
+  # The CLI as a user runs it: psoloc and psoloc-server as processes, in scripts.
+  psoloc_add_tests(tools/psoloc/process TIER system
+    LIBS psoloc::server psoloc::client psoloc::test_process psoloc::build_info
+    DEPENDS psoloc psoloc-server psoloc-lab)
   # The benchmarks' quick runs; their machinery (load/ statistics, schedules) are units.
   psoloc_add_tests(tools/lab/paper TIER integration LIBS psoloc::lab)
   psoloc_add_tests(tools/lab/commands TIER integration LIBS psoloc::lab)

@@ -35,8 +35,9 @@ grpc::ServerUnaryReactor* handle_create_session(ServiceContext& ctx,
       return invalid_argument("cannot build a localizer for map '" + map_name +
                               "': " + localizer.error());
     }
-    std::shared_ptr<Session> session =
-        ctx.sessions.commit(map_name, *config, std::move(localizer).value());
+    std::shared_ptr<Session> session = ctx.sessions.commit(
+        map_name, *config, std::move(localizer).value(),
+        request->config().preset().empty() ? "default" : request->config().preset());
     if (session->closed()) return {grpc::StatusCode::UNAVAILABLE, "server is shutting down"};
     *response->mutable_session() = session->info();
     return grpc::Status::OK;

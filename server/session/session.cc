@@ -2,6 +2,7 @@
 
 #include <boost/asio/post.hpp>
 
+#include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
 #include "server/convert/config_convert.h"
@@ -12,13 +13,14 @@ namespace psoloc {
 
 Session::Session(std::string id, std::string map_name, const LocalizerConfig& config,
                  std::unique_ptr<Localizer> localizer, const boost::asio::any_io_executor& pool,
-                 std::shared_ptr<SessionTap> tap)
+                 std::shared_ptr<SessionTap> tap, std::string preset)
     : id_(std::move(id)),
       map_name_(std::move(map_name)),
       config_proto_(to_proto(config)),
       localizer_(std::move(localizer)),
       strand_(boost::asio::make_strand(pool)),
       tap_(std::move(tap)),
+      preset_(std::move(preset)),
       last_activity_(Clock::now()) {}
 
 grpc::Status Session::attach(std::shared_ptr<EstimateSink> sink) {
@@ -48,6 +50,8 @@ void Session::submit(ScanRequest request) {
   counters_.set_scans(counters_.scans() + 1);
   last_activity_ = Clock::now();
   request.received_at = last_activity_;
+  if (!first_scan_at_) first_scan_at_ = last_activity_;
+  last_scan_at_ = last_activity_;
   if (tap_ != nullptr) tap_->scan_received();
   if (closed_) return;
   if (!busy_) {
@@ -105,6 +109,8 @@ void Session::run_current() {
       counters_.set_unverified(counters_.unverified() + 1);
     }
     last_status_ = to_proto(r.status);
+    ++estimates_;
+    latency_.add(std::chrono::duration<double, std::milli>(end - request.received_at).count());
     if (r.has_pose) last_pose_ = r.pose;
     sink = sink_;
     inflight_dropped_ = dropped;
@@ -182,11 +188,29 @@ void Session::close(const grpc::Status& reason) {
     idle_callbacks_.clear();
     sink = std::move(sink_);
   }
-  spdlog::info("session={} event=close reason=\"{}\"", id_, reason.error_message());
+  spdlog::info("session={} event=close reason=\"{}\" {}", id_, reason.error_message(), summary());
   if (tap_ != nullptr) tap_->closed();
   if (sink != nullptr) sink->finish(reason);
   // Released on the strand, so a computation in progress finishes first.
   boost::asio::post(strand_, [self = shared_from_this()] { self->localizer_.reset(); });
+}
+
+std::string Session::summary() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const double duration_s =
+      first_scan_at_ ? std::chrono::duration<double>(last_scan_at_ - *first_scan_at_).count() : 0.0;
+  // n scans span n - 1 intervals.
+  const double rate_hz = counters_.scans() > 1 && duration_s > 0.0
+                             ? static_cast<double>(counters_.scans() - 1) / duration_s
+                             : 0.0;
+  const double localized_pct = estimates_ > 0 ? 100.0 * static_cast<double>(counters_.localized()) /
+                                                    static_cast<double>(estimates_)
+                                              : 0.0;
+  return fmt::format(
+      "map={} preset={} scans={} duration_s={:.1f} rate_hz={:.2f} localized_pct={:.1f} "
+      "latency_p50_ms={:.2f} latency_p99_ms={:.2f} dropped={}",
+      map_name_, preset_, counters_.scans(), duration_s, rate_hz, localized_pct,
+      latency_.quantile_ms(0.50), latency_.quantile_ms(0.99), counters_.dropped());
 }
 
 bool Session::closed() const {

@@ -29,6 +29,7 @@
 #include "core/localize/localizer_config.h"
 #include "psoloc/v1/session_service.pb.h"
 #include "server/session/estimate_sink.h"
+#include "server/session/latency_histogram.h"
 #include "server/session/session_tap.h"
 
 namespace psoloc {
@@ -48,7 +49,7 @@ class Session : public std::enable_shared_from_this<Session> {
   // `tap` (may be null) watches the session for the operator's view and the metrics.
   Session(std::string id, std::string map_name, const LocalizerConfig& config,
           std::unique_ptr<Localizer> localizer, const boost::asio::any_io_executor& pool,
-          std::shared_ptr<SessionTap> tap = nullptr);
+          std::shared_ptr<SessionTap> tap = nullptr, std::string preset = "default");
 
   const std::string& id() const { return id_; }
   const std::string& map_name() const { return map_name_; }
@@ -74,6 +75,11 @@ class Session : public std::enable_shared_from_this<Session> {
   // Seconds since the last activity, 0 while a scan is in flight.
   double idle_seconds(Clock::time_point now = Clock::now()) const;
   v1::SessionInfo info() const;
+  // One line for the operator's log, written at close: "map=lab preset=default
+  // scans=1200 duration_s=120.0 rate_hz=10.0 localized_pct=98.5 latency_p50_ms=0.7
+  // latency_p99_ms=2.1 dropped=0" (rate over the first to last scan received;
+  // latency from a scan's receipt to its estimate).
+  std::string summary() const;
 
  private:
   void run_current();  // on the strand
@@ -85,6 +91,7 @@ class Session : public std::enable_shared_from_this<Session> {
   std::unique_ptr<Localizer> localizer_;  // touched only on the strand
   boost::asio::strand<boost::asio::any_io_executor> strand_;
   const std::shared_ptr<SessionTap> tap_;
+  const std::string preset_;  // as the client asked for it, for the summary
 
   mutable std::mutex mutex_;  // guards everything below
   bool closed_ = false;
@@ -101,6 +108,10 @@ class Session : public std::enable_shared_from_this<Session> {
   v1::SessionCounters counters_;
   v1::LocalizationStatus last_status_ = v1::STATUS_UNSPECIFIED;
   std::optional<Pose2> last_pose_;
+  std::optional<Clock::time_point> first_scan_at_;
+  Clock::time_point last_scan_at_;
+  uint64_t estimates_ = 0;  // computed, delivered or not
+  LatencyHistogram latency_;
 };
 
 }  // namespace psoloc

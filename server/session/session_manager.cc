@@ -37,15 +37,16 @@ void SessionManager::cancel(const std::string& map_name) {
 
 std::shared_ptr<Session> SessionManager::commit(const std::string& map_name,
                                                 const LocalizerConfig& config,
-                                                std::unique_ptr<Localizer> localizer) {
+                                                std::unique_ptr<Localizer> localizer,
+                                                const std::string& preset) {
   std::lock_guard<std::mutex> lock(mutex_);
   --reserved_;
   std::string id = make_session_id();
   while (sessions_.count(id) != 0) id = make_session_id();
   std::shared_ptr<SessionTap> tap =
       options_.observer != nullptr ? options_.observer->open(id, map_name, config) : nullptr;
-  auto session =
-      std::make_shared<Session>(id, map_name, config, std::move(localizer), pool_, std::move(tap));
+  auto session = std::make_shared<Session>(id, map_name, config, std::move(localizer), pool_,
+                                           std::move(tap), preset);
   if (stopped_) {
     if (--map_users_[map_name] <= 0) map_users_.erase(map_name);
     session->close(grpc::Status(grpc::StatusCode::UNAVAILABLE, "server is shutting down"));

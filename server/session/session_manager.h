@@ -37,8 +37,10 @@ class SessionManager {
   // Step 1: takes a slot and marks the map in use. RESOURCE_EXHAUSTED at
   // max_sessions, UNAVAILABLE after stop(). Follow with commit() or cancel().
   grpc::Status reserve(const std::string& map_name);
+  // `preset` is the name the client asked for (the close summary logs it).
   std::shared_ptr<Session> commit(const std::string& map_name, const LocalizerConfig& config,
-                                  std::unique_ptr<Localizer> localizer);
+                                  std::unique_ptr<Localizer> localizer,
+                                  const std::string& preset = "default");
   void cancel(const std::string& map_name);
 
   std::shared_ptr<Session> get(const std::string& id) const;  // nullptr when unknown

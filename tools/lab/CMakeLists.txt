@@ -8,7 +8,7 @@ add_subdirectory(load)
 add_subdirectory(commands)
 
 add_executable(psoloc-lab main.cc)
-target_link_libraries(psoloc-lab PRIVATE psoloc::lab psoloc::warnings)
+target_link_libraries(psoloc-lab PRIVATE psoloc::lab psoloc::build_info psoloc::warnings)
 set_target_properties(psoloc-lab PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PSOLOC_BIN_DIR})
 # Not installed: the lab reads the source tree (docs/results/paper_reference.yaml)
 # and ../shared/data; run it from the build (build/bin/psoloc-lab).

@@ -5,12 +5,14 @@
 
 #include <cstdio>
 
+#include "psoloc/build_info.h"
 #include "tools/lab/commands/bench_group.h"
 #include "tools/psoloc/run/command_error.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"psoloc-lab: psoloc's experiments and benchmarks"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", psoloc::build_info::version_line("psoloc-lab"));
   psoloc::add_bench_command(app);
   try {
     app.parse(argc, argv);

@@ -8,6 +8,6 @@ add_subdirectory(render)
 add_subdirectory(commands)
 
 add_executable(psoloc main.cc)
-target_link_libraries(psoloc PRIVATE psoloc::cli psoloc::warnings)
+target_link_libraries(psoloc PRIVATE psoloc::cli psoloc::build_info psoloc::warnings)
 set_target_properties(psoloc PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PSOLOC_BIN_DIR})
 install(TARGETS psoloc RUNTIME DESTINATION bin)

@@ -4,14 +4,23 @@
 
 #include <CLI/CLI.hpp>
 
+#include <spdlog/sinks/stdout_sinks.h>
+#include <spdlog/spdlog.h>
+
 #include <cstdio>
 
+#include "psoloc/build_info.h"
 #include "tools/psoloc/commands/commands.h"
 #include "tools/psoloc/run/command_error.h"
 
 int main(int argc, char** argv) {
+  // Library warnings (a map_server key that is ignored, say) go to stderr as
+  // "psoloc: warning: ...", never into a command's output on stdout.
+  spdlog::set_default_logger(spdlog::stderr_logger_st("psoloc"));
+  spdlog::set_pattern("psoloc: %l: %v");
   CLI::App app{"psoloc: PSO-ALM global 2D LIDAR localization"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", psoloc::build_info::version_line("psoloc"));
   psoloc::add_localize_command(app);
   psoloc::add_simulate_command(app);
   psoloc::add_map_command(app);

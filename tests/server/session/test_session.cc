@@ -4,6 +4,9 @@
 
 #include <boost/asio/thread_pool.hpp>
 
+#include <chrono>
+#include <thread>
+
 #include "tests/server/server_test_support.h"
 #include "tests/server/session/session_test_sink.h"
 #include "tests/support/pose_matchers.h"
@@ -73,6 +76,35 @@ TEST_F(SessionTest, CoalescesPendingScansAndComposesOdometry) {
   EXPECT_EQ(counters.dropped(), 2U);
   EXPECT_EQ(counters.localized(), 2U);
   EXPECT_EQ(counters.scans(), counters.answered() + counters.dropped());
+}
+
+// The line logged at close: what the operator wants to know about a finished run.
+TEST_F(SessionTest, SummaryHasScansRateLocalizedShareLatencyAndPreset) {
+  auto session = std::make_shared<Session>(
+      "0123456789abcdef0123456789abcdef", "room", default_preset(),
+      std::make_unique<FakeLocalizer>(log_, nullptr), pool_.get_executor(), nullptr, "building");
+  EXPECT_NE(session->summary().find("scans=0 "), std::string::npos) << session->summary();
+  auto sink = std::make_shared<RecordingSink>();
+  sink->bind(session);
+  ASSERT_TRUE(session->attach(sink).ok());
+  for (uint64_t i = 1; i <= 3; ++i) {
+    session->submit(scan(i, Pose2()));
+    ASSERT_TRUE(sink->wait_for(i));
+    ASSERT_TRUE(testing::wait_until_idle(*session));
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));  // scans 20+ ms apart
+  }
+  const std::string summary = session->summary();
+  EXPECT_NE(summary.find("map=room preset=building scans=3 "), std::string::npos) << summary;
+  EXPECT_NE(summary.find("localized_pct=100.0"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("dropped=0"), std::string::npos) << summary;
+  // 3 scans 20+ ms apart: 2 intervals, so the rate is below 50 Hz and above 0.
+  const size_t at = summary.find("rate_hz=");
+  ASSERT_NE(at, std::string::npos);
+  const double rate_hz = std::stod(summary.substr(at + 8));
+  EXPECT_GT(rate_hz, 0.0);
+  EXPECT_LT(rate_hz, 50.0);
+  EXPECT_NE(summary.find("latency_p50_ms="), std::string::npos) << summary;
+  EXPECT_NE(summary.find("latency_p99_ms="), std::string::npos) << summary;
 }
 
 TEST_F(SessionTest, EstimatesWithoutAStreamAreCountedInTheNextOne) {
