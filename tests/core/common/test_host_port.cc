@@ -50,7 +50,9 @@ TEST(HostPort, RefusesMalformedAddresses) {
   for (const char* bad : {"", ":50051", "[::1", "[::1]x", "::1:50051", "a b:1", "[]:1"}) {
     Result<HostPort> r = parse_host_port(bad, "--listen", kDefaultServerPort);
     EXPECT_FALSE(r.ok()) << bad;
-    if (!r.ok()) EXPECT_EQ(r.error().rfind("--listen: ", 0), 0u) << r.error();
+    if (!r.ok()) {
+      EXPECT_EQ(r.error().rfind("--listen: ", 0), 0u) << r.error();
+    }
   }
 }
 
