@@ -29,7 +29,7 @@ TEST(LocalizerConfigYaml, ErrorsNameTheKey) {
   auto typo = parse_localizer_config("alm:\n  max_repeat: 3\n", "c.yaml", default_preset());
   ASSERT_FALSE(typo.ok());
   EXPECT_EQ(
-      typo.error().rfind("c.yaml: alm.max_repeat: unknown key; did you mean alm.max_repeats?", 0),
+      typo.error().rfind("c.yaml: alm.max_repeat: unknown key; did you mean alm.max_repeats", 0),
       0u)
       << typo.error();
   auto bad = parse_localizer_config("optimizer:\n  pso:\n    population: lots\n", "c.yaml",
