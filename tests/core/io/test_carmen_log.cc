@@ -204,9 +204,10 @@ TEST(CarmenLog, TruePosPicksTheNearest) {
 }
 
 TEST(CarmenLog, HandlesCrLfAndTabs) {
-  std::string laser = flaser_line(180, 1.5, 1.0);
-  laser.insert(laser.size() - 1, "\r");  // CRLF
-  const std::string text = "ODOM\t1 2 0.5 0 0 0 1.0 h 1.0\r\n# comment\r\n\r\n" + laser;
+  std::string text = "ODOM\t1 2 0.5 0 0 0 1.0 h 1.0\r\n# comment\r\n\r\n";
+  text += flaser_line(180, 1.5, 1.0);
+  text.back() = '\r';  // the laser line ends in CRLF too
+  text.push_back('\n');
   const Result<CarmenLog> log = parse(text);
   ASSERT_TRUE(log.ok()) << log.error();
   EXPECT_EQ(log->odometry_records, 1u);
