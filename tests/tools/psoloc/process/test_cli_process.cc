@@ -50,13 +50,6 @@ Ran run(const std::vector<std::string>& argv, const fs::path& output,
 
 bool succeeded(const Ran& ran) { return ran.exit.exited && ran.exit.code == 0; }
 
-size_t count_lines(const fs::path& path) {
-  std::ifstream in(path);
-  size_t n = 0;
-  for (std::string line; std::getline(in, line);) ++n;
-  return n;
-}
-
 class CliProcess : public ::testing::Test {
  protected:
   void SetUp() override { dir_ = testing::make_temp_dir("cli"); }
