@@ -20,8 +20,17 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// The repository root from this file's path: ninja compiles it as a path relative to
+// the build directory ("../tests/..."), so a relative one is taken from there.
 fs::path source_dir() {
-  return fs::path(__FILE__).parent_path().parent_path().parent_path().parent_path().parent_path();
+  fs::path file(__FILE__);
+  if (file.is_relative()) file = testing::built_binary("") / file;
+  return file.lexically_normal()
+      .parent_path()
+      .parent_path()
+      .parent_path()
+      .parent_path()
+      .parent_path();
 }
 
 std::string read_text(const fs::path& path) {
