@@ -204,10 +204,14 @@ TEST(CarmenLog, TruePosPicksTheNearest) {
 }
 
 TEST(CarmenLog, HandlesCrLfAndTabs) {
-  const std::string text = "ODOM\t1 2 0.5 0 0 0 1.0 h 1.0\r\n# comment\r\n\r\n";
+  std::string text = "ODOM\t1 2 0.5 0 0 0 1.0 h 1.0\r\n# comment\r\n\r\n";
+  text += flaser_line(180, 1.5, 1.0);
+  text.back() = '\r';  // the laser line ends in CRLF too
+  text.push_back('\n');
   const Result<CarmenLog> log = parse(text);
   ASSERT_TRUE(log.ok()) << log.error();
   EXPECT_EQ(log->odometry_records, 1u);
+  EXPECT_EQ(log->scans.size(), 1u);
 }
 
 TEST(CarmenLog, MaxScansStopsEarly) {
@@ -298,6 +302,31 @@ TEST(CarmenLog, ReadsGzipAndXzFiles) {
     EXPECT_EQ(log->odometry_records, 1u) << tool;
   }
   fs::remove_all(dir);
+}
+
+TEST(CarmenLog, EmptyLogIsAnErrorNamingTheFile) {
+  Result<CarmenLog> empty = parse_carmen_log("", "robot.log");
+  ASSERT_FALSE(empty.ok());
+  EXPECT_EQ(empty.error(),
+            "robot.log: empty, expected a CARMEN log with FLASER or ROBOTLASER1 laser records");
+  Result<CarmenLog> comments = parse_carmen_log("# nothing here\n\n", "robot.log");
+  ASSERT_FALSE(comments.ok());
+  EXPECT_NE(comments.error().find("robot.log: no laser scans"), std::string::npos)
+      << comments.error();
+  Result<CarmenLog> odometry_only =
+      parse_carmen_log("ODOM 0 0 0 0 0 0 1.0 host 1.0\n", "robot.log");
+  ASSERT_FALSE(odometry_only.ok());
+  EXPECT_NE(odometry_only.error().find("no laser scans"), std::string::npos)
+      << odometry_only.error();
+}
+
+TEST(CarmenLog, TumFileIsRefusedAsAnotherFormat) {
+  Result<CarmenLog> tum = parse_carmen_log(
+      "1.000000 0.5 0.25 0 0 0 0.0 1.0\n1.100000 0.6 0.25 0 0 0 0.0 1.0\n", "truth.tum");
+  ASSERT_FALSE(tum.ok());
+  EXPECT_NE(tum.error().find("truth.tum: no laser scans, expected a CARMEN log"), std::string::npos)
+      << tum.error();
+  EXPECT_NE(tum.error().find("line 1 starts with '1.000000'"), std::string::npos) << tum.error();
 }
 
 TEST(CarmenLog, MissingFileFailsNamingIt) {
