@@ -39,6 +39,14 @@ LocalizationStatus to_core(client::LocalizationStatus status) {
   }
 }
 
+PoseCovariance to_core(const client::PoseCovariance& c) {
+  PoseCovariance out;
+  for (int row = 0; row < 3; ++row) {
+    for (int col = 0; col < 3; ++col) out(row, col) = c[static_cast<size_t>(row * 3 + col)];
+  }
+  return out;
+}
+
 LocalizationResult to_core(const client::PoseEstimate& estimate) {
   LocalizationResult result;
   result.status = to_core(estimate.status);
@@ -52,6 +60,12 @@ LocalizationResult to_core(const client::PoseEstimate& estimate) {
     result.anchor = AnchorEstimate{
         estimate.anchor->timestamp_s,
         Pose2(estimate.anchor->pose.x, estimate.anchor->pose.y, estimate.anchor->pose.theta)};
+  }
+  if (estimate.covariance) result.covariance = to_core(*estimate.covariance);
+  result.hypotheses.reserve(estimate.hypotheses.size());
+  for (const client::PoseHypothesis& h : estimate.hypotheses) {
+    result.hypotheses.push_back(
+        {Pose2(h.pose.x, h.pose.y, h.pose.theta), to_core(h.covariance), h.evidence, h.share});
   }
   return result;
 }

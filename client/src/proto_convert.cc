@@ -2,7 +2,10 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <string>
+
+#include <google/protobuf/repeated_field.h>
 
 namespace psoloc::client {
 namespace {
@@ -14,6 +17,14 @@ void to_proto(const Pose2& pose, v1::Pose2* out) {
 }
 
 Pose2 from_proto(const v1::Pose2& pose) { return {pose.x(), pose.y(), pose.theta()}; }
+
+// Anything but 9 values is no covariance (PoseEstimate.covariance is 9 or empty).
+std::optional<PoseCovariance> from_proto(const google::protobuf::RepeatedField<double>& values) {
+  if (values.size() != 9) return std::nullopt;
+  PoseCovariance c{};
+  for (int i = 0; i < 9; ++i) c[static_cast<size_t>(i)] = values.Get(i);
+  return c;
+}
 
 LocalizationStatus from_proto(v1::LocalizationStatus status) {
   switch (status) {
@@ -77,6 +88,13 @@ PoseEstimate from_proto(const v1::PoseEstimate& estimate) {
   out.dropped = estimate.dropped();
   if (estimate.has_anchor()) {
     out.anchor = AnchorPose{estimate.anchor_timestamp(), from_proto(estimate.anchor_pose())};
+  }
+  out.covariance = from_proto(estimate.covariance());
+  out.hypotheses.reserve(static_cast<size_t>(estimate.hypotheses_size()));
+  for (const v1::Hypothesis& wire : estimate.hypotheses()) {
+    out.hypotheses.push_back({from_proto(wire.pose()),
+                              from_proto(wire.covariance()).value_or(PoseCovariance{}),
+                              wire.evidence(), wire.share()});
   }
   return out;
 }

@@ -1,10 +1,34 @@
 #include "server/convert/estimate_convert.h"
 
 #include <google/protobuf/descriptor.h>
+#include <google/protobuf/repeated_field.h>
+#include <optional>
 
 #include "server/convert/pose_convert.h"
 
 namespace psoloc {
+namespace {
+
+// Row-major, as PoseEstimate.covariance documents.
+void to_proto(const PoseCovariance& c, google::protobuf::RepeatedField<double>* out) {
+  out->Clear();
+  out->Reserve(9);
+  for (int row = 0; row < 3; ++row) {
+    for (int col = 0; col < 3; ++col) out->AddAlreadyReserved(c(row, col));
+  }
+}
+
+// Anything but 9 values is no covariance.
+std::optional<PoseCovariance> from_proto(const google::protobuf::RepeatedField<double>& values) {
+  if (values.size() != 9) return std::nullopt;
+  PoseCovariance c;
+  for (int row = 0; row < 3; ++row) {
+    for (int col = 0; col < 3; ++col) c(row, col) = values.Get(row * 3 + col);
+  }
+  return c;
+}
+
+}  // namespace
 
 v1::LocalizationStatus to_proto(LocalizationStatus status) {
   switch (status) {
@@ -63,6 +87,15 @@ v1::PoseEstimate to_proto(const LocalizationResult& result, uint64_t sequence, d
     out.set_anchor_timestamp(result.anchor->timestamp_s);
     *out.mutable_anchor_pose() = to_proto(result.anchor->pose);
   }
+  if (result.covariance.has_value()) to_proto(*result.covariance, out.mutable_covariance());
+  out.mutable_hypotheses()->Reserve(static_cast<int>(result.hypotheses.size()));
+  for (const PoseHypothesis& h : result.hypotheses) {
+    v1::Hypothesis* wire = out.add_hypotheses();
+    *wire->mutable_pose() = to_proto(h.pose);
+    to_proto(h.covariance, wire->mutable_covariance());
+    wire->set_evidence(h.evidence);
+    wire->set_share(h.share);
+  }
   return out;
 }
 
@@ -78,6 +111,16 @@ LocalizationResult from_proto(const v1::PoseEstimate& estimate) {
   if (estimate.has_anchor()) {
     const v1::Pose2& a = estimate.anchor_pose();
     result.anchor = AnchorEstimate{estimate.anchor_timestamp(), Pose2(a.x(), a.y(), a.theta())};
+  }
+  result.covariance = from_proto(estimate.covariance());
+  result.hypotheses.reserve(static_cast<size_t>(estimate.hypotheses_size()));
+  for (const v1::Hypothesis& wire : estimate.hypotheses()) {
+    PoseHypothesis h;
+    h.pose = Pose2(wire.pose().x(), wire.pose().y(), wire.pose().theta());
+    h.covariance = from_proto(wire.covariance()).value_or(PoseCovariance::Zero());
+    h.evidence = wire.evidence();
+    h.share = wire.share();
+    result.hypotheses.push_back(h);
   }
   return result;
 }

@@ -17,7 +17,8 @@ LocalizationStatus from_proto(v1::LocalizationStatus status);  // UNSPECIFIED ->
 v1::PoseEstimate to_proto(const LocalizationResult& result, uint64_t sequence, double timestamp_s,
                           uint32_t dropped);
 
-// The inverse (for the client SDK and tests): the swarm is not carried.
+// The inverse (for the client SDK and tests): the swarm is not carried; a
+// covariance of other than 9 values reads as none.
 LocalizationResult from_proto(const v1::PoseEstimate& estimate);
 
 }  // namespace psoloc

@@ -34,9 +34,61 @@ TEST(EstimateConvert, CarriesEveryFieldAndTheAnchor) {
   EXPECT_EQ(back.anchor->pose, result.anchor->pose);
 }
 
+TEST(EstimateConvert, CovarianceTravelsRowMajorAndBack) {
+  LocalizationResult result;
+  result.status = LocalizationStatus::kLocalized;
+  result.has_pose = true;
+  PoseCovariance c;
+  c << 4e-4, 1e-5, 2e-6, 1e-5, 9e-4, -3e-6, 2e-6, -3e-6, 1e-4;
+  c(0, 1) = 1.5e-5;  // asymmetric on purpose: the order of the 9 values is checked
+  result.covariance = c;
+  const v1::PoseEstimate estimate = to_proto(result, 1, 0.0, 0);
+  ASSERT_EQ(estimate.covariance_size(), 9);
+  EXPECT_EQ(estimate.covariance(1), 1.5e-5);  // row 0, column 1
+  EXPECT_EQ(estimate.covariance(3), 1e-5);    // row 1, column 0
+  EXPECT_EQ(estimate.covariance(8), 1e-4);
+  const LocalizationResult back = from_proto(estimate);
+  ASSERT_TRUE(back.covariance.has_value());
+  EXPECT_EQ(*back.covariance, c);
+}
+
+TEST(EstimateConvert, NoCovarianceIsEmptyOnTheWire) {
+  LocalizationResult result;
+  result.has_pose = true;
+  const v1::PoseEstimate estimate = to_proto(result, 1, 0.0, 0);
+  EXPECT_EQ(estimate.covariance_size(), 0);
+  EXPECT_FALSE(from_proto(estimate).covariance.has_value());
+}
+
+TEST(EstimateConvert, HypothesesTravelInOrderWithTheirCovariance) {
+  LocalizationResult result;
+  result.status = LocalizationStatus::kAmbiguous;
+  for (int k = 0; k < 3; ++k) {
+    PoseHypothesis h;
+    h.pose = Pose2(1.0 * k, 2.0 - k, 0.1 * k);
+    h.covariance = PoseCovariance::Identity() * (1e-3 * (k + 1));
+    h.covariance(2, 0) = 1e-5 * k;
+    h.evidence = 5.0 - k;
+    h.share = (3.0 - k) / 6.0;
+    result.hypotheses.push_back(h);
+  }
+  const v1::PoseEstimate estimate = to_proto(result, 7, 1.0, 0);
+  EXPECT_EQ(estimate.status(), v1::STATUS_AMBIGUOUS);
+  ASSERT_EQ(estimate.hypotheses_size(), 3);
+  const LocalizationResult back = from_proto(estimate);
+  ASSERT_EQ(back.hypotheses.size(), result.hypotheses.size());
+  for (size_t k = 0; k < result.hypotheses.size(); ++k) {
+    EXPECT_EQ(back.hypotheses[k].pose, result.hypotheses[k].pose);
+    EXPECT_EQ(back.hypotheses[k].covariance, result.hypotheses[k].covariance);
+    EXPECT_EQ(back.hypotheses[k].evidence, result.hypotheses[k].evidence);
+    EXPECT_EQ(back.hypotheses[k].share, result.hypotheses[k].share);
+  }
+}
+
 TEST(EstimateConvert, StatusesMapBothWays) {
   for (LocalizationStatus s : {LocalizationStatus::kNeedMoreData, LocalizationStatus::kLocalized,
-                               LocalizationStatus::kUnverified, LocalizationStatus::kLost}) {
+                               LocalizationStatus::kUnverified, LocalizationStatus::kLost,
+                               LocalizationStatus::kAmbiguous}) {
     EXPECT_EQ(from_proto(to_proto(s)), s);
   }
   LocalizationResult none;

@@ -4,6 +4,7 @@
 // PoseEstimate. Frames: "map" is the map's frame, "robot" the robot's body frame
 // (x forward, y left), "laser" a laser's own frame.
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string_view>
@@ -59,6 +60,18 @@ struct AnchorPose {
   Pose2 pose;  // map frame
 };
 
+// A pose's uncertainty: the 3x3 covariance of (x, y, theta) in the map frame,
+// row-major (xx, xy, xt, yx, yy, yt, tx, ty, tt), units m^2, m*rad, rad^2.
+using PoseCovariance = std::array<double, 9>;
+
+// One place the robot may be, with the evidence for it (multi-hypothesis ALM).
+struct PoseHypothesis {
+  Pose2 pose;  // map frame
+  PoseCovariance covariance{};
+  double evidence = 0.0;  // accumulated evidence score (higher is better)
+  double share = 0.0;     // this hypothesis' share of all the evidence, in [0, 1]
+};
+
 // The server's answer to one scan.
 struct PoseEstimate {
   uint64_t sequence = 0;     // the Session::send() this answers
@@ -72,6 +85,10 @@ struct PoseEstimate {
   double compute_ms = 0.0;
   uint32_t dropped = 0;  // older scans the server coalesced into this one
   std::optional<AnchorPose> anchor;
+  std::optional<PoseCovariance> covariance;  // of `pose`, when the server can say
+  // The surviving hypotheses, best first: always filled when kAmbiguous; may hold
+  // the single dominant one otherwise.
+  std::vector<PoseHypothesis> hypotheses;
 };
 
 }  // namespace psoloc::client
