@@ -33,6 +33,10 @@ class ScanFitness {
   void set_points(std::vector<Eigen::Vector2f> robot_points);
   size_t point_count() const { return points_.size(); }
   const std::vector<Eigen::Vector2f>& points() const { return points_; }
+  // What this fitness scores against (the pose covariance needs the same terms).
+  const NearestWallDistance& distance() const { return distance_; }
+  const SearchSpace* space() const { return space_; }
+  const FitnessConfig& config() const { return config_; }
 
   // Eq. (3) at one pose. With no points the fitness is +inf.
   double evaluate(const Pose2& pose) const;

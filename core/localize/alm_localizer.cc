@@ -6,6 +6,7 @@
 #include "core/localize/alm_check.h"
 #include "core/localize/local_refinement.h"
 #include "core/localize/motion_prior.h"
+#include "core/localize/pose_covariance.h"
 #include "core/scan/beam_selection.h"
 
 namespace psoloc {
@@ -95,6 +96,7 @@ LocalizationResult AlmLocalizer::process(const Scan& scan, const Pose2& odometry
   } else {
     process_initial(fitness, scan.timestamp_s, &result);
   }
+  attach_scan_covariance(fitness, &result);
   result.compute_ms = elapsed_ms(start);
   return result;
 }

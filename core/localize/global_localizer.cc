@@ -11,6 +11,7 @@
 #include "core/localize/local_refinement.h"
 #include "core/localize/make_localizer.h"
 #include "core/localize/monte_carlo_localizer.h"
+#include "core/localize/pose_covariance.h"
 #include "core/scan/beam_selection.h"
 
 namespace psoloc {
@@ -132,6 +133,10 @@ LocalizationResult GlobalLocalizer::process(const Scan& scan, const Pose2& odome
     }
   } else {
     acquire(scan, delta, &result);
+    // The trackers attach their own; acquisition's poses are scan matches.
+    ScanFitness fitness(*distance_, space_.get(), config_.fitness);
+    fitness.set_points(select_wall_points(scan, config_.beams));
+    attach_scan_covariance(fitness, &result);
   }
   result.compute_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

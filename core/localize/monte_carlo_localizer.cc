@@ -8,6 +8,7 @@
 #include <map>
 
 #include "core/fitness/fitness.h"
+#include "core/localize/pose_covariance.h"
 #include "core/scan/beam_selection.h"
 
 namespace psoloc {
@@ -208,7 +209,10 @@ LocalizationResult MonteCarloLocalizer::process(const Scan& scan, const Pose2& o
     pending_motion_ = pending_motion_ * odometry_delta;
     update = pending_motion_.translation_norm() >= mcl.update_min_d_m ||
              std::abs(pending_motion_.theta) >= mcl.update_min_a_rad;
-    if (!update) estimate_ = estimate_ * odometry_delta;  // dead-reckon between updates
+    if (!update) {  // dead-reckon between updates
+      covariance_ = propagate_covariance(covariance_, estimate_, odometry_delta, noise_);
+      estimate_ = estimate_ * odometry_delta;
+    }
   }
   if (update) {
     if (updates_ > 0) {
@@ -219,6 +223,17 @@ LocalizationResult MonteCarloLocalizer::process(const Scan& scan, const Pose2& o
     pending_motion_ = Pose2();
     sensor_update(scan);
     estimate();
+    // The particles' weighted spread around the estimate (before resampling
+    // duplicates them).
+    std::vector<Pose2> poses;
+    std::vector<double> weights;
+    poses.reserve(particles_.size());
+    weights.reserve(particles_.size());
+    for (const Particle& particle : particles_) {
+      poses.push_back(particle.pose);
+      weights.push_back(particle.weight);
+    }
+    covariance_ = weighted_pose_covariance(poses, weights, estimate_).value_or(covariance_);
     ++updates_;
     if (updates_ % mcl.resample_interval == 0) resample();
   }
@@ -232,6 +247,7 @@ LocalizationResult MonteCarloLocalizer::process(const Scan& scan, const Pose2& o
                                     : LocalizationStatus::kNeedMoreData;
   result.has_pose = ever_converged_;
   result.pose = estimate_;
+  if (result.has_pose) result.covariance = covariance_;
   ScanFitness fitness(*distance_, nullptr, config_.fitness);
   fitness.set_points(select_wall_points(scan, config_.beams));
   result.fitness = fitness.evaluate(estimate_);

@@ -63,6 +63,7 @@ class MonteCarloLocalizer final : public Localizer {
   std::vector<Particle> particles_;
   Pose2 pending_motion_;  // odometry since the last filter update
   Pose2 estimate_;
+  PoseCovariance covariance_ = PoseCovariance::Zero();  // of estimate_
   double spread_m_ = 0.0;
   double spread_rad_ = 0.0;
   double w_slow_ = 0.0;

@@ -3,22 +3,31 @@
 #include <chrono>
 
 #include "core/fitness/fitness.h"
+#include "core/localize/pose_covariance.h"
 #include "core/scan/beam_selection.h"
 
 namespace psoloc {
 
 OdometryLocalizer::OdometryLocalizer(LocalizerConfig config,
                                      std::unique_ptr<NearestWallDistance> distance)
-    : config_(std::move(config)), distance_(std::move(distance)), pose_(config_.initial_pose) {}
+    : config_(std::move(config)),
+      distance_(std::move(distance)),
+      noise_{config_.mcl.alpha1, config_.mcl.alpha2, config_.mcl.alpha3, config_.mcl.alpha4},
+      pose_(config_.initial_pose) {}
 
 void OdometryLocalizer::reset() {
   pose_ = config_.initial_pose;
+  covariance_ = PoseCovariance::Zero();
   first_scan_ = true;
 }
 
 LocalizationResult OdometryLocalizer::process(const Scan& scan, const Pose2& odometry_delta) {
   const auto start = std::chrono::steady_clock::now();
-  if (!first_scan_) pose_ = pose_ * odometry_delta;
+  if (!first_scan_) {
+    // Dead reckoning: the uncertainty grows with every step (the MCL's motion noise).
+    covariance_ = propagate_covariance(covariance_, pose_, odometry_delta, noise_);
+    pose_ = pose_ * odometry_delta;
+  }
   first_scan_ = false;
 
   ScanFitness fitness(*distance_, nullptr, config_.fitness);
@@ -28,6 +37,7 @@ LocalizationResult OdometryLocalizer::process(const Scan& scan, const Pose2& odo
   result.status = LocalizationStatus::kLocalized;
   result.has_pose = true;
   result.pose = pose_;
+  result.covariance = covariance_;
   result.fitness = fitness.evaluate(pose_);
   result.evaluations = 1;
   result.compute_ms =

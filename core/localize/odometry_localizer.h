@@ -9,6 +9,7 @@
 #include "core/distance/nearest_wall_distance.h"
 #include "core/localize/localizer.h"
 #include "core/localize/localizer_config.h"
+#include "core/localize/odometry_motion_model.h"
 
 namespace psoloc {
 
@@ -22,7 +23,10 @@ class OdometryLocalizer final : public Localizer {
  private:
   LocalizerConfig config_;
   std::unique_ptr<NearestWallDistance> distance_;
+  // The MCL's odometry noise model (mcl.alpha1..4) grows the covariance.
+  OdometryNoise noise_;
   Pose2 pose_;
+  PoseCovariance covariance_ = PoseCovariance::Zero();  // the initial pose is given
   bool first_scan_ = true;
 };
 

@@ -1,0 +1,170 @@
+#include "core/localize/pose_covariance.h"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "core/geometry/angle.h"
+
+namespace psoloc {
+namespace {
+
+// Stencil of the d^2 / 2 Hessian (the wall normal's outer product). Wider than the
+// distance field's cells (2 cm by default) so the bilinear lookup's rounding at the
+// wall barely shows (an error of about (cell / 2)^2 / h^2, 4 % here), narrower than
+// the features a scan resolves, so near a corner it still sees one wall or both.
+constexpr double kNormalStencilM = 0.05;
+
+// A variance this large stands in for "unknown" when no prior bounds a direction
+// that the information does not see: (1 km)^2.
+constexpr double kUnboundedVariance = 1e6;
+
+// The outer product n n^T of the nearest wall's normal at q: the Hessian of d^2 / 2
+// (exactly n n^T beside a straight wall, on either side of it), clamped to [0, I].
+Eigen::Matrix2d normal_outer_product(const NearestWallDistance& distance,
+                                     const Eigen::Vector2d& q) {
+  const double h = kNormalStencilM;
+  auto f = [&](double dx, double dy) {
+    const double d = distance.distance(q + Eigen::Vector2d(dx, dy));
+    return 0.5 * d * d;
+  };
+  const double f0 = f(0.0, 0.0);
+  Eigen::Matrix2d hessian;
+  hessian(0, 0) = (f(h, 0.0) - 2.0 * f0 + f(-h, 0.0)) / (h * h);
+  hessian(1, 1) = (f(0.0, h) - 2.0 * f0 + f(0.0, -h)) / (h * h);
+  hessian(0, 1) = (f(h, h) - f(h, -h) - f(-h, h) + f(-h, -h)) / (4.0 * h * h);
+  hessian(1, 0) = hessian(0, 1);
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eigen(hessian);
+  const Eigen::Vector2d values = eigen.eigenvalues().cwiseMax(0.0).cwiseMin(1.0);
+  return eigen.eigenvectors() * values.asDiagonal() * eigen.eigenvectors().transpose();
+}
+
+}  // namespace
+
+ScanInformation scan_information(const NearestWallDistance& distance,
+                                 std::span<const Eigen::Vector2f> robot_points, const Pose2& pose,
+                                 double truncate_m) {
+  ScanInformation out;
+  const double c = std::cos(pose.theta);
+  const double s = std::sin(pose.theta);
+  std::vector<double> residuals;
+  residuals.reserve(robot_points.size());
+  for (const Eigen::Vector2f& point : robot_points) {
+    const Eigen::Vector2d p = point.cast<double>();
+    const Eigen::Vector2d rotated(c * p.x() - s * p.y(), s * p.x() + c * p.y());
+    const Eigen::Vector2d q = pose.translation() + rotated;
+    const double d = distance.distance(q);
+    // A truncated point's cost is flat: it says nothing about the pose.
+    if (!std::isfinite(d) || (truncate_m > 0.0 && d >= truncate_m)) continue;
+    // d q / d (x, y, theta) = [I | (-rotated.y, rotated.x)].
+    Eigen::Matrix<double, 2, 3> jacobian;
+    jacobian << 1.0, 0.0, -rotated.y(), 0.0, 1.0, rotated.x();
+    out.unit_information += jacobian.transpose() * normal_outer_product(distance, q) * jacobian;
+    residuals.push_back(d);
+  }
+  out.points = static_cast<int>(residuals.size());
+  if (residuals.empty()) return out;
+  // Density of the unsigned residuals at 0 from the share below their median: half
+  // of them lie within the median m, so g(0) ~ 0.5 / m and 1 / g(0) = 2 m. For
+  // residuals uniform in [-a, a] (the paper's Eq. 5) this is a, the L1 fit's exact
+  // asymptotic scale; for Gaussian ones it is 1.16x the exact sqrt(pi / 2) sigma.
+  const auto middle = residuals.begin() + static_cast<std::ptrdiff_t>(residuals.size() / 2);
+  std::nth_element(residuals.begin(), middle, residuals.end());
+  out.residual_scale_m = 2.0 * *middle;
+  return out;
+}
+
+Eigen::Vector3d uniform_prior_variance(const SearchSpace& space) {
+  const auto [low, high] = space.bounds();
+  const Eigen::Vector2d extent = (high - low).cwiseMax(0.0);
+  return {extent.x() * extent.x() / 12.0, extent.y() * extent.y() / 12.0,
+          (2.0 * kPi) * (2.0 * kPi) / 12.0};
+}
+
+PoseCovariance covariance_from_information(const Eigen::Matrix3d& information,
+                                           const Eigen::Vector3d& prior_variance) {
+  Eigen::Matrix3d total = 0.5 * (information + information.transpose());
+  for (int i = 0; i < 3; ++i) {
+    const double v = prior_variance(i);
+    if (v > 0.0 && std::isfinite(v)) total(i, i) += 1.0 / v;
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(total);
+  const Eigen::Vector3d inverse = eigen.eigenvalues().unaryExpr([](double value) {
+    return value > 1.0 / kUnboundedVariance ? 1.0 / value : kUnboundedVariance;
+  });
+  const PoseCovariance c =
+      eigen.eigenvectors() * inverse.asDiagonal() * eigen.eigenvectors().transpose();
+  return 0.5 * (c + c.transpose());  // exactly symmetric, not only up to rounding
+}
+
+std::optional<PoseCovariance> scan_pose_covariance(const ScanFitness& fitness, const Pose2& pose) {
+  const ScanInformation info =
+      scan_information(fitness.distance(), fitness.points(), pose, fitness.config().truncate_m);
+  if (info.points < 3 || !(info.residual_scale_m > 0.0)) return std::nullopt;
+  const double scale2 = info.residual_scale_m * info.residual_scale_m;
+  const Eigen::Vector3d prior =
+      fitness.space() != nullptr
+          ? uniform_prior_variance(*fitness.space())
+          : Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+  return covariance_from_information(info.unit_information / scale2, prior);
+}
+
+void attach_scan_covariance(const ScanFitness& fitness, LocalizationResult* result) {
+  if (result->has_pose) result->covariance = scan_pose_covariance(fitness, result->pose);
+  for (PoseHypothesis& h : result->hypotheses) {
+    h.covariance = scan_pose_covariance(fitness, h.pose).value_or(PoseCovariance::Zero());
+  }
+}
+
+std::optional<PoseCovariance> weighted_pose_covariance(std::span<const Pose2> poses,
+                                                       std::span<const double> weights,
+                                                       const Pose2& mean) {
+  PoseCovariance sum = PoseCovariance::Zero();
+  double total = 0.0;
+  const size_t n = std::min(poses.size(), weights.size());
+  for (size_t i = 0; i < n; ++i) {
+    const double w = weights[i];
+    if (!(w > 0.0)) continue;
+    const Eigen::Vector3d e(poses[i].x - mean.x, poses[i].y - mean.y,
+                            angle_diff(poses[i].theta, mean.theta));
+    sum += w * e * e.transpose();
+    total += w;
+  }
+  if (!(total > 0.0)) return std::nullopt;
+  return PoseCovariance(sum / total);
+}
+
+PoseCovariance propagate_covariance(const PoseCovariance& covariance, const Pose2& pose,
+                                    const Pose2& delta, const OdometryNoise& noise) {
+  const double c = std::cos(pose.theta);
+  const double s = std::sin(pose.theta);
+  // d (pose * delta) / d pose.
+  Eigen::Matrix3d f = Eigen::Matrix3d::Identity();
+  f(0, 2) = -s * delta.x - c * delta.y;
+  f(1, 2) = c * delta.x - s * delta.y;
+  // The motion as rot1, trans, rot2 (odometry_motion_model.h) and its noise there.
+  const double trans = std::hypot(delta.x, delta.y);
+  const double rot1 = trans < 0.01 ? 0.0 : std::atan2(delta.y, delta.x);
+  const double rot2 = angle_diff(delta.theta, rot1);
+  const double r1 = std::min(std::abs(rot1), std::abs(angle_diff(kPi, rot1)));
+  const double r2 = std::min(std::abs(rot2), std::abs(angle_diff(kPi, rot2)));
+  const Eigen::Vector3d motion_variance(
+      noise.alpha1 * r1 * r1 + noise.alpha2 * trans * trans,
+      noise.alpha3 * trans * trans + noise.alpha4 * (r1 * r1 + r2 * r2),
+      noise.alpha1 * r2 * r2 + noise.alpha2 * trans * trans);
+  // d delta / d (rot1, trans, rot2) in the robot frame, then into the map frame.
+  Eigen::Matrix3d g;
+  g << -trans * std::sin(rot1), std::cos(rot1), 0.0,  //
+      trans * std::cos(rot1), std::sin(rot1), 0.0,    //
+      1.0, 0.0, 1.0;
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
+  rotation.topLeftCorner<2, 2>() << c, -s, s, c;
+  const Eigen::Matrix3d gm = rotation * g;
+  const PoseCovariance out =
+      f * covariance * f.transpose() + gm * motion_variance.asDiagonal() * gm.transpose();
+  return 0.5 * (out + out.transpose());
+}
+
+}  // namespace psoloc

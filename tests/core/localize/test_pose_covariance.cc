@@ -1,0 +1,225 @@
+#include "core/localize/pose_covariance.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "core/common/random.h"
+#include "core/geometry/angle.h"
+#include "core/localize/local_refinement.h"
+
+namespace psoloc {
+namespace {
+
+// d(q) = sqrt(q^T A q): d^2 / 2 is the quadratic bowl q^T A q / 2, whose Hessian is A.
+class BowlDistance final : public NearestWallDistance {
+ public:
+  explicit BowlDistance(Eigen::Matrix2d a) : a_(std::move(a)) {}
+  double distance(const Eigen::Vector2d& q) const override { return std::sqrt(q.dot(a_ * q)); }
+
+ private:
+  Eigen::Matrix2d a_;
+};
+
+// Distance to the walls of the box [0, w] x [0, h], inside and outside.
+class BoxDistance final : public NearestWallDistance {
+ public:
+  BoxDistance(double w, double h) : half_(w / 2.0, h / 2.0) {}
+  double distance(const Eigen::Vector2d& q) const override {
+    const Eigen::Vector2d p = (q - half_).cwiseAbs() - half_;
+    const double outside = p.cwiseMax(0.0).norm();
+    return outside > 0.0 ? outside : -p.maxCoeff();
+  }
+  // Range from `origin` along `angle` to the box wall (origin inside).
+  double ray(const Eigen::Vector2d& origin, double angle) const {
+    const Eigen::Vector2d dir(std::cos(angle), std::sin(angle));
+    double t = std::numeric_limits<double>::infinity();
+    for (int axis = 0; axis < 2; ++axis) {
+      if (std::abs(dir(axis)) < 1e-12) continue;
+      const double wall = dir(axis) > 0.0 ? 2.0 * half_(axis) : 0.0;
+      t = std::min(t, (wall - origin(axis)) / dir(axis));
+    }
+    return t;
+  }
+
+ private:
+  Eigen::Vector2d half_;
+};
+
+// A box that is the search space, for the prior.
+class BoxSpace final : public SearchSpace {
+ public:
+  BoxSpace(double w, double h) : high_(w, h) {}
+  bool contains(const Eigen::Vector2d& p) const override {
+    return p.x() >= 0.0 && p.y() >= 0.0 && p.x() <= high_.x() && p.y() <= high_.y();
+  }
+  Eigen::Vector2d sample(Rng& rng) const override {
+    return {rng.uniform(0.0, high_.x()), rng.uniform(0.0, high_.y())};
+  }
+  std::pair<Eigen::Vector2d, Eigen::Vector2d> bounds() const override {
+    return {Eigen::Vector2d::Zero(), high_};
+  }
+  double area_m2() const override { return high_.x() * high_.y(); }
+
+ private:
+  Eigen::Vector2d high_;
+};
+
+Eigen::Matrix<double, 2, 3> point_jacobian(const Eigen::Vector2d& p) {
+  Eigen::Matrix<double, 2, 3> j;
+  j << 1.0, 0.0, -p.y(), 0.0, 1.0, p.x();
+  return j;
+}
+
+TEST(PoseCovariance, QuadraticBowlGivesTheInverseHessian) {
+  Eigen::Matrix3d hessian;
+  hessian << 400.0, 30.0, -5.0, 30.0, 250.0, 12.0, -5.0, 12.0, 90.0;
+  const Eigen::Vector3d no_prior =
+      Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+  const PoseCovariance c = covariance_from_information(hessian, no_prior);
+  EXPECT_TRUE(c.isApprox(hessian.inverse(), 1e-12)) << c;
+  EXPECT_EQ(c, c.transpose());
+}
+
+TEST(PoseCovariance, ScanInformationIsTheBowlsHessianThroughThePointJacobians) {
+  // The walls' d^2 / 2 is a known bowl (Hessian A, eigenvalues in [0, 1]); at the
+  // identity pose each point adds J^T A J, and the residual scale is 2 x the median d.
+  Eigen::Matrix2d a;
+  a << 0.8, 0.1, 0.1, 0.3;
+  const BowlDistance distance(a);
+  const std::vector<Eigen::Vector2f> points = {
+      {0.5F, 0.1F}, {-0.3F, 0.4F}, {0.2F, -0.6F}, {0.7F, 0.7F}, {-0.4F, -0.2F}};
+  const ScanInformation info = scan_information(distance, points, Pose2(), 0.0);
+  Eigen::Matrix3d expected = Eigen::Matrix3d::Zero();
+  std::vector<double> d;
+  for (const Eigen::Vector2f& p : points) {
+    const Eigen::Vector2d q = p.cast<double>();
+    expected += point_jacobian(q).transpose() * a * point_jacobian(q);
+    d.push_back(distance.distance(q));
+  }
+  EXPECT_EQ(info.points, 5);
+  EXPECT_TRUE(info.unit_information.isApprox(expected, 1e-6)) << info.unit_information;
+  std::nth_element(d.begin(), d.begin() + 2, d.end());
+  EXPECT_NEAR(info.residual_scale_m, 2.0 * d[2], 1e-12);
+  // Truncated points are outliers: they add nothing.
+  EXPECT_LT(scan_information(distance, points, Pose2(), 0.4).points, 5);
+}
+
+// The points of a 360 deg scan from `pose` in the box, ranges scaled by (1 + pct * u)
+// with u uniform in [-1, 1] (the paper's Eq. 5 on the range).
+std::vector<Eigen::Vector2f> box_scan(const BoxDistance& box, const Pose2& pose, int beams,
+                                      double pct, Rng& rng) {
+  std::vector<Eigen::Vector2f> points;
+  for (int k = 0; k < beams; ++k) {
+    const double a = -kPi + 2.0 * kPi * k / beams;
+    const double r =
+        box.ray(pose.translation(), pose.theta + a) * (1.0 + pct / 100.0 * rng.uniform(-1.0, 1.0));
+    points.emplace_back(static_cast<float>(r * std::cos(a)), static_cast<float>(r * std::sin(a)));
+  }
+  return points;
+}
+
+TEST(PoseCovariance, CorridorDirectionIsBoundedByTheSearchSpace) {
+  // A long corridor seen only by its side walls: the scan says nothing about x, so
+  // x's variance is the uniform prior over the corridor's length.
+  const BowlDistance side_walls((Eigen::Matrix2d() << 0.0, 0.0, 0.0, 1.0).finished());
+  const std::vector<Eigen::Vector2f> points = {
+      {0.3F, 1.0F}, {-0.5F, 1.0F}, {1.2F, -1.0F}, {-1.4F, -1.0F}, {0.8F, 1.0F}};
+  const BoxSpace space(40.0, 2.0);
+  ScanFitness fitness(side_walls, &space, FitnessConfig{});
+  fitness.set_points(points);
+  const std::optional<PoseCovariance> c = scan_pose_covariance(fitness, Pose2());
+  ASSERT_TRUE(c.has_value());
+  EXPECT_NEAR((*c)(0, 0), 40.0 * 40.0 / 12.0, 1e-6 * 40.0 * 40.0);
+  EXPECT_LT((*c)(1, 1), 1.0);
+}
+
+TEST(PoseCovariance, TooFewWallPointsGiveNone) {
+  const BoxDistance box(4.0, 3.0);
+  ScanFitness fitness(box, nullptr, FitnessConfig{});
+  fitness.set_points({{1.0F, 0.0F}, {0.0F, 1.0F}});
+  EXPECT_FALSE(scan_pose_covariance(fitness, Pose2(2.0, 1.5, 0.0)).has_value());
+}
+
+TEST(PoseCovariance, EqThreeFitInABoxIsConsistent) {
+  // The L1 fit of Eq. (3) on noisy scans of a box: over many scans the normalized
+  // estimation error squared averages about 3 (three degrees of freedom) when the
+  // covariance is right. Fails if the scale ignores the L1 fit (NEES ~ 9 for uniform
+  // noise with the least-squares sigma) or the Jacobian is wrong.
+  const BoxDistance box(4.0, 3.2);
+  const BoxSpace space(4.0, 3.2);
+  Rng rng(7);
+  RefinementConfig refinement;
+  refinement.iterations = 80;
+  refinement.initial_step_m = 0.02;
+  refinement.initial_step_rad = 0.02;
+  double nees_sum = 0.0;
+  const int trials = 300;
+  for (int trial = 0; trial < trials; ++trial) {
+    const Pose2 truth(rng.uniform(1.0, 3.0), rng.uniform(0.8, 2.4), rng.uniform(-kPi, kPi));
+    ScanFitness fitness(box, &space, FitnessConfig{});
+    fitness.set_points(box_scan(box, truth, 90, 2.0, rng));
+    // From a few centimetres off, as the optimizer's best would be.
+    const Pose2 start(truth.x + rng.uniform(-0.03, 0.03), truth.y + rng.uniform(-0.03, 0.03),
+                      normalize_angle(truth.theta + rng.uniform(-0.03, 0.03)));
+    int64_t evaluations = 0;
+    const Hypothesis fit =
+        refine_pose(fitness, {start, fitness.evaluate(start)}, refinement, &evaluations);
+    const std::optional<PoseCovariance> c = scan_pose_covariance(fitness, fit.pose);
+    ASSERT_TRUE(c.has_value());
+    const Eigen::Vector3d e(fit.pose.x - truth.x, fit.pose.y - truth.y,
+                            angle_diff(fit.pose.theta, truth.theta));
+    nees_sum += e.dot(c->inverse() * e);
+  }
+  const double mean_nees = nees_sum / trials;
+  RecordProperty("mean_nees", std::to_string(mean_nees));
+  EXPECT_GT(mean_nees, 2.0);
+  EXPECT_LT(mean_nees, 4.5);
+}
+
+TEST(PoseCovariance, WeightedSpreadOfSamplesWrapsTheHeading) {
+  // Samples of a known Gaussian around a heading of pi: the differences wrap.
+  Rng rng(3);
+  const Pose2 mean(1.0, -2.0, kPi - 0.01);
+  std::vector<Pose2> poses;
+  std::vector<double> weights;
+  for (int i = 0; i < 20000; ++i) {
+    poses.emplace_back(mean.x + rng.normal(0.0, 0.2), mean.y + rng.normal(0.0, 0.1),
+                       normalize_angle(mean.theta + rng.normal(0.0, 0.05)));
+    weights.push_back(1.0);
+  }
+  const std::optional<PoseCovariance> c = weighted_pose_covariance(poses, weights, mean);
+  ASSERT_TRUE(c.has_value());
+  EXPECT_NEAR((*c)(0, 0), 0.04, 0.002);
+  EXPECT_NEAR((*c)(1, 1), 0.01, 0.0005);
+  EXPECT_NEAR((*c)(2, 2), 0.0025, 0.0002);
+  EXPECT_NEAR((*c)(0, 1), 0.0, 0.001);
+  EXPECT_FALSE(weighted_pose_covariance(poses, std::vector<double>(poses.size(), 0.0), mean));
+}
+
+TEST(PoseCovariance, DeadReckoningGrowsWithMotion) {
+  OdometryNoise noise{0.0, 0.0, 0.01, 0.0};  // translation noise from translation only
+  PoseCovariance c = PoseCovariance::Zero();
+  Pose2 pose(0.0, 0.0, kPi / 2.0);  // facing +y
+  for (int step = 0; step < 10; ++step) {
+    c = propagate_covariance(c, pose, Pose2(0.1, 0.0, 0.0), noise);
+    pose = pose * Pose2(0.1, 0.0, 0.0);
+  }
+  // Ten independent steps of variance 0.01 * 0.1^2 along the heading (+y).
+  EXPECT_NEAR(c(1, 1), 10 * 0.01 * 0.01, 1e-12);
+  EXPECT_NEAR(c(0, 0), 0.0, 1e-12);
+  // A heading uncertainty turns into a lateral one as the robot drives on.
+  PoseCovariance turned = PoseCovariance::Zero();
+  turned(2, 2) = 0.01;
+  const PoseCovariance moved =
+      propagate_covariance(turned, Pose2(), Pose2(1.0, 0.0, 0.0), OdometryNoise{0, 0, 0, 0});
+  EXPECT_NEAR(moved(1, 1), 0.01, 1e-12);
+  EXPECT_NEAR(moved(1, 2), 0.01, 1e-12);
+}
+
+}  // namespace
+}  // namespace psoloc
