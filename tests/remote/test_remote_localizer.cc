@@ -91,7 +91,9 @@ TEST_F(RemoteLocalizerTest, StreamedLogGivesTheSamePosesAsOffline) {
     EXPECT_EQ(a.anchor.has_value(), e.anchor.has_value());
     // The covariance and the hypotheses travel too (the CSV's sigmas and counts).
     ASSERT_EQ(a.covariance.has_value(), e.covariance.has_value());
-    if (e.covariance) EXPECT_TRUE(a.covariance->isApprox(*e.covariance, 1e-12));
+    if (e.covariance) {
+      EXPECT_TRUE(a.covariance->isApprox(*e.covariance, 1e-12));
+    }
     ASSERT_EQ(a.hypotheses.size(), e.hypotheses.size());
     for (size_t k = 0; k < e.hypotheses.size(); ++k) {
       EXPECT_THAT(a.hypotheses[k].pose, PoseNear(e.hypotheses[k].pose, 1e-9, 1e-9));
