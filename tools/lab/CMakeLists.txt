@@ -1,9 +1,10 @@
 # `psoloc-lab`: the experiments behind docs/results and docs/reliability.md
-# (`psoloc-lab bench paper|real|latency|load|soak`). One library per folder;
+# (`psoloc-lab bench paper|real|integrity|latency|load|soak`). One library per folder;
 # commands/ registers each benchmark on the bench group.
 add_subdirectory(report)
 add_subdirectory(paper)
 add_subdirectory(real)
+add_subdirectory(integrity)
 add_subdirectory(load)
 add_subdirectory(commands)
 

@@ -12,6 +12,7 @@ void add_bench_command(CLI::App& app) {
   bench->require_subcommand(1);
   add_bench_paper_subcommand(*bench);
   add_bench_real_subcommand(*bench);
+  add_bench_integrity_subcommand(*bench);
   add_bench_latency_subcommand(*bench);
   add_bench_load_subcommand(*bench);
   add_bench_soak_subcommand(*bench);

@@ -1,0 +1,513 @@
+#include "tools/lab/integrity/integrity_bench.h"
+
+#include <sys/utsname.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <ctime>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <mutex>
+#include <optional>
+#include <thread>
+
+#include "core/common/random.h"
+#include "core/geometry/angle.h"
+#include "core/io/carmen_log.h"
+#include "core/localize/make_localizer.h"
+#include "core/sim/lidar_layout.h"
+#include "core/sim/simulation.h"
+#include "core/sim/worlds/worlds.h"
+#include "tools/lab/integrity/integrity_score.h"
+#include "tools/lab/real/real_dataset.h"
+#include "tools/lab/report/report_writer.h"
+#include "tools/psoloc/render/line_plot.h"
+#include "tools/psoloc/run/config_options.h"
+#include "tools/psoloc/run/progress.h"
+
+namespace psoloc {
+namespace {
+
+// The sensors of issue 10: Pepper's three narrow lasers, and one wide laser.
+const std::vector<std::string> kSensors = {"pepper", "single270"};
+// Range noise, Eq. (5), percent.
+const std::vector<double> kNoisePercent = {1.0, 5.0};
+// How many hypotheses of the figure's run are drawn, best first.
+constexpr size_t kFigureHypotheses = 4;
+
+// One run: a world x sensor x noise x seed, or a log x start.
+struct RunSpec {
+  std::string source;  // world or log name
+  std::string sensor;  // layout name, or "log"
+  double noise_percent = 0.0;
+  uint64_t seed = 0;
+  size_t start = 0;  // real logs: first scan
+};
+
+struct RunOutcome {
+  RunScore score;
+  double cpu_ms = 0.0;            // process() CPU time over the run
+  std::vector<JudgedScan> scans;  // kept for the figure's run only
+  std::string error;
+};
+
+double thread_cpu_ms() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return 1e3 * static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_nsec);
+}
+
+std::string load_line() {
+  utsname u{};
+  uname(&u);
+  double load[3] = {0, 0, 0};
+  std::ifstream in("/proc/loadavg");
+  in >> load[0] >> load[1] >> load[2];
+  return std::string(u.machine) + ", " + std::to_string(std::thread::hardware_concurrency()) +
+         " hardware threads, load average " + fixed(load[0], 2) + " / " + fixed(load[1], 2) +
+         " / " + fixed(load[2], 2) + " (1/5/15 min; shared machine)";
+}
+
+// The configuration `psoloc localize` uses without flags, with this run's seed.
+LocalizerConfig default_config(uint64_t seed) {
+  ConfigOptions options;
+  options.seed = seed;
+  return resolve_config(options);
+}
+
+// Feeds scans [begin, end) of `log`; odometry_delta[i] moves scan i-1 to scan i.
+Result<RunOutcome> feed(const Map& map, const LocalizerConfig& config, const CarmenLog& log,
+                        const std::vector<Pose2>& deltas, size_t begin, size_t end,
+                        const std::function<std::optional<Pose2>(size_t)>& truth_of,
+                        std::optional<size_t> unique_from, const WrongPoseTolerance& tolerance,
+                        bool keep_scans) {
+  Result<std::unique_ptr<Localizer>> localizer = make_localizer(map, config);
+  if (!localizer.ok()) return make_error(localizer.error());
+  RunOutcome out;
+  std::vector<JudgedScan> scans;
+  scans.reserve(end - begin);
+  for (size_t i = begin; i < end; ++i) {
+    const double start = thread_cpu_ms();
+    JudgedScan s;
+    s.result = (*localizer)->process(log.scans[i].scan, i == begin ? Pose2() : deltas[i]);
+    out.cpu_ms += thread_cpu_ms() - start;
+    s.result.swarm.clear();
+    s.result.convergence.clear();
+    const std::optional<Pose2> truth = truth_of(i);
+    s.judged = truth.has_value();
+    if (truth) s.truth = *truth;
+    scans.push_back(std::move(s));
+  }
+  out.score = score_run(scans, unique_from, tolerance);
+  if (keep_scans) out.scans = std::move(scans);
+  return out;
+}
+
+// Runs `tasks` on `jobs` threads; each writes only its own slot.
+void run_parallel(std::vector<std::function<void()>>& tasks, int jobs) {
+  std::atomic<size_t> next{0};
+  auto worker = [&] {
+    for (size_t i = next++; i < tasks.size(); i = next++) tasks[i]();
+  };
+  std::vector<std::thread> threads;
+  for (int j = 1; j < std::max(1, jobs); ++j) threads.emplace_back(worker);
+  worker();
+  for (std::thread& t : threads) t.join();
+}
+
+std::string percent(size_t part, size_t whole) {
+  return whole == 0 ? "n/a"
+                    : fixed(100.0 * static_cast<double>(part) / static_cast<double>(whole), 1);
+}
+
+std::string median_scans_to_fix(std::vector<size_t> values, size_t runs) {
+  if (values.empty()) return "none of " + std::to_string(runs);
+  std::sort(values.begin(), values.end());
+  const size_t n = values.size();
+  const double median = n % 2 == 1 ? static_cast<double>(values[n / 2])
+                                   : 0.5 * static_cast<double>(values[n / 2 - 1] + values[n / 2]);
+  return fixed(median, 1) + " (" + std::to_string(n) + "/" + std::to_string(runs) + " fixed)";
+}
+
+// One row of the table: several runs of one configuration.
+struct Row {
+  std::string source;
+  std::string sensor;
+  std::string noise;
+  size_t runs = 0;
+  RunScore total;
+  std::vector<size_t> scans_to_fix;
+  double cpu_ms = 0.0;
+  std::string unique;  // where the first unique observation is
+};
+
+std::vector<std::string> row_cells(const Row& r) {
+  const RunScore& t = r.total;
+  return {r.source,
+          r.sensor,
+          r.noise,
+          std::to_string(r.runs),
+          std::to_string(t.scans),
+          std::to_string(t.verified),
+          std::to_string(t.wrong),
+          percent(t.verified, t.scans),
+          r.unique.empty() ? percent(t.verified_after_unique, t.after_unique) : r.unique,
+          median_scans_to_fix(r.scans_to_fix, r.runs),
+          percent(t.ambiguous, t.scans),
+          t.nees_count == 0 ? "n/a" : fixed(t.nees_sum / static_cast<double>(t.nees_count), 2),
+          t.nees_count_all == 0 ? "n/a"
+                                : fixed(t.nees_sum_all / static_cast<double>(t.nees_count_all), 1),
+          t.scans == 0 ? "n/a" : fixed(t.hypotheses_sum / static_cast<double>(t.scans), 2),
+          t.scans == 0 ? "n/a" : fixed(r.cpu_ms / static_cast<double>(t.scans), 2)};
+}
+
+const std::vector<std::string> kRowHeaders = {"world / log",
+                                              "sensor",
+                                              "range noise",
+                                              "runs",
+                                              "scans",
+                                              "verified",
+                                              "wrong verified",
+                                              "coverage [%]",
+                                              "coverage after first unique observation [%]",
+                                              "median scans to first fix",
+                                              "AMBIGUOUS [%]",
+                                              "mean NEES (correct verified)",
+                                              "mean NEES (all verified)",
+                                              "mean hypotheses",
+                                              "CPU per scan [ms]"};
+
+// The figure's run: each of the best hypotheses' distance to the truth per scan, and
+// the verified pose's.
+std::string hypotheses_figure(const std::string& title, const std::vector<JudgedScan>& scans) {
+  LinePlot plot;
+  plot.title = title;
+  plot.x_label = "scan";
+  plot.y_label = "distance to the true pose [m] (log)";
+  plot.log_y = true;
+  const char* colors[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#9467bd"};
+  const double nan = std::nan("");
+  for (size_t k = 0; k < kFigureHypotheses; ++k) {
+    PlotSeries series{"hypothesis " + std::to_string(k + 1), colors[k], {}};
+    for (const JudgedScan& s : scans) {
+      const auto& h = s.result.hypotheses;
+      series.values.push_back(k < h.size() ? std::max(1e-3, std::hypot(h[k].pose.x - s.truth.x,
+                                                                       h[k].pose.y - s.truth.y))
+                                           : nan);
+    }
+    plot.series.push_back(std::move(series));
+  }
+  PlotSeries verified{"LOCALIZED pose", "#d62728", {}};
+  PlotSeries ambiguous{"AMBIGUOUS (at 1 mm)", "#7f7f7f", {}};
+  for (const JudgedScan& s : scans) {
+    const LocalizationResult& r = s.result;
+    verified.values.push_back(
+        r.status == LocalizationStatus::kLocalized && r.has_pose
+            ? std::max(1e-3, std::hypot(r.pose.x - s.truth.x, r.pose.y - s.truth.y))
+            : nan);
+    ambiguous.values.push_back(r.status == LocalizationStatus::kAmbiguous ? 1e-3 : nan);
+  }
+  plot.series.push_back(std::move(verified));
+  plot.series.push_back(std::move(ambiguous));
+  plot.width_px = 900.0;
+  return render_line_plot_svg(plot);
+}
+
+}  // namespace
+
+Result<IntegrityBenchSummary> run_integrity_bench(const IntegrityBenchOptions& options) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  const int seeds = options.seeds > 0 ? options.seeds : (options.quick ? 2 : 20);
+  const int starts = options.real_starts > 0 ? options.real_starts : (options.quick ? 2 : 20);
+  const size_t real_scans =
+      options.real_scans > 0 ? options.real_scans : (options.quick ? 30 : 150);
+  std::vector<World> worlds;
+  for (World& w : all_worlds()) {
+    if (options.worlds.empty() ||
+        std::find(options.worlds.begin(), options.worlds.end(), w.name) != options.worlds.end()) {
+      worlds.push_back(std::move(w));
+    }
+  }
+  for (const std::string& name : options.worlds) {
+    if (Result<World> w = world_by_name(name); !w.ok()) return make_error("--world: " + w.error());
+  }
+  std::error_code ec;
+  std::filesystem::create_directories(options.out_dir, ec);
+  if (ec) return make_error(options.out_dir.string() + ": cannot create: " + ec.message());
+  // Fail on a bad default before any work.
+  try {
+    (void)default_config(options.seed);
+  } catch (const std::exception& e) {
+    return make_error(std::string("default configuration: ") + e.what());
+  }
+
+  // Simulation: one task per world x sensor x noise x seed.
+  struct SimGroup {
+    const World* world;
+    std::string sensor;
+    double noise;
+    std::optional<size_t> unique_from;
+    SimulationConfig sim;
+  };
+  std::vector<SimGroup> groups;
+  for (const World& world : worlds) {
+    for (const std::string& sensor : kSensors) {
+      Result<LidarLayout> layout = lidar_layout_by_name(sensor);
+      if (!layout.ok()) return make_error(layout.error());
+      for (double noise : kNoisePercent) {
+        SimGroup g{&world, sensor, noise, first_unique_step(world, *layout), {}};
+        g.sim.workspace = world.map;
+        g.sim.layout = *layout;
+        g.sim.path = world_path_steps(world);
+        g.sim.pcl_percent = noise;
+        groups.push_back(std::move(g));
+      }
+    }
+  }
+  std::vector<RunSpec> specs;
+  std::vector<size_t> spec_group;
+  for (size_t gi = 0; gi < groups.size(); ++gi) {
+    for (int s = 0; s < seeds; ++s) {
+      specs.push_back({groups[gi].world->name, groups[gi].sensor, groups[gi].noise,
+                       options.seed * 1000003ULL + static_cast<uint64_t>(s), 0});
+      spec_group.push_back(gi);
+    }
+  }
+
+  // Real logs: loaded first (each builds its map from the corrected log).
+  std::vector<std::string> log_names =
+      options.logs.empty() ? std::vector<std::string>{"intel", "aces"} : options.logs;
+  std::vector<RealDataset> datasets;
+  std::string real_note;
+  if (options.real) {
+    for (const std::string& name : log_names) {
+      const RealDatasetSpec spec = real_dataset_spec(options.data_dir, name);
+      if (!std::filesystem::exists(spec.raw) || !std::filesystem::exists(spec.reference)) {
+        real_note += "Real log " + name + " skipped: " + spec.raw.string() + " or " +
+                     spec.reference.string() + " is absent. ";
+        continue;
+      }
+      Result<RealDataset> data = load_real_dataset(spec, RealLoadOptions{});
+      if (!data.ok()) return make_error(data.error());
+      datasets.push_back(std::move(data).value());
+    }
+  }
+  std::vector<std::vector<size_t>> real_starts(datasets.size());
+  for (size_t d = 0; d < datasets.size(); ++d) {
+    const size_t n = datasets[d].log.scans.size();
+    if (n <= real_scans) continue;
+    // Evenly spaced over the log, each leaving real_scans scans to run.
+    for (int k = 0; k < starts; ++k) {
+      real_starts[d].push_back(static_cast<size_t>(k) * (n - real_scans) /
+                               static_cast<size_t>(std::max(1, starts)));
+    }
+  }
+  size_t real_runs = 0;
+  for (const auto& s : real_starts) real_runs += s.size();
+
+  std::vector<RunOutcome> sim_out(specs.size());
+  std::vector<std::vector<RunOutcome>> real_out(datasets.size());
+  for (size_t d = 0; d < datasets.size(); ++d) real_out[d].resize(real_starts[d].size());
+
+  Progress progress("integrity", specs.size() + real_runs, options.progress,
+                    options.progress != nullptr && isatty(fileno(options.progress)) == 1);
+  std::mutex progress_mutex;
+  const auto tick = [&] {
+    std::lock_guard<std::mutex> lock(progress_mutex);
+    progress.tick();
+  };
+
+  std::vector<std::function<void()>> tasks;
+  for (size_t i = 0; i < specs.size(); ++i) {
+    tasks.push_back([&, i] {
+      const SimGroup& g = groups[spec_group[i]];
+      SimulationConfig sim = g.sim;
+      sim.seed = specs[i].seed;
+      Result<SimulationResult> made = run_simulation(sim);
+      if (!made.ok()) {
+        sim_out[i].error = made.error();
+        tick();
+        return;
+      }
+      const CarmenLog& log = made->log;
+      const std::vector<Pose2> deltas = odometry_deltas(log);
+      // The figure shows the first seed of each world with Pepper at 1 %.
+      const bool keep = specs[i].seed == specs.front().seed && g.sensor == kSensors.front() &&
+                        g.noise == kNoisePercent.front();
+      Result<RunOutcome> run = feed(
+          Map(g.world->map), default_config(specs[i].seed), log, deltas, 0, log.scans.size(),
+          [&log](size_t k) { return log.scans[k].true_pose; }, g.unique_from, WrongPoseTolerance{},
+          keep);
+      if (run.ok()) {
+        sim_out[i] = std::move(run).value();
+      } else {
+        sim_out[i].error = run.error();
+      }
+      tick();
+    });
+  }
+  const PoseTolerance real_tolerance;  // tools/lab/real: 0.5 m, 10 deg
+  const WrongPoseTolerance real_wrong{real_tolerance.translation_m, real_tolerance.rotation_rad};
+  for (size_t d = 0; d < datasets.size(); ++d) {
+    for (size_t k = 0; k < real_starts[d].size(); ++k) {
+      tasks.push_back([&, d, k] {
+        const RealDataset& data = datasets[d];
+        const size_t begin = real_starts[d][k];
+        Result<RunOutcome> run = feed(
+            Map(data.map), default_config(options.seed + k), data.log, data.odometry_deltas, begin,
+            begin + real_scans,
+            [&](size_t i) -> std::optional<Pose2> {
+              if (!reference_trusted(data, i, real_tolerance)) return std::nullopt;
+              return data.reference[i];
+            },
+            std::nullopt, real_wrong, false);
+        if (run.ok()) {
+          real_out[d][k] = std::move(run).value();
+        } else {
+          real_out[d][k].error = run.error();
+        }
+        tick();
+      });
+    }
+  }
+  run_parallel(tasks, options.jobs);
+  progress.finish();
+  for (const RunOutcome& o : sim_out) {
+    if (!o.error.empty()) return make_error(o.error);
+  }
+  for (const auto& outs : real_out) {
+    for (const RunOutcome& o : outs) {
+      if (!o.error.empty()) return make_error(o.error);
+    }
+  }
+
+  // Rows.
+  IntegrityBenchSummary summary;
+  std::vector<Row> rows;
+  ReportTable runs_table{"integrity_runs",
+                         {"world / log", "sensor", "range noise", "seed / start scan", "scans",
+                          "verified", "wrong verified", "AMBIGUOUS", "scans to first fix",
+                          "NEES sum (correct verified)", "NEES count"},
+                         {}};
+  for (size_t gi = 0; gi < groups.size(); ++gi) {
+    const SimGroup& g = groups[gi];
+    Row row{g.world->name,
+            g.sensor,
+            "+-" + fixed(g.noise, 0) + " %",
+            0,
+            {},
+            {},
+            0.0,
+            g.unique_from ? "" : "n/a (never unique)"};
+    for (size_t i = 0; i < specs.size(); ++i) {
+      if (spec_group[i] != gi) continue;
+      const RunOutcome& o = sim_out[i];
+      ++row.runs;
+      accumulate(row.total, o.score);
+      if (o.score.scans_to_fix) row.scans_to_fix.push_back(*o.score.scans_to_fix);
+      row.cpu_ms += o.cpu_ms;
+      runs_table.rows.push_back(
+          {row.source, row.sensor, row.noise, std::to_string(specs[i].seed),
+           std::to_string(o.score.scans), std::to_string(o.score.verified),
+           std::to_string(o.score.wrong), std::to_string(o.score.ambiguous),
+           o.score.scans_to_fix ? std::to_string(*o.score.scans_to_fix) : "none",
+           fixed(o.score.nees_sum, 3), std::to_string(o.score.nees_count)});
+    }
+    summary.sim_verified += row.total.verified;
+    summary.sim_wrong += row.total.wrong;
+    rows.push_back(std::move(row));
+  }
+  Row sim_total{"all worlds", "both", "both", 0, {}, {}, 0.0, ""};
+  for (const Row& r : rows) {
+    sim_total.runs += r.runs;
+    accumulate(sim_total.total, r.total);
+    sim_total.scans_to_fix.insert(sim_total.scans_to_fix.end(), r.scans_to_fix.begin(),
+                                  r.scans_to_fix.end());
+    sim_total.cpu_ms += r.cpu_ms;
+  }
+  if (!rows.empty()) rows.push_back(sim_total);
+  for (size_t d = 0; d < datasets.size(); ++d) {
+    Row row{datasets[d].name, "log", "real", 0, {}, {}, 0.0, "n/a (real log)"};
+    for (size_t k = 0; k < real_out[d].size(); ++k) {
+      const RunOutcome& o = real_out[d][k];
+      ++row.runs;
+      accumulate(row.total, o.score);
+      if (o.score.scans_to_fix) row.scans_to_fix.push_back(*o.score.scans_to_fix);
+      row.cpu_ms += o.cpu_ms;
+      runs_table.rows.push_back(
+          {row.source, row.sensor, row.noise, std::to_string(real_starts[d][k]),
+           std::to_string(o.score.scans), std::to_string(o.score.verified),
+           std::to_string(o.score.wrong), std::to_string(o.score.ambiguous),
+           o.score.scans_to_fix ? std::to_string(*o.score.scans_to_fix) : "none",
+           fixed(o.score.nees_sum, 3), std::to_string(o.score.nees_count)});
+    }
+    summary.real_verified += row.total.verified;
+    summary.real_wrong += row.total.wrong;
+    rows.push_back(std::move(row));
+  }
+  summary.wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+
+  // The report: what was run and how long it took, then the table.
+  ReportWriter report(options.out_dir);
+  report.heading(1, "Integrity: is a verified pose ever wrong? (default configuration)");
+  if (options.quick) {
+    report.paragraph(
+        "**--quick: indicative only.** A few seeds, starts and scans; the numbers below are "
+        "not the benchmark's.");
+  }
+  report.paragraph("Command: `" + options.command_line + "`  \nWall time: " +
+                   fixed(summary.wall_s, 1) + " s on " + std::to_string(std::max(1, options.jobs)) +
+                   " thread(s)  \nMachine: " + load_line() + " (at the end of the run)");
+  ReportTable table{"integrity", kRowHeaders, {}};
+  for (const Row& r : rows) table.rows.push_back(row_cells(r));
+  report.table(table);
+  report.paragraph(
+      "Simulation: " + std::to_string(seeds) +
+      " seeds per row; each run is the world's whole "
+      "path (`psoloc simulate --world NAME --lasers SENSOR --pcl NOISE --seed S`: the map is the "
+      "world, no corner perturbation, no odometry noise) through a fresh localizer with the "
+      "configuration `psoloc localize` uses without flags (seeded per run). A verified pose is a "
+      "LOCALIZED one; it is wrong beyond 15 cm or 15 deg. Coverage after the first unique "
+      "observation counts the scans from the first scan after which no look-alike of the world "
+      "(core/sim/world.h) explains the scans; the symmetric rectangle has none.");
+  report.paragraph(
+      "Real logs: " + std::to_string(starts) +
+      " global starts per log, evenly spaced along the "
+      "raw log, " +
+      std::to_string(real_scans) +
+      " scans fed from each start to a fresh localizer "
+      "(no initial pose). Poses are judged against the reference (tools/lab/real: GMapping "
+      "reference, odometry blend between its scans) only where it is trusted; wrong beyond "
+      "0.5 m or 10 deg. " +
+      real_note);
+  report.paragraph(
+      "NEES: e^T P^-1 e of each verified pose's covariance P against the truth (3 is right for "
+      "x, y, theta; the issue's target is a mean in [2, 4.5]). The first NEES column averages "
+      "the correct verified poses, the second every verified pose (a wrong one weighs its "
+      "metres in). On the real logs the reference's own error is in e. Scans to first fix: "
+      "scans fed up to and including the first LOCALIZED one, median over the runs that got "
+      "one. CPU: the localizer's process() thread CPU time per scan.");
+  for (size_t i = 0; i < specs.size(); ++i) {
+    if (sim_out[i].scans.empty()) continue;
+    const std::string title = specs[i].source + ", " + specs[i].sensor + ", +-" +
+                              fixed(specs[i].noise_percent, 0) + " %, seed " +
+                              std::to_string(specs[i].seed);
+    report.figure("hypotheses_" + specs[i].source + ".svg",
+                  "Hypotheses over time: " + title +
+                      " (each of the first four hypotheses' distance to the truth; the "
+                      "LOCALIZED pose's; AMBIGUOUS scans at the bottom)",
+                  hypotheses_figure(title, sim_out[i].scans));
+  }
+  report.heading(2, "Every run");
+  report.table(runs_table);
+  if (Status s = report.finish(); !s.ok()) return make_error(s.error());
+  summary.report_path = options.out_dir / "report.md";
+  return summary;
+}
+
+}  // namespace psoloc

@@ -1,0 +1,69 @@
+#include "tools/lab/integrity/integrity_score.h"
+
+#include <Eigen/Cholesky>
+#include <cmath>
+#include <limits>
+
+#include "core/geometry/angle.h"
+
+namespace psoloc {
+
+double nees(const Pose2& estimate, const PoseCovariance& covariance, const Pose2& truth) {
+  const Eigen::Vector3d e(estimate.x - truth.x, estimate.y - truth.y,
+                          angle_diff(estimate.theta, truth.theta));
+  const Eigen::LDLT<Eigen::Matrix3d> ldlt(covariance);
+  if (ldlt.info() != Eigen::Success || !(ldlt.vectorD().minCoeff() > 0.0)) {
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+  return e.dot(ldlt.solve(e));
+}
+
+RunScore score_run(const std::vector<JudgedScan>& scans, std::optional<size_t> unique_from,
+                   const WrongPoseTolerance& tolerance) {
+  RunScore score;
+  score.scans = scans.size();
+  for (size_t i = 0; i < scans.size(); ++i) {
+    const JudgedScan& s = scans[i];
+    const LocalizationResult& r = s.result;
+    score.hypotheses_sum += static_cast<double>(r.hypotheses.size());
+    if (r.status == LocalizationStatus::kAmbiguous) ++score.ambiguous;
+    const bool verified = r.status == LocalizationStatus::kLocalized && r.has_pose;
+    if (verified && !score.scans_to_fix) score.scans_to_fix = i + 1;
+    if (!s.judged) continue;
+    const bool after_unique = unique_from.has_value() && i >= *unique_from;
+    if (after_unique) ++score.after_unique;
+    if (!verified) continue;
+    ++score.verified;
+    if (after_unique) ++score.verified_after_unique;
+    const double dt = std::hypot(r.pose.x - s.truth.x, r.pose.y - s.truth.y);
+    const double dr = std::abs(angle_diff(r.pose.theta, s.truth.theta));
+    const bool wrong = dt > tolerance.translation_m || dr > tolerance.rotation_rad;
+    if (wrong) ++score.wrong;
+    if (!r.covariance) continue;
+    const double value = nees(r.pose, *r.covariance, s.truth);
+    if (!std::isfinite(value)) continue;
+    score.nees_sum_all += value;
+    ++score.nees_count_all;
+    if (!wrong) {
+      score.nees_sum += value;
+      ++score.nees_count;
+    }
+  }
+  return score;
+}
+
+void accumulate(RunScore& total, const RunScore& run) {
+  total.scans += run.scans;
+  total.verified += run.verified;
+  total.wrong += run.wrong;
+  total.ambiguous += run.ambiguous;
+  total.after_unique += run.after_unique;
+  total.verified_after_unique += run.verified_after_unique;
+  total.nees_sum += run.nees_sum;
+  total.nees_count += run.nees_count;
+  total.nees_sum_all += run.nees_sum_all;
+  total.nees_count_all += run.nees_count_all;
+  total.hypotheses_sum += run.hypotheses_sum;
+}
+
+}  // namespace psoloc
