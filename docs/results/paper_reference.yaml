@@ -182,6 +182,7 @@ values:
   # Section 3.3.4 and 3.3.3, real lab (not reproducible in simulation; for context).
   lab.qe.handheld: {value: 2.88, unit: "", ref: "Sec. 3.3.4 (handheld map)"}
   lab.qe.ransac: {value: 11.14, unit: "", ref: "Sec. 3.3.4 (ORB-SLAM2 + RANSAC map)"}
+  lab.ransac.corner_error_percent: {value: 15, unit: "%", ref: "Sec. 3.3.4 (RANSAC corner accuracy, likened to pcc)"}
   # Fig. 12 / Sec. 4: final fitness of both P1 runs after 160 iterations.
   fig12.final_fitness_low_m: {value: 0.132, unit: "m", ref: "Sec. 4 (Fig. 12)"}
   fig12.final_fitness_high_m: {value: 0.136, unit: "m", ref: "Sec. 4 (Fig. 12)"}

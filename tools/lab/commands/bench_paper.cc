@@ -29,6 +29,10 @@ void run_bench_paper(BenchPaperOptions& options) {
   if (!summary.ok()) throw CommandError(summary.error());
   std::printf("wrote %s (%zu files) in %.1f s wall, %.1f s CPU\n", summary->report_path.c_str(),
               summary->files.size(), summary->wall_s, summary->cpu_s);
+  if (summary->quick) {
+    std::printf("INDICATIVE ONLY: --quick, %d seeds per row and a subset of every sweep\n",
+                summary->seeds);
+  }
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
 
 #include "core/localize/make_localizer.h"
 #include "core/scan/beam_selection.h"
@@ -86,6 +87,19 @@ Result<TrialOutcome> run_p1_trial(const LocalizerConfig& config, uint64_t seed, 
     outcome.trapped = is_trapped(outcome.error);
   }
   return outcome;
+}
+
+// Why a P1 number (Q_eP1, LM %) differs from the paper's real-lab one, from the
+// run: trapped trials when there are any and psoloc is worse; the lab when psoloc
+// is better (a simulated room has none of the real lab's error sources).
+std::string difference_cause(double measured, double paper, int trapped, int trials,
+                             const std::string& unit) {
+  if (measured > paper && trapped > 0) {
+    return std::to_string(trapped) + " of " + std::to_string(trials) + " " + unit +
+           " end trapped (> 15 cm or > 15 deg off)";
+  }
+  if (measured < paper) return "the paper's number is real-lab data and psoloc's is simulated";
+  return "";
 }
 
 Spread spread(const std::vector<double>& values) {

@@ -5,6 +5,7 @@
 // pose P1. Both measure thread CPU time, since the machine is shared.
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "core/common/result.h"
@@ -55,6 +56,14 @@ struct TrialOutcome {
 Result<TrialOutcome> run_p1_trial(const LocalizerConfig& config, uint64_t seed,
                                   double pcl_percent = kP1LidarPercent,
                                   double pcc_percent = kP1CornerPercent);
+
+// Why a number of psoloc's differs from the paper's real-lab one, in one line from
+// the run: the trapped trials when there are any and psoloc is higher; the lab
+// when psoloc is lower (a simulated room lacks the real lab's error sources);
+// empty otherwise.
+// `unit` names what was counted ("trials", "poses").
+std::string difference_cause(double measured, double paper, int trapped, int trials,
+                             const std::string& unit = "trials");
 
 // CPU time of the calling thread, s.
 double thread_cpu_s();

@@ -31,6 +31,8 @@ struct PaperBenchSummary {
   std::vector<std::filesystem::path> files;  // everything written (CSV, SVG, report)
   double wall_s = 0.0;
   double cpu_s = 0.0;
+  int seeds = 0;       // trials per row, as run
+  bool quick = false;  // a --quick run: indicative only
 };
 
 // Fails, naming the cause, on a bad preset name, an unreadable reference file or an

@@ -9,6 +9,7 @@
 #include "core/eval/localization_metrics.h"
 #include "tools/lab/paper/bench_context.h"
 #include "tools/lab/paper/bench_runs.h"
+#include "tools/lab/report/verdict.h"
 #include "tools/psoloc/render/scene.h"
 #include "tools/psoloc/run/progress.h"
 
@@ -25,13 +26,19 @@ std::string cell_key(const Cell& c) {
   return "sim.qe.pcl" + fixed(c.pcl, 0) + "_pcc" + fixed(c.pcc, 0);
 }
 
-// Why a cell loses to the paper, in words with the run's own numbers: how much of
-// the pooled Q_e (Eq. 6) the trapped poses and the repeats carry, and how far off
+struct Explanation {
+  std::string cause;  // one line for the verdict; empty when the data name none
+  std::string text;   // the paragraph with the numbers
+};
+
+// Why a cell's Q_e (Eq. 6) is above the paper's, from the run's own numbers: how
+// much of the pooled Q_e the trapped poses and the repeats carry, and how far off
 // the trapped poses are (a wrong basin is metres off; a biased fit of the
 // corner-perturbed room is centimetres to decimetres off).
-std::string explain_loss(const Cell& cell, const std::string& preset,
-                         const std::vector<PoseError>& errors, const std::vector<int>& repeats) {
-  if (errors.empty()) return "";
+Explanation explain_difference(const Cell& cell, const std::string& preset,
+                               const std::vector<PoseError>& errors,
+                               const std::vector<int>& repeats) {
+  if (errors.empty()) return {};
   double total_share = 0.0;
   double trapped_share = 0.0;
   double repeat_share = 0.0;
@@ -55,40 +62,48 @@ std::string explain_loss(const Cell& cell, const std::string& preset,
   const WallMap walls = bundled_workspace();
   const auto [lo, hi] = walls.bounds();
   const double max_coord = std::max({std::abs(lo.x()), std::abs(lo.y()), hi.x(), hi.y()});
-  std::string text = preset + " at pcL " + fixed(cell.pcl, 0) + " % / pcc " + fixed(cell.pcc, 0) +
-                     " %: the repeats carry " + fixed(repeat_share / n, 2) +
-                     " of the pooled Q_e; the " + std::to_string(trapped) + " trapped poses (of " +
-                     std::to_string(errors.size()) + ") carry " + fixed(trapped_share / n, 2);
+  Explanation out;
+  out.text = preset + " at pcL " + fixed(cell.pcl, 0) + " % / pcc " + fixed(cell.pcc, 0) +
+             " %: the repeats carry " + fixed(repeat_share / n, 2) + " of the pooled Q_e; the " +
+             std::to_string(trapped) + " trapped poses (of " + std::to_string(errors.size()) +
+             ") carry " + fixed(trapped_share / n, 2);
   if (trapped > 0) {
-    text += ", and they are off by a mean " + fixed(trapped_cm / trapped, 1) + " cm (max " +
-            fixed(max_trapped_cm, 1) + " cm) and " + fixed(trapped_deg / trapped, 1) + " deg";
+    out.text += ", and they are off by a mean " + fixed(trapped_cm / trapped, 1) + " cm (max " +
+                fixed(max_trapped_cm, 1) + " cm) and " + fixed(trapped_deg / trapped, 1) + " deg";
   }
   // The cause follows from the numbers: when the trapped poses carry most of the
-  // pooled Q_e the optimizer (and its check) is to blame; otherwise the loss is the
+  // pooled Q_e the optimizer (and its check) is to blame; otherwise it is the
   // small, systematic misfit that Eq. (4) builds into every pose.
   if (trapped > 0 && trapped_share > 0.5 * total_share) {
-    text +=
-        ". Most of the loss is the trapped poses: the optimizer converged to a wrong basin "
-        "and the ALM check let the estimate through or ran out of reruns, so those poses are "
-        "metres off and dominate the mean.";
+    out.cause = std::to_string(trapped) + " of " + std::to_string(errors.size()) +
+                " poses are trapped in wrong basins and carry " + fixed(trapped_share / n, 2) +
+                " of Q_e";
+    out.text +=
+        ". Most of the difference is the trapped poses: the optimizer converged to a wrong "
+        "basin and the ALM check let the estimate through or ran out of reruns, so those poses "
+        "are metres off and dominate the mean.";
   } else {
-    text +=
+    const std::string shift = fixed(cell.pcc / 100.0 * max_coord * 100.0, 0);
+    out.cause = "Eq. (4) moves the corner farthest from our origin by up to " + shift +
+                " cm (the paper does not say where its origin is)";
+    out.text +=
         ". The trapped poses do not explain it: Eq. (4) moves each corner by up to pcc % of "
         "its own coordinates, here up to " +
-        fixed(cell.pcc / 100.0 * max_coord * 100.0, 0) +
+        shift +
         " cm at the corner farthest from the base frame (the lower-left corner of our "
         "reconstruction; the paper does not say where its origin is), so the best fit of the "
         "perturbed room to the unperturbed map is itself off by centimetres at every pose.";
   }
-  return text;
+  return out;
 }
 
 }  // namespace
 
-void run_simulation_grid(const BenchContext& context, ReportWriter& report) {
+void run_simulation_grid(BenchContext& context, ReportWriter& report) {
   std::vector<Cell> cells;
   if (context.options.quick) {
-    cells = {{5, 5}, {10, 10}};
+    // 1/1 too: the obstacle table's obstacle-free row is that cell.
+    cells = {{1, 1}, {5, 5}, {10, 10}};
   } else {
     for (const double pcl : {1.0, 5.0, 10.0}) {
       for (const double pcc : {1.0, 5.0, 10.0}) cells.push_back({pcl, pcc});
@@ -108,15 +123,17 @@ void run_simulation_grid(const BenchContext& context, ReportWriter& report) {
 
   ReportTable table{"sim_grid", {"pcL %", "pcc %", "paper Q_e"}, {}};
   for (const BenchPreset& p : context.presets) {
-    for (const char* h : {"|dx| cm", "|dy| cm", "|dw| deg", "repeated", "Q_e mean", "Q_e std",
-                          "Q_e min-max", "traps", "missing", "vs paper"}) {
+    for (const char* h : {"|dx| cm / |dy| cm / |dw| deg", "repeated", "Q_e mean",
+                          "Q_e std [min-max]", "traps", "missing", "vs paper"}) {
       table.headers.push_back(p.label + ": " + h);
     }
   }
-  std::vector<std::string> losses;
+  std::vector<std::string> explanations;
   Progress progress("sim grid", cells.size() * context.presets.size() * context.seeds,
                     context.options.progress);
   std::vector<PathRunOutcome> figure_runs(context.presets.size());
+  std::vector<std::vector<std::string>> summary_values(cells.size());
+  std::vector<std::vector<std::string>> summary_verdicts(cells.size());
   for (size_t c = 0; c < cells.size(); ++c) {
     const Cell& cell = cells[c];
     const double paper_qe = context.paper(cell_key(cell));
@@ -128,12 +145,9 @@ void run_simulation_grid(const BenchContext& context, ReportWriter& report) {
       std::vector<double> qe;
       int missing = 0;
       for (int s = 0; s < context.seeds; ++s) {
-        SimulationConfig sim;
-        sim.pcl_percent = cell.pcl;
-        sim.pcc_percent = cell.pcc;
-        sim.seed = context.trial_seed(1, c, static_cast<uint64_t>(s));
+        const SimulationConfig sim = context.path_simulation(cell.pcl, cell.pcc, s);
         LocalizerConfig config = context.presets[k].config;
-        config.seed = sim.seed + 17;
+        config.seed = BenchContext::path_localizer_seed(sim);
         Result<PathRunOutcome> run = run_path(config, sim);
         progress.tick();
         if (!run.ok()) {
@@ -148,23 +162,44 @@ void run_simulation_grid(const BenchContext& context, ReportWriter& report) {
       }
       const ErrorSummary total = summarize_errors(all_errors, all_repeats);
       const Spread q = spread(qe);
-      row.insert(row.end(),
-                 {fixed(total.mean_dx_cm, 2), fixed(total.mean_dy_cm, 2),
-                  fixed(total.mean_dtheta_deg, 2), fixed(total.mean_repeats, 2), fixed(q.mean, 2),
-                  fixed(q.stddev, 2), fixed(q.min, 2) + "-" + fixed(q.max, 2),
-                  std::to_string(total.traps) + "/" + std::to_string(total.count),
-                  std::to_string(missing), compare_to_paper(q.mean, paper_qe)});
-      if (compare_to_paper(q.mean, paper_qe) == "does NOT beat the paper") {
-        losses.push_back(explain_loss(cell, context.presets[k].label, all_errors, all_repeats));
+      const std::string label = context.presets[k].label;
+      const std::string key = label + "." + cell_key(cell);
+      context.measured[key] = q.mean;
+      context.measured[key + ".traps"] = total.traps;
+      context.measured[key + ".poses"] = total.count;
+      std::string verdict = "no paper value";
+      if (std::isfinite(paper_qe)) {
+        const double tolerance = reproduction_tolerance(paper_qe, 0.0);
+        const Explanation why = q.mean > paper_qe + tolerance
+                                    ? explain_difference(cell, label, all_errors, all_repeats)
+                                    : Explanation{};
+        verdict = reproduction_verdict(q.mean, paper_qe, tolerance, 2, why.cause);
+        if (!why.text.empty()) explanations.push_back(why.text);
+        summary_values[c].push_back(fixed(q.mean, 2) + " (" + std::to_string(total.traps) + "/" +
+                                    std::to_string(total.count) + " poses trapped)");
+        summary_verdicts[c].push_back(verdict);
       }
+      row.insert(row.end(),
+                 {fixed(total.mean_dx_cm, 2) + " / " + fixed(total.mean_dy_cm, 2) + " / " +
+                      fixed(total.mean_dtheta_deg, 2),
+                  fixed(total.mean_repeats, 2), fixed(q.mean, 2),
+                  fixed(q.stddev, 2) + " [" + fixed(q.min, 2) + "-" + fixed(q.max, 2) + "]",
+                  std::to_string(total.traps) + "/" + std::to_string(total.count),
+                  std::to_string(missing), verdict});
+    }
+    if (!summary_values[c].empty()) {
+      context.summary.push_back({50 + static_cast<int>(c),
+                                 "Q_e (Eq. 6), simulation, pcL " + fixed(cell.pcl, 0) +
+                                     " % / pcc " + fixed(cell.pcc, 0) + " % (Sec. 3.2)",
+                                 fixed(paper_qe, 2), summary_values[c], summary_verdicts[c]});
     }
     table.rows.push_back(row);
   }
   progress.finish();
   report.table(table);
-  if (!losses.empty()) {
-    std::string text = "**Where psoloc loses here, and why.** ";
-    for (const std::string& loss : losses) text += loss + " ";
+  if (!explanations.empty()) {
+    std::string text = "**Where psoloc's Q_e is above the paper's, and why.** ";
+    for (const std::string& e : explanations) text += e + " ";
     report.paragraph(text);
   }
 
@@ -173,12 +208,19 @@ void run_simulation_grid(const BenchContext& context, ReportWriter& report) {
     if (run.estimates.empty()) continue;
     Scene scene;
     scene.map = bundled_workspace();
-    scene.title = "pcL 5 %, pcc 5 %, first seed, " + context.presets[k].name +
-                  " preset: truth (green) and estimate (red)";
+    scene.title = "M1..M7 at pcL 5 %, pcc 5 %, first seed, " + context.presets[k].name +
+                  " preset: true and estimated footprints";
     for (size_t i = 0; i < run.estimates.size(); ++i) {
-      const std::string label = "M" + std::to_string(run.pose_index[i] + 1);
-      scene.robots.push_back({run.truths[i], kTruthColor, label});
-      scene.robots.push_back({run.estimates[i], kEstimateColor, ""});
+      // Appends only: GCC 12 warns (-Wrestrict, a false positive) on "x" + str chains.
+      std::string name = "M";
+      name.append(std::to_string(run.pose_index[i] + 1));
+      const PoseError e = pose_error(run.estimates[i], run.truths[i]);
+      scene.robots.push_back({run.truths[i], kTruthColor, name, "true pose", kTruthDash});
+      scene.robots.push_back({run.estimates[i], kEstimateColor, "", "estimate", kEstimateDash});
+      // The errors are centimetres, too small to see at this scale: written out.
+      scene.notes.push_back(name + ": " + fixed(100.0 * e.translation_m(), 1) + " cm, " +
+                            fixed(rad_to_deg(e.dtheta_rad), 1) + " deg" +
+                            (is_trapped(e) ? " (trapped)" : ""));
     }
     Result<std::string> svg = render_scene_svg(scene);
     if (svg.ok()) {

@@ -8,6 +8,7 @@
 #include "core/eval/localization_metrics.h"
 #include "tools/lab/paper/bench_context.h"
 #include "tools/lab/paper/bench_runs.h"
+#include "tools/lab/report/verdict.h"
 #include "tools/psoloc/run/progress.h"
 
 namespace psoloc {
@@ -18,9 +19,13 @@ namespace {
 struct PoseSums {
   std::vector<double> dx, dy, dw;
   std::vector<int> n;
+  int trapped = 0;
+  int total = 0;
   explicit PoseSums(size_t poses) : dx(poses), dy(poses), dw(poses), n(poses) {}
   void add(const PathRunOutcome& run) {
     for (size_t i = 0; i < run.errors.size(); ++i) {
+      ++total;
+      if (is_trapped(run.errors[i])) ++trapped;
       const size_t k = static_cast<size_t>(run.pose_index[i]);
       dx[k] += 100.0 * run.errors[i].dx_m;
       dy[k] += 100.0 * run.errors[i].dy_m;
@@ -35,7 +40,7 @@ struct PoseSums {
 
 }  // namespace
 
-void run_odometry_comparison(const BenchContext& context, ReportWriter& report) {
+void run_odometry_comparison(BenchContext& context, ReportWriter& report) {
   const size_t poses = bundled_m_poses().size();
   report.heading(2, "4. Odometry vs. PSO-ALM along M1..M7 (Table 4)");
   report.paragraph(
@@ -52,7 +57,7 @@ void run_odometry_comparison(const BenchContext& context, ReportWriter& report) 
                      "paper PSO-ALM |dy| cm", "paper PSO-ALM |dw| deg"},
                     {}};
   for (const BenchPreset& p : context.presets) {
-    for (const char* h : {"|dx| cm", "|dy| cm", "|dw| deg", "vs paper"}) {
+    for (const char* h : {"|dx| cm", "|dy| cm", "|dw| deg", "vs paper (|dx| + |dy| + |dw|)"}) {
       table.headers.push_back(p.label + " PSO-ALM: " + h);
     }
   }
@@ -92,6 +97,14 @@ void run_odometry_comparison(const BenchContext& context, ReportWriter& report) 
                          int decimals) {
     return context.paper_cell("table4." + who + "." + pose + "." + field, decimals);
   };
+  SummaryRow summary{
+      40,
+      "Table 4: PSO-ALM mean |dx| + |dy| + |dw| along M1..M7 (cm + cm + deg)",
+      fixed(context.paper("table4.pso_alm.avg.dx_cm") + context.paper("table4.pso_alm.avg.dy_cm") +
+                context.paper("table4.pso_alm.avg.dw_deg"),
+            2),
+      {},
+      {}};
   for (size_t row_index = 0; row_index <= poses; ++row_index) {
     const bool average = row_index == poses;
     const std::string pose = average ? "avg" : "m" + std::to_string(row_index + 1);
@@ -121,18 +134,31 @@ void run_odometry_comparison(const BenchContext& context, ReportWriter& report) 
     const double paper_sum = context.paper("table4.pso_alm." + pose + ".dx_cm") +
                              context.paper("table4.pso_alm." + pose + ".dy_cm") +
                              context.paper("table4.pso_alm." + pose + ".dw_deg");
-    for (const PoseSums& sums : localized) {
+    for (size_t k = 0; k < localized.size(); ++k) {
+      const PoseSums& sums = localized[k];
       double sum = 0.0;
       for (int f = 0; f < 3; ++f) {
         const double v = measured(sums, f);
         sum += v;
         row.push_back(fixed(v, 2));
       }
-      row.push_back(compare_to_paper(sum, paper_sum));
+      const std::string verdict = reproduction_verdict(
+          sum, paper_sum, reproduction_tolerance(paper_sum, 0.0), 2,
+          difference_cause(sum, paper_sum, average ? sums.trapped : 0, sums.total, "poses"));
+      row.push_back(verdict);
+      if (average) {
+        // Appends only: GCC 12 warns (-Wrestrict, a false positive) on "x" + str chains.
+        std::string value = fixed(sum, 2);
+        value.append(" (").append(std::to_string(sums.trapped)).append("/");
+        value.append(std::to_string(sums.total)).append(" poses trapped)");
+        summary.values.push_back(value);
+        summary.verdicts.push_back(verdict);
+      }
     }
     table.rows.push_back(row);
   }
   report.table(table);
+  context.summary.push_back(summary);
 }
 
 }  // namespace psoloc

@@ -7,6 +7,7 @@
 
 #include "tools/lab/paper/bench_context.h"
 #include "tools/lab/paper/bench_runs.h"
+#include "tools/lab/report/verdict.h"
 #include "tools/psoloc/run/progress.h"
 
 namespace psoloc {
@@ -17,7 +18,7 @@ bool has_twin_gate(const LocalizerConfig& config) { return config.alm.pair_fitne
 
 }  // namespace
 
-void run_optimizer_comparison(const BenchContext& context, ReportWriter& report) {
+void run_optimizer_comparison(BenchContext& context, ReportWriter& report) {
   struct Variant {
     const char* label;
     const char* key;
@@ -50,8 +51,8 @@ void run_optimizer_comparison(const BenchContext& context, ReportWriter& report)
   ReportTable table{
       "table5_optimizers", {"OA", "paper LM %", "paper best dx/dy/dw", "paper t_o s"}, {}};
   for (const BenchPreset& p : context.presets) {
-    for (const char* h : {"LM %", "unverified", "best |dx| cm", "best |dy| cm", "best |dw| deg",
-                          "CPU s min", "CPU s max", "vs paper (LM %)"}) {
+    for (const char* h : {"LM %", "unverified", "best |dx| cm / |dy| cm / |dw| deg",
+                          "CPU s min-max", "vs paper (LM %)"}) {
       table.headers.push_back(p.label + ": " + h);
     }
     if (has_twin_gate(p.config)) table.headers.push_back(p.label + ": LM % without twin gate");
@@ -67,11 +68,17 @@ void run_optimizer_comparison(const BenchContext& context, ReportWriter& report)
                                         context.paper_cell(key + ".best_dw_deg", 1),
                                     context.paper_cell(key + ".time_min_s", 1) + "-" +
                                         context.paper_cell(key + ".time_max_s", 1)};
+    SummaryRow summary{10 + static_cast<int>(v),
+                       std::string("Table 5: ") + variant.label + " local minima at P1 (LM %)",
+                       context.paper_cell(key + ".lm_percent", 1),
+                       {},
+                       {}};
     for (const BenchPreset& preset : context.presets) {
       LocalizerConfig config = preset.config;
       config.optimizer.kind = variant.kind;
       config.alm.enabled = variant.alm;
       int trapped = 0;
+      int trapped_verified = 0;
       int unverified = 0;
       std::vector<double> cpu;
       std::optional<PoseError> best;
@@ -81,6 +88,7 @@ void run_optimizer_comparison(const BenchContext& context, ReportWriter& report)
         progress.tick();
         if (!trial.ok()) continue;
         if (trial->trapped) ++trapped;
+        if (trial->trapped && trial->verified) ++trapped_verified;
         if (!trial->verified) ++unverified;
         cpu.push_back(trial->cpu_s);
         if (trial->has_pose && (!best || trial->error.translation_m() < best->translation_m())) {
@@ -89,12 +97,29 @@ void run_optimizer_comparison(const BenchContext& context, ReportWriter& report)
       }
       const double lm = 100.0 * trapped / std::max(1, trials);
       const Spread t = spread(cpu);
-      row.insert(
-          row.end(),
-          {fixed(lm, 1), std::to_string(unverified), best ? fixed(100.0 * best->dx_m, 2) : "n/a",
-           best ? fixed(100.0 * best->dy_m, 2) : "n/a",
-           best ? fixed(rad_to_deg(best->dtheta_rad), 2) : "n/a", fixed(t.min, 3), fixed(t.max, 3),
-           compare_to_paper(lm, context.paper(key + ".lm_percent"))});
+      const double paper_lm = context.paper(key + ".lm_percent");
+      // One trial's share is the finest step a rate over `trials` can take; at most
+      // 10 points (one of the paper's 10 trials), so a run of few trials cannot call
+      // 100 % "reproduced" against 0 %.
+      const double tolerance =
+          reproduction_tolerance(paper_lm, std::min(10.0, 100.0 / std::max(1, trials)));
+      std::string cause;
+      if (lm > paper_lm && variant.alm && trapped_verified > 0) {
+        cause = "the ALM check verified " + std::to_string(trapped_verified) + " of the " +
+                std::to_string(trapped) + " trapped trials (a wrong pose passed)";
+      } else if (lm < paper_lm) {
+        cause = difference_cause(lm, paper_lm, trapped, trials);
+      }
+      const std::string verdict = reproduction_verdict(lm, paper_lm, tolerance, 1, cause);
+      row.insert(row.end(),
+                 {fixed(lm, 1), std::to_string(unverified),
+                  best ? fixed(100.0 * best->dx_m, 2) + " / " + fixed(100.0 * best->dy_m, 2) +
+                             " / " + fixed(rad_to_deg(best->dtheta_rad), 2)
+                       : "n/a",
+                  fixed(t.min, 3) + "-" + fixed(t.max, 3), verdict});
+      summary.values.push_back(fixed(lm, 1) + " (" + std::to_string(trapped) + "/" +
+                               std::to_string(trials) + " trials)");
+      summary.verdicts.push_back(verdict);
       if (has_twin_gate(preset.config)) {
         // The same trials with the gate and pooling off and Table 1's 20 repeats:
         // what the gate buys, measured in this run.
@@ -116,6 +141,8 @@ void run_optimizer_comparison(const BenchContext& context, ReportWriter& report)
       }
     }
     table.rows.push_back(row);
+    // The summary keeps PSO and PSO-ALM (the paper's method and its baseline).
+    if (variant.kind == OptimizerKind::kPso) context.summary.push_back(summary);
   }
   progress.finish();
   report.table(table);

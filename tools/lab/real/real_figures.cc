@@ -5,57 +5,51 @@
 
 #include "core/eval/localization_metrics.h"
 #include "tools/psoloc/render/line_plot.h"
+#include "tools/psoloc/render/plot_style.h"
 #include "tools/psoloc/render/scene.h"
-#include "tools/psoloc/render/svg_canvas.h"
 
 namespace psoloc {
 namespace {
 
-const char* run_color(RealMethod method) {
+// One palette slot per method, so a method looks the same in every figure.
+SeriesStyle run_style(RealMethod method) {
   switch (method) {
     case RealMethod::kPsoAlm:
-      return kEstimateColor;
+      return {kEstimateColor, kEstimateDash, MarkerShape::kCircle};
     case RealMethod::kMcl:
-      return "#1f5fd6";
+      return series_style(1);
     case RealMethod::kHybrid:
-      return "#b8860b";
+      return series_style(3);
   }
-  return "#000000";
+  return series_style(6);
 }
 
-// A path as polylines, broken where consecutive points jump (> max_step_m) or
-// where a point is missing.
-void draw_path(SvgCanvas& canvas, const std::vector<std::optional<Eigen::Vector2d>>& points,
-               const std::string& color, double width_px, double max_step_m) {
-  std::vector<Eigen::Vector2d> piece;
-  const auto flush = [&] {
-    canvas.polyline(piece, color, width_px);
-    piece.clear();
-  };
+// A path as pieces, broken where a point is missing (no verified pose).
+void add_path(Scene& scene, const std::vector<std::optional<Eigen::Vector2d>>& points,
+              const SeriesStyle& style, double width_px, const std::string& legend) {
+  ScenePath piece{{}, style.color, style.dash, width_px, 1.0, legend};
   for (const std::optional<Eigen::Vector2d>& p : points) {
-    if (!p || (!piece.empty() && (*p - piece.back()).norm() > max_step_m)) flush();
-    if (p) piece.push_back(*p);
+    if (!p) {
+      if (piece.points.size() >= 2) scene.paths.push_back(piece);
+      piece.points.clear();
+      continue;
+    }
+    piece.points.push_back(*p);
   }
-  flush();
+  if (piece.points.size() >= 2) scene.paths.push_back(piece);
 }
 
 }  // namespace
 
 Result<std::string> trajectory_figure_svg(const RealDataset& data,
                                           const std::vector<TrackingRun>& runs) {
-  const OccupancyGrid& grid = data.map;
-  const auto [lo, hi] = grid.bounds();
-  const double ppm = 900.0 / std::max(hi.x() - lo.x(), hi.y() - lo.y());
-  SvgCanvas canvas(lo, hi, ppm, 30.0);
-  Result<std::vector<uint8_t>> png = occupancy_grid_png(grid);
-  if (!png.ok()) return make_error(png.error());
-  canvas.png_image(grid.origin, grid.width * grid.resolution_m, grid.height * grid.resolution_m,
-                   *png);
+  Scene scene;
+  scene.map = data.map;
+  scene.title = data.name + ": the reference path and each method's verified poses";
   std::vector<std::optional<Eigen::Vector2d>> reference;
   for (const Pose2& p : data.reference) reference.emplace_back(p.translation());
-  draw_path(canvas, reference, kTruthColor, 2.5, 1.0);
-  double legend_y = 18.0;
-  canvas.text_px(10.0, legend_y, data.name + ": reference (GMapping, green)", 13.0, kTruthColor);
+  add_path(scene, reference, {kTruthColor, kTruthDash, MarkerShape::kCircle}, 2.5,
+           "reference (GMapping-corrected)");
   for (const TrackingRun& run : runs) {
     std::vector<std::optional<Eigen::Vector2d>> path;
     for (const ScanRecord& s : run.scans) {
@@ -65,25 +59,23 @@ Result<std::string> trajectory_figure_svg(const RealDataset& data,
         path.emplace_back(std::nullopt);
       }
     }
-    draw_path(canvas, path, run_color(run.method), 1.2, 1.0);
-    legend_y += 16.0;
-    canvas.text_px(10.0, legend_y, to_string(run.method) + " verified poses", 13.0,
-                   run_color(run.method));
+    add_path(scene, path, run_style(run.method), 1.2, to_string(run.method) + " verified poses");
   }
-  return canvas.str();
+  return render_scene_svg(scene);
 }
 
 std::string error_figure_svg(const RealDataset& data, const std::vector<TrackingRun>& runs) {
   LinePlot plot;
   plot.title = data.name + ": translational error at the referenced scans";
   plot.x_label = "referenced scan (in log order)";
-  plot.y_label = "|p - p_ref| [m]";
+  plot.y_label = "|p - p_ref| [m] (log scale)";
   plot.log_y = true;
   plot.width_px = 900.0;
   for (const TrackingRun& run : runs) {
     PlotSeries series;
     series.label = to_string(run.method);
-    series.color = run_color(run.method);
+    series.color = run_style(run.method).color;
+    series.dash = run_style(run.method).dash;
     for (size_t i = 0; i < run.scans.size(); ++i) {
       if (!data.referenced[i]) continue;
       const ScanRecord& s = run.scans[i];

@@ -41,89 +41,104 @@ void ReportWriter::heading(int level, const std::string& text) {
 
 void ReportWriter::paragraph(const std::string& text) { markdown_ += text + "\n\n"; }
 
-void ReportWriter::losses_section(const std::string& heading_text) {
-  heading(2, heading_text);
-  if (losses_.empty()) {
-    paragraph("No row of any table loses to the paper.");
-    return;
-  }
-  std::vector<std::string> columns;
-  for (const Loss& loss : losses_) {
-    if (std::find(columns.begin(), columns.end(), loss.column) == columns.end()) {
-      columns.push_back(loss.column);
-    }
-  }
-  std::string text;
-  for (const std::string& column : columns) {
-    int count = 0;
-    std::string items;
-    std::string last_table;
-    for (const Loss& loss : losses_) {
-      if (loss.column != column) continue;
-      ++count;
-      if (loss.table != last_table) {
-        items.append(last_table.empty() ? "" : "; ").append(loss.table).append(": ");
-        last_table = loss.table;
-      } else {
-        items.append(", ");
-      }
-      // A row's key cells are joined with commas, so each row is bracketed.
-      if (loss.row.empty()) {
-        items.append(loss.what);
-      } else {
-        items.append("(").append(loss.row).append(")");
-      }
-    }
-    text.append("- **").append(column).append("** does NOT beat the paper in ");
-    text.append(std::to_string(count)).append(count == 1 ? " row: " : " rows: ");
-    text.append(items).append(".\n");
-  }
-  paragraph(text);
-}
+namespace {
 
-void ReportWriter::table(const ReportTable& table) {
-  for (size_t h = 0; h < table.headers.size(); ++h) {
-    const std::string& header = table.headers[h];
-    const size_t colon = header.find(':');
-    if (colon == std::string::npos || header.find("vs paper", colon) == std::string::npos) continue;
-    for (const std::vector<std::string>& row : table.rows) {
-      if (h >= row.size() || row[h] != "does NOT beat the paper") continue;
-      // Key cells: the leading columns before the first "paper ..." or preset column.
-      std::string key;
-      for (size_t i = 0; i < row.size() && i < table.headers.size(); ++i) {
-        const std::string& name = table.headers[i];
-        if (name.rfind("paper", 0) == 0 || name.find(':') != std::string::npos) break;
-        key.append(key.empty() ? "" : ", ").append(name).append(" ").append(row[i]);
-      }
-      losses_.push_back({header.substr(0, colon), table.name, key, header.substr(colon + 2)});
-    }
-  }
-  // Appends only: GCC 12 warns (-Wrestrict, a false positive) on "x" + str chains.
-  const auto add_row = [](const std::vector<std::string>& cells, size_t columns, std::string& md,
-                          std::string& csv) {
+std::string placeholder_text(const std::string& key) { return "<!-- psoloc:fill " + key + " -->"; }
+
+void markdown_rows(const std::vector<std::string>& headers,
+                   const std::vector<std::vector<std::string>>& rows,
+                   const std::vector<size_t>& columns, std::string& md) {
+  const auto add = [&](const std::vector<std::string>& cells) {
     md.append("|");
-    for (size_t i = 0; i < columns; ++i) {
-      const std::string cell = i < cells.size() ? cells[i] : std::string();
-      md.append(" ").append(markdown_cell(cell)).append(" |");
-      if (i > 0) csv.append(",");
-      csv.append(csv_field(cell));
+    for (const size_t i : columns) {
+      md.append(" ")
+          .append(markdown_cell(i < cells.size() ? cells[i] : std::string()))
+          .append(" |");
     }
     md.append("\n");
+  };
+  add(headers);
+  md.append("|");
+  for (size_t i = 0; i < columns.size(); ++i) md.append(" --- |");
+  md.append("\n");
+  for (const auto& row : rows) add(row);
+}
+
+}  // namespace
+
+std::string ReportWriter::table_markdown(const ReportTable& table) {
+  // Appends only: GCC 12 warns (-Wrestrict, a false positive) on "x" + str chains.
+  const size_t columns = table.headers.size();
+  std::string csv;
+  const auto add_csv = [&](const std::vector<std::string>& cells) {
+    for (size_t i = 0; i < columns; ++i) {
+      if (i > 0) csv.append(",");
+      csv.append(csv_field(i < cells.size() ? cells[i] : std::string()));
+    }
     csv.append("\n");
   };
-  const size_t columns = table.headers.size();
-  std::string md;
-  std::string csv;
-  add_row(table.headers, columns, md, csv);
-  md.append("|");
-  for (size_t i = 0; i < columns; ++i) md.append(" --- |");
-  md.append("\n");
-  for (const auto& row : table.rows) add_row(row, columns, md, csv);
-  markdown_.append(md).append("\nCSV: [").append(table.name).append(".csv](");
-  markdown_.append(table.name).append(".csv)\n\n");
+  add_csv(table.headers);
+  for (const auto& row : table.rows) add_csv(row);
   if (Status s = write_text(out_dir_ / (table.name + ".csv"), csv); !s.ok()) {
     errors_.push_back(s.error());
   }
+
+  std::string md;
+  if (columns <= kMaxMarkdownColumns) {
+    std::vector<size_t> all(columns);
+    for (size_t i = 0; i < columns; ++i) all[i] = i;
+    markdown_rows(table.headers, table.rows, all, md);
+  } else {
+    std::vector<size_t> keys;
+    std::vector<size_t> shared;
+    std::vector<std::string> groups;
+    std::map<std::string, std::vector<size_t>> grouped;
+    bool in_keys = true;
+    for (size_t i = 0; i < columns; ++i) {
+      const std::string& h = table.headers[i];
+      const size_t colon = h.find(": ");
+      if (colon == std::string::npos) {
+        if (h.rfind("paper", 0) == 0) in_keys = false;
+        (in_keys ? keys : shared).push_back(i);
+        continue;
+      }
+      in_keys = false;
+      const std::string group = h.substr(0, colon);
+      if (grouped.find(group) == grouped.end()) groups.push_back(group);
+      grouped[group].push_back(i);
+    }
+    std::vector<std::string> headers = table.headers;
+    for (auto& h : headers) {
+      if (const size_t colon = h.find(": "); colon != std::string::npos) h = h.substr(colon + 2);
+    }
+    if (!shared.empty()) {
+      std::vector<size_t> cols = keys;
+      cols.insert(cols.end(), shared.begin(), shared.end());
+      md.append("**The paper and the shared columns**\n\n");
+      markdown_rows(headers, table.rows, cols, md);
+      md.append("\n");
+    }
+    for (const std::string& group : groups) {
+      std::vector<size_t> cols = keys;
+      cols.insert(cols.end(), grouped[group].begin(), grouped[group].end());
+      md.append("**").append(group).append("**\n\n");
+      markdown_rows(headers, table.rows, cols, md);
+      md.append("\n");
+    }
+  }
+  md.append("\nCSV (all columns): [").append(table.name).append(".csv](");
+  md.append(table.name).append(".csv)\n\n");
+  return md;
+}
+
+void ReportWriter::table(const ReportTable& table) { markdown_.append(table_markdown(table)); }
+
+void ReportWriter::placeholder(const std::string& key) {
+  markdown_ += placeholder_text(key) + "\n\n";
+}
+
+void ReportWriter::fill(const std::string& key, const std::string& markdown) {
+  fills_[key] = markdown;
 }
 
 void ReportWriter::figure(const std::string& file_name, const std::string& caption,
@@ -134,7 +149,18 @@ void ReportWriter::figure(const std::string& file_name, const std::string& capti
 
 Status ReportWriter::finish() {
   if (!errors_.empty()) return make_error(errors_.front());
-  return write_text(out_dir_ / "report.md", markdown_);
+  std::string text = markdown_;
+  for (size_t at = text.find("<!-- psoloc:fill "); at != std::string::npos;
+       at = text.find("<!-- psoloc:fill ", at)) {
+    const size_t end = text.find(" -->", at);
+    const std::string key = text.substr(at + 17, end - at - 17);
+    const auto it = fills_.find(key);
+    if (it == fills_.end())
+      return make_error("report.md: the placeholder '" + key + "' was never filled");
+    text.replace(at, end + 4 - at, it->second);
+    at += it->second.size();
+  }
+  return write_text(out_dir_ / "report.md", text);
 }
 
 std::string fixed(double value, int decimals) {
@@ -152,12 +178,6 @@ std::string csv_field(const std::string& text) {
     quoted += c;
   }
   return quoted + "\"";
-}
-
-std::string compare_to_paper(double measured, double paper, double tolerance) {
-  if (!std::isfinite(measured) || !std::isfinite(paper)) return "no comparison";
-  if (std::abs(measured - paper) <= tolerance) return "ties the paper";
-  return measured < paper ? "beats the paper" : "does NOT beat the paper";
 }
 
 }  // namespace psoloc

@@ -3,9 +3,12 @@
 // Reading an estimate back for rendering: from a TUM trajectory (`psoloc localize
 // --out`) by timestamp, or from a run report CSV (`--report`) by scan index.
 
+#include <Eigen/Core>
 #include <cstddef>
 #include <filesystem>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "core/common/result.h"
 #include "core/geometry/pose2.h"
@@ -19,5 +22,20 @@ Result<std::optional<Pose2>> find_tum_pose(const std::filesystem::path& path, do
 
 // The row with scan == scan_index and has_pose == 1; nullopt when there is none.
 Result<std::optional<Pose2>> find_report_pose(const std::filesystem::path& path, size_t scan_index);
+
+// One row of a run report CSV (`psoloc localize --report`).
+struct ReportRow {
+  size_t scan = 0;
+  std::string status;  // LOCALIZED, UNVERIFIED, AMBIGUOUS, ...
+  bool has_pose = false;
+  Pose2 pose;
+  int hypotheses = 0;                    // 0 when the report has no such column
+  std::optional<Eigen::Vector3d> sigma;  // 1-sigma x (m), y (m), theta (rad), when present
+};
+
+// Every row of a run report. Needs the columns scan, status, has_pose, x, y and
+// theta; hypotheses and sigma_x/sigma_y/sigma_theta are read when present (an
+// empty sigma cell = no covariance for that scan). Errors name the file and line.
+Result<std::vector<ReportRow>> read_report_rows(const std::filesystem::path& path);
 
 }  // namespace psoloc

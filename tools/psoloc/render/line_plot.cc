@@ -2,10 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 
+#include "tools/psoloc/render/axes.h"
+#include "tools/psoloc/render/legend.h"
+#include "tools/psoloc/render/plot_style.h"
 #include "tools/psoloc/render/svg_canvas.h"
+#include "tools/psoloc/render/ticks.h"
 
 namespace psoloc {
 
@@ -13,23 +16,43 @@ namespace {
 
 bool usable(double v, bool log_y) { return std::isfinite(v) && (!log_y || v > 0.0); }
 
-std::string tick_text(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.3g", v);
-  return buffer;
+// The nearest 1-2-5 value at or below (up = false) or at or above v > 0.
+double round_125(double v, bool up) {
+  const double decade = std::pow(10.0, std::floor(std::log10(v)));
+  const double candidates[] = {decade, 2.0 * decade, 5.0 * decade, 10.0 * decade};
+  if (up) {
+    for (const double c : candidates) {
+      if (c >= v * (1.0 - 1e-12)) return c;
+    }
+    return 10.0 * decade;
+  }
+  double best = decade;
+  for (const double c : candidates) {
+    if (c <= v * (1.0 + 1e-12)) best = c;
+  }
+  return best;
 }
 
 }  // namespace
 
 std::string render_line_plot_svg(const LinePlot& plot) {
-  constexpr double kLeft = 70.0;
-  constexpr double kRight = 20.0;
-  constexpr double kTop = 40.0;
-  constexpr double kBottom = 50.0;
-  const double w = plot.width_px;
-  const double h = plot.height_px;
-  const double plot_w = w - kLeft - kRight;
-  const double plot_h = h - kTop - kBottom;
+  std::vector<LegendEntry> legend;
+  std::vector<SeriesStyle> styles;
+  for (size_t k = 0; k < plot.series.size(); ++k) {
+    SeriesStyle style = series_style(k);
+    if (!plot.series[k].color.empty()) style.color = plot.series[k].color;
+    if (plot.series[k].dash) style.dash = *plot.series[k].dash;
+    styles.push_back(style);
+    legend.push_back({plot.series[k].label, LegendSymbol::kLine, style.color, style.dash});
+  }
+  double side_w = legend_width_px(legend);
+  for (const std::string& note : plot.notes) {
+    side_w = std::max(side_w, text_width_px(note, kLegendFontPx));
+  }
+  const Margins margins{70.0, 40.0, side_w + 30.0, 50.0};
+  const double plot_w = std::max(100.0, plot.width_px - 70.0 - 30.0);
+  const double plot_h = std::max(100.0, plot.height_px - 40.0 - 50.0);
+  SvgCanvas canvas({0.0, 0.0}, {plot_w, plot_h}, 1.0, margins);
 
   double y_min = std::numeric_limits<double>::infinity();
   double y_max = -std::numeric_limits<double>::infinity();
@@ -38,77 +61,101 @@ std::string render_line_plot_svg(const LinePlot& plot) {
     x_max = std::max(x_max, s.values.size());
     for (const double v : s.values) {
       if (!usable(v, plot.log_y)) continue;
-      const double y = plot.log_y ? std::log10(v) : v;
-      y_min = std::min(y_min, y);
-      y_max = std::max(y_max, y);
+      y_min = std::min(y_min, v);
+      y_max = std::max(y_max, v);
     }
   }
   if (!std::isfinite(y_min)) {
-    y_min = 0.0;
+    y_min = plot.log_y ? 0.1 : 0.0;
     y_max = 1.0;
   }
-  if (y_max - y_min < 1e-12) {
-    y_min -= 0.5;
-    y_max += 0.5;
+  std::vector<double> y_ticks;
+  double y_step = 0.0;
+  if (plot.log_y) {
+    // The axis runs from a round value (1, 2 or 5 x 10^k) below the data to one
+    // above it, so both ends carry a tick.
+    y_min = round_125(y_min, false);
+    y_max = round_125(y_max, true);
+    if (y_max <= y_min) y_max = round_125(y_min * 1.01, true);
+    if (std::log10(y_max / y_min) >= 3.0) {
+      // log_ticks keeps only the powers of ten there: end on them.
+      y_min = std::pow(10.0, std::floor(std::log10(y_min) + 1e-12));
+      y_max = std::pow(10.0, std::ceil(std::log10(y_max) - 1e-12));
+    }
+    y_ticks = log_ticks(y_min, y_max);
+  } else {
+    if (y_max - y_min < 1e-12) {
+      y_min -= 0.5;
+      y_max += 0.5;
+    }
+    y_step = nice_step(y_min, y_max, 5);
+    y_min = std::floor(y_min / y_step) * y_step;
+    y_max = std::ceil(y_max / y_step) * y_step;
+    y_ticks = nice_ticks(y_min, y_max, 5);
   }
-  const auto sx = [&](double x) {
-    return kLeft + plot_w * (x - 1.0) / std::max(1.0, static_cast<double>(x_max) - 1.0);
+  const double t_min = plot.log_y ? std::log10(y_min) : y_min;
+  const double t_max = plot.log_y ? std::log10(y_max) : y_max;
+  const double left = canvas.plot_left_px();
+  const double top = canvas.plot_top_px();
+  const double x_hi = static_cast<double>(std::max<size_t>(x_max, 2));
+  const auto sx = [&](double x) { return left + plot_w * x / x_hi; };
+  const auto sy = [&](double v) {
+    const double t = plot.log_y ? std::log10(v) : v;
+    return top + plot_h * (t_max - t) / (t_max - t_min);
   };
-  const auto sy = [&](double y) { return kTop + plot_h * (y_max - y) / (y_max - y_min); };
 
-  std::string body;
-  body +=
-      "<rect x=\"0\" y=\"0\" width=\"" + px(w) + "\" height=\"" + px(h) + "\" fill=\"white\"/>\n";
-  body += "<text x=\"" + px(w / 2) +
-          "\" y=\"22\" text-anchor=\"middle\" font-family=\"sans-serif\" font-size=\"15\">" +
-          svg_escape(plot.title) + "</text>\n";
-  // Axes and ticks.
-  body += "<line x1=\"" + px(kLeft) + "\" y1=\"" + px(kTop + plot_h) + "\" x2=\"" +
-          px(kLeft + plot_w) + "\" y2=\"" + px(kTop + plot_h) + "\" stroke=\"black\"/>\n";
-  body += "<line x1=\"" + px(kLeft) + "\" y1=\"" + px(kTop) + "\" x2=\"" + px(kLeft) + "\" y2=\"" +
-          px(kTop + plot_h) + "\" stroke=\"black\"/>\n";
-  for (int i = 0; i <= 5; ++i) {
-    const double y = y_min + (y_max - y_min) * i / 5.0;
-    const double value = plot.log_y ? std::pow(10.0, y) : y;
-    body += "<line x1=\"" + px(kLeft - 4) + "\" y1=\"" + px(sy(y)) + "\" x2=\"" +
-            px(kLeft + plot_w) + "\" y2=\"" + px(sy(y)) + "\" stroke=\"#dddddd\"/>\n";
-    body += "<text x=\"" + px(kLeft - 6) + "\" y=\"" + px(sy(y) + 4) +
-            "\" text-anchor=\"end\" font-family=\"sans-serif\" font-size=\"11\">" +
-            tick_text(value) + "</text>\n";
-    const double x = 1.0 + (static_cast<double>(x_max) - 1.0) * i / 5.0;
-    body += "<text x=\"" + px(sx(x)) + "\" y=\"" + px(kTop + plot_h + 16) +
-            "\" text-anchor=\"middle\" font-family=\"sans-serif\" font-size=\"11\">" +
-            tick_text(std::round(x)) + "</text>\n";
+  canvas.text_px(canvas.width_px() / 2.0, 24.0, plot.title, 15.0, kOkabeBlack, TextAnchor::kMiddle);
+  canvas.group_begin("axes");
+  for (const double v : y_ticks) {
+    const double p = sy(v);
+    canvas.line_px(left, p, left + plot_w, p, "#e0e0e0", 0.6);
+    canvas.line_px(left - 5.0, p, left, p, kOkabeBlack, 1.0);
+    canvas.text_px(left - 8.0, p + 4.0, tick_label(v, plot.log_y ? v : y_step), kTickFontPx,
+                   kOkabeBlack, TextAnchor::kEnd);
   }
-  body += "<text x=\"" + px(kLeft + plot_w / 2) + "\" y=\"" + px(h - 12) +
-          "\" text-anchor=\"middle\" font-family=\"sans-serif\" font-size=\"12\">" +
-          svg_escape(plot.x_label) + "</text>\n";
-  body += "<text x=\"16\" y=\"" + px(kTop + plot_h / 2) +
-          "\" text-anchor=\"middle\" font-family=\"sans-serif\" font-size=\"12\" "
-          "transform=\"rotate(-90 16 " +
-          px(kTop + plot_h / 2) + ")\">" + svg_escape(plot.y_label) + "</text>\n";
+  // x is an index: whole steps only.
+  const double x_step = std::max(1.0, nice_step(0.0, x_hi, 6));
+  for (double x = 0.0; x <= x_hi + 1e-9; x += x_step) {
+    const double p = sx(x);
+    canvas.line_px(p, top + plot_h, p, top + plot_h + 5.0, kOkabeBlack, 1.0);
+    canvas.text_px(p, top + plot_h + 17.0, tick_label(x, x_step), kTickFontPx, kOkabeBlack,
+                   TextAnchor::kMiddle);
+  }
+  canvas.rect_px(left, top, plot_w, plot_h, "none", kOkabeBlack, 1.0, 0.0);
+  canvas.text_px(left + plot_w / 2.0, top + plot_h + 38.0, plot.x_label, kAxisTitleFontPx,
+                 kOkabeBlack, TextAnchor::kMiddle);
+  canvas.text_px(16.0, top + plot_h / 2.0, plot.y_label, kAxisTitleFontPx, kOkabeBlack,
+                 TextAnchor::kMiddle, -90.0);
+  canvas.group_end();
 
   for (size_t k = 0; k < plot.series.size(); ++k) {
     const PlotSeries& s = plot.series[k];
-    std::string points;
+    // Broken at gaps; in world units of this canvas (1 px per unit, y up).
+    std::vector<Eigen::Vector2d> piece;
+    const auto flush = [&] {
+      if (piece.size() == 1) {
+        canvas.marker(piece.front(), MarkerShape::kCircle, 3.0, styles[k].color, true);
+      }
+      canvas.polyline(piece, styles[k].color, 2.0, 0.5, styles[k].dash);
+      piece.clear();
+    };
     for (size_t i = 0; i < s.values.size(); ++i) {
-      if (!usable(s.values[i], plot.log_y)) continue;
-      const double y = plot.log_y ? std::log10(s.values[i]) : s.values[i];
-      points += px(sx(static_cast<double>(i + 1))) + "," + px(sy(y)) + " ";
+      if (!usable(s.values[i], plot.log_y)) {
+        flush();
+        continue;
+      }
+      piece.emplace_back(sx(static_cast<double>(i + 1)) - left, plot_h - (sy(s.values[i]) - top));
     }
-    body += "<polyline fill=\"none\" stroke=\"" + svg_escape(s.color) +
-            "\" stroke-width=\"2\" points=\"" + points + "\"/>\n";
-    const double ly = kTop + 14.0 + 16.0 * static_cast<double>(k);
-    body += "<line x1=\"" + px(kLeft + plot_w - 200) + "\" y1=\"" + px(ly - 4) + "\" x2=\"" +
-            px(kLeft + plot_w - 180) + "\" y2=\"" + px(ly - 4) + "\" stroke=\"" +
-            svg_escape(s.color) + "\" stroke-width=\"2\"/>\n";
-    body += "<text x=\"" + px(kLeft + plot_w - 175) + "\" y=\"" + px(ly) +
-            "\" font-family=\"sans-serif\" font-size=\"11\">" + svg_escape(s.label) + "</text>\n";
+    flush();
   }
-  return "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-         "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" +
-         px(w) + "\" height=\"" + px(h) + "\" viewBox=\"0 0 " + px(w) + " " + px(h) + "\">\n" +
-         body + "</svg>\n";
+  const double side_x = left + plot_w + 16.0;
+  draw_legend(canvas, side_x, top, legend);
+  double side_y = top + legend_height_px(legend) + 4.0;
+  for (const std::string& note : plot.notes) {
+    side_y += 16.0;
+    canvas.text_px(side_x, side_y, note, kLegendFontPx, kOkabeBlack);
+  }
+  return canvas.str();
 }
 
 }  // namespace psoloc

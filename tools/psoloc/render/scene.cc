@@ -8,8 +8,10 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <optional>
 
 #include "core/io/png_image.h"
+#include "tools/psoloc/render/axes.h"
 #include "tools/psoloc/render/svg_canvas.h"
 
 namespace psoloc {
@@ -17,19 +19,27 @@ namespace psoloc {
 namespace {
 
 // The grid as a gray PNG (occupied black, free white, unknown gray), row 0 at the top.
-Result<std::vector<uint8_t>> grid_png(const OccupancyGrid& grid) {
+// Each cell is cell_px x cell_px pixels, so a viewer that scales smoothly still
+// shows square cells.
+Result<std::vector<uint8_t>> grid_png(const OccupancyGrid& grid, int cell_px) {
+  const int k = std::max(1, cell_px);
   Image8 image;
-  image.width = grid.width;
-  image.height = grid.height;
+  image.width = grid.width * k;
+  image.height = grid.height * k;
   image.channels = 1;
-  image.pixels.resize(static_cast<size_t>(grid.width) * static_cast<size_t>(grid.height));
+  image.pixels.resize(static_cast<size_t>(image.width) * static_cast<size_t>(image.height));
   for (int row = 0; row < grid.height; ++row) {
     for (int col = 0; col < grid.width; ++col) {
       const int8_t v = grid.at(col, row);
       uint8_t shade = 205;
       if (v >= 0) shade = grid.is_occupied(col, row) ? 0 : (grid.is_free(col, row) ? 255 : 160);
-      image.pixels[static_cast<size_t>(grid.height - 1 - row) * static_cast<size_t>(grid.width) +
-                   static_cast<size_t>(col)] = shade;
+      for (int dy = 0; dy < k; ++dy) {
+        const size_t out_row = static_cast<size_t>((grid.height - 1 - row) * k + dy);
+        for (int dx = 0; dx < k; ++dx) {
+          image.pixels[out_row * static_cast<size_t>(image.width) +
+                       static_cast<size_t>(col * k + dx)] = shade;
+        }
+      }
     }
   }
   // core_io writes PNG files only; go through a private temporary file.
@@ -55,16 +65,38 @@ std::pair<Eigen::Vector2d, Eigen::Vector2d> map_bounds(const Map& map) {
   return std::get<OccupancyGrid>(map).bounds();
 }
 
-void draw_robot(SvgCanvas& canvas, const RobotMarker& robot, double size_m) {
+void draw_robot(SvgCanvas& canvas, const RobotMarker& robot, double radius_m) {
   const Pose2& p = robot.pose;
-  // Pepper's footprint drawn as the paper does: a triangle pointing forward.
-  const std::vector<Eigen::Vector2d> triangle = {p * Eigen::Vector2d(0.6 * size_m, 0.0),
-                                                 p * Eigen::Vector2d(-0.4 * size_m, 0.4 * size_m),
-                                                 p * Eigen::Vector2d(-0.4 * size_m, -0.4 * size_m)};
-  canvas.polygon(triangle, robot.color, robot.color, 1.0, 0.55);
-  canvas.line(p.translation(), p * Eigen::Vector2d(1.6 * size_m, 0.0), "black", 1.5);
-  if (!robot.label.empty()) {
-    canvas.text(p * Eigen::Vector2d(-0.5 * size_m, 0.6 * size_m), robot.label, 12.0, robot.color);
+  std::vector<Eigen::Vector2d> outline;
+  constexpr int kSides = 32;
+  for (int i = 0; i < kSides; ++i) {
+    const double a = 2.0 * kPi * i / kSides;
+    outline.push_back(p * Eigen::Vector2d(radius_m * std::cos(a), radius_m * std::sin(a)));
+  }
+  canvas.polygon(outline, robot.color, robot.color, 1.2, 0.12, robot.dash);
+  canvas.line(p.translation(), p * Eigen::Vector2d(1.4 * radius_m, 0.0), robot.color, 1.5);
+  canvas.circle(p.translation(), 1.5, robot.color);
+}
+
+void draw_path(SvgCanvas& canvas, const ScenePath& path) {
+  std::vector<Eigen::Vector2d> piece;
+  for (const Eigen::Vector2d& p : path.points) {
+    if (!piece.empty() && path.break_m > 0.0 && (p - piece.back()).norm() > path.break_m) {
+      canvas.polyline(piece, path.color, path.width_px, 1.0, path.dash);
+      piece.clear();
+    }
+    piece.push_back(p);
+  }
+  canvas.polyline(piece, path.color, path.width_px, 1.0, path.dash);
+}
+
+void draw_markers(SvgCanvas& canvas, const SceneMarkers& markers) {
+  std::optional<Eigen::Vector2d> last;
+  for (const Eigen::Vector2d& p : markers.points) {
+    const Eigen::Vector2d at = canvas.to_px(p);
+    if (last && (at - *last).norm() < markers.min_spacing_px) continue;
+    canvas.marker(p, markers.shape, markers.size_px, markers.color, markers.filled);
+    last = at;
   }
 }
 
@@ -72,38 +104,117 @@ void draw_robot(SvgCanvas& canvas, const RobotMarker& robot, double size_m) {
 
 Result<std::string> render_scene_svg(const Scene& scene) {
   auto [lo, hi] = map_bounds(scene.map);
+  const OccupancyGrid* grid = std::get_if<OccupancyGrid>(&scene.map);
   const double extent = std::max(hi.x() - lo.x(), hi.y() - lo.y());
-  const double pad = 0.05 * extent;
+  // Whole cells of padding and whole pixels per cell keep grid cells on pixel edges.
+  const double cell_m = grid ? grid->resolution_m : 0.0;
+  double pad = 0.04 * extent;
+  if (cell_m > 0.0) pad = std::ceil(pad / cell_m) * cell_m;
   lo -= Eigen::Vector2d(pad, pad);
   hi += Eigen::Vector2d(pad, pad);
-  const double ppm = scene.pixels_per_m > 0.0 ? scene.pixels_per_m : 900.0 / (extent + 2 * pad);
-  SvgCanvas canvas(lo, hi, ppm, scene.title.empty() ? 10.0 : 30.0);
-  if (!scene.title.empty()) canvas.text_px(10.0, 20.0, scene.title, 14.0, "black");
+  const double span = std::max(hi.x() - lo.x(), hi.y() - lo.y());
+  double ppm = scene.pixels_per_m > 0.0 ? scene.pixels_per_m : 900.0 / span;
+  int cell_px = 1;
+  if (cell_m > 0.0 && scene.pixels_per_m <= 0.0 && ppm * cell_m >= 1.0) {
+    cell_px = static_cast<int>(std::floor(ppm * cell_m));
+    ppm = cell_px / cell_m;
+  } else if (cell_m > 0.0 && ppm * cell_m >= 2.0) {
+    cell_px = static_cast<int>(std::lround(ppm * cell_m));
+  }
+  cell_px = std::min(cell_px, 8);  // the PNG copy; the SVG scales the rest, nearest-neighbour
+
+  // The legend rows, in drawing order, from what the scene holds.
+  std::vector<LegendEntry> legend;
+  if (std::holds_alternative<WallMap>(scene.map)) {
+    legend.push_back({"map walls", LegendSymbol::kLine, kOkabeBlack, "", MarkerShape::kCircle});
+    legend.push_back(
+        {"map corners", LegendSymbol::kMarker, kCornerColor, "", MarkerShape::kDiamond, true});
+  }
+  for (const ScenePath& p : scene.paths) {
+    if (!p.legend.empty()) legend.push_back({p.legend, LegendSymbol::kLine, p.color, p.dash});
+  }
+  for (const SceneMarkers& m : scene.markers) {
+    if (!m.legend.empty() && !m.points.empty()) {
+      legend.push_back({m.legend, LegendSymbol::kMarker, m.color, "", m.shape, m.filled});
+    }
+  }
+  for (const RobotMarker& r : scene.robots) {
+    if (!r.legend.empty()) legend.push_back({r.legend, LegendSymbol::kFootprint, r.color, r.dash});
+  }
+  for (const SceneEllipse& e : scene.ellipses) {
+    if (!e.legend.empty()) legend.push_back({e.legend, LegendSymbol::kEllipse, e.color});
+  }
+  if (!scene.scan_points.empty()) {
+    legend.push_back(
+        {scene.scan_legend, LegendSymbol::kMarker, kScanColor, "", MarkerShape::kDiamond, true});
+  }
+  if (!scene.swarm.empty()) {
+    legend.push_back(
+        {scene.swarm_legend, LegendSymbol::kMarker, kSwarmColor, "", MarkerShape::kCircle, true});
+  }
+  legend = unique_entries(legend);
+  double side_w = legend_width_px(legend);
+  for (const std::string& note : scene.notes) {
+    side_w = std::max(side_w, text_width_px(note, kLegendFontPx));
+  }
+  side_w = std::max(side_w, 120.0);
+  const double side_h = legend_height_px(legend) + 40.0 + 18.0 * scene.notes.size();
+  Margins margins{kAxesLeftPx, scene.title.empty() ? 14.0 : 36.0, side_w + 34.0, kAxesBottomPx};
+  const double plot_h = (hi.y() - lo.y()) * ppm;
+  if (side_h > plot_h) margins.bottom_px += side_h - plot_h;
+  SvgCanvas canvas(lo, hi, ppm, margins);
+  if (!scene.title.empty()) {
+    // Shrunk to fit the figure's width.
+    const double size =
+        std::min(14.0, 14.0 * (canvas.width_px() - 20.0) / text_width_px(scene.title, 14.0));
+    canvas.text_px(10.0, 22.0, scene.title, size, kOkabeBlack);
+  }
+  draw_metric_axes(canvas);
 
   if (const auto* walls = std::get_if<WallMap>(&scene.map)) {
-    for (const Segment& s : walls->walls()) canvas.line(s.a, s.b, "black", 2.0);
-    for (const Eigen::Vector2d& c : walls->corners()) canvas.diamond(c, 5.0, "red");
+    for (const Segment& s : walls->walls()) canvas.line(s.a, s.b, kOkabeBlack, 2.0);
+    for (const Eigen::Vector2d& c : walls->corners()) canvas.diamond(c, 4.0, kCornerColor);
   } else {
-    const OccupancyGrid& grid = std::get<OccupancyGrid>(scene.map);
-    Result<std::vector<uint8_t>> png = grid_png(grid);
+    Result<std::vector<uint8_t>> png = grid_png(*grid, cell_px);
     if (!png.ok()) return make_error(png.error());
     // Placed at its origin and turned by the origin's yaw; the canvas spans the
     // rotated grid's axis-aligned bounds.
-    canvas.png_image(grid.origin, grid.width * grid.resolution_m, grid.height * grid.resolution_m,
-                     *png);
+    canvas.png_image(grid->origin, grid->width * grid->resolution_m,
+                     grid->height * grid->resolution_m, *png);
   }
 
   for (const Pose2& particle : scene.swarm) {
-    canvas.circle(particle.translation(), 2.0, "#3050d0", 0.6);
+    canvas.circle(particle.translation(), 2.0, kSwarmColor, 0.7);
   }
-  for (const Eigen::Vector2d& point : scene.scan_points) canvas.diamond(point, 3.5, kTruthColor);
-  const double robot_size = scene.robot_size_m > 0.0 ? scene.robot_size_m : 0.06 * extent;
-  for (const RobotMarker& robot : scene.robots) draw_robot(canvas, robot, robot_size);
+  for (const ScenePath& p : scene.paths) draw_path(canvas, p);
+  for (const SceneEllipse& e : scene.ellipses) {
+    canvas.ellipse(e.center, e.a_m, e.b_m, e.angle_rad, e.color, 1.2);
+  }
+  for (const RobotMarker& robot : scene.robots) draw_robot(canvas, robot, scene.robot_radius_m);
+  for (const SceneMarkers& m : scene.markers) draw_markers(canvas, m);
+  for (const Eigen::Vector2d& point : scene.scan_points) {
+    canvas.marker(point, MarkerShape::kDiamond, 5.0, kScanColor, true);
+  }
+  // Labels last, each where it overlaps no text drawn before it.
+  for (const RobotMarker& robot : scene.robots) {
+    if (!robot.label.empty())
+      canvas.label(robot.pose.translation(), robot.label, 11.0, robot.color);
+  }
+
+  const double side_x = canvas.plot_right_px() + 16.0;
+  double side_y = canvas.plot_top_px();
+  draw_legend(canvas, side_x, side_y, legend);
+  side_y += legend_height_px(legend) + 6.0;
+  side_y += draw_scale_bar(canvas, side_x, side_y, side_w);
+  for (const std::string& note : scene.notes) {
+    side_y += 16.0;
+    canvas.text_px(side_x, side_y, note, kLegendFontPx, kOkabeBlack);
+  }
   return canvas.str();
 }
 
-Result<std::vector<uint8_t>> occupancy_grid_png(const OccupancyGrid& grid) {
-  return grid_png(grid);
+Result<std::vector<uint8_t>> occupancy_grid_png(const OccupancyGrid& grid, int cell_px) {
+  return grid_png(grid, cell_px);
 }
 
 }  // namespace psoloc

@@ -67,33 +67,64 @@ std::string base64_encode(std::span<const uint8_t> bytes) {
   return out;
 }
 
+namespace {
+
+std::string dash_attribute(const std::string& dash) {
+  return dash.empty() ? std::string() : " stroke-dasharray=\"" + svg_escape(dash) + "\"";
+}
+
+const char* anchor_name(TextAnchor anchor) {
+  switch (anchor) {
+    case TextAnchor::kMiddle:
+      return "middle";
+    case TextAnchor::kEnd:
+      return "end";
+    case TextAnchor::kStart:
+      break;
+  }
+  return "start";
+}
+
+}  // namespace
+
 SvgCanvas::SvgCanvas(const Eigen::Vector2d& world_min, const Eigen::Vector2d& world_max,
                      double pixels_per_m, double margin_px)
+    : SvgCanvas(world_min, world_max, pixels_per_m,
+                Margins{std::max(0.0, margin_px), std::max(0.0, margin_px),
+                        std::max(0.0, margin_px), std::max(0.0, margin_px)}) {}
+
+SvgCanvas::SvgCanvas(const Eigen::Vector2d& world_min, const Eigen::Vector2d& world_max,
+                     double pixels_per_m, const Margins& margins)
     : world_min_(world_min),
       world_max_(world_max),
       pixels_per_m_(pixels_per_m > 0.0 && std::isfinite(pixels_per_m) ? pixels_per_m : 100.0),
-      margin_px_(std::max(0.0, margin_px)) {
+      margins_(margins) {
   const Eigen::Vector2d extent = (world_max_ - world_min_).cwiseMax(Eigen::Vector2d(1e-3, 1e-3));
-  width_px_ = extent.x() * pixels_per_m_ + 2.0 * margin_px_;
-  height_px_ = extent.y() * pixels_per_m_ + 2.0 * margin_px_;
+  width_px_ = extent.x() * pixels_per_m_ + margins_.left_px + margins_.right_px;
+  height_px_ = extent.y() * pixels_per_m_ + margins_.top_px + margins_.bottom_px;
 }
 
 Eigen::Vector2d SvgCanvas::to_px(const Eigen::Vector2d& world) const {
-  return {margin_px_ + (world.x() - world_min_.x()) * pixels_per_m_,
-          margin_px_ + (world_max_.y() - world.y()) * pixels_per_m_};
+  return {margins_.left_px + (world.x() - world_min_.x()) * pixels_per_m_,
+          margins_.top_px + (world_max_.y() - world.y()) * pixels_per_m_};
 }
 
 void SvgCanvas::line(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const std::string& color,
-                     double width_px) {
+                     double width_px, const std::string& dash) {
   const Eigen::Vector2d p = to_px(a);
   const Eigen::Vector2d q = to_px(b);
-  body_ += "<line x1=\"" + px(p.x()) + "\" y1=\"" + px(p.y()) + "\" x2=\"" + px(q.x()) +
-           "\" y2=\"" + px(q.y()) + "\" stroke=\"" + svg_escape(color) + "\" stroke-width=\"" +
-           px(width_px) + "\" stroke-linecap=\"round\"/>\n";
+  line_px(p.x(), p.y(), q.x(), q.y(), color, width_px, dash);
+}
+
+void SvgCanvas::line_px(double x0, double y0, double x1, double y1, const std::string& color,
+                        double width_px, const std::string& dash) {
+  body_ += "<line x1=\"" + px(x0) + "\" y1=\"" + px(y0) + "\" x2=\"" + px(x1) + "\" y2=\"" +
+           px(y1) + "\" stroke=\"" + svg_escape(color) + "\" stroke-width=\"" + px(width_px) +
+           "\"" + dash_attribute(dash) + " stroke-linecap=\"round\"/>\n";
 }
 
 void SvgCanvas::polyline(const std::vector<Eigen::Vector2d>& points, const std::string& color,
-                         double width_px, double min_step_px) {
+                         double width_px, double min_step_px, const std::string& dash) {
   if (points.size() < 2) return;
   // Appends only: GCC 12 warns (-Wrestrict, a false positive) on "x" + str chains.
   std::string list;
@@ -107,11 +138,13 @@ void SvgCanvas::polyline(const std::vector<Eigen::Vector2d>& points, const std::
     last = p;
   }
   body_ += "<polyline points=\"" + list + "\" fill=\"none\" stroke=\"" + svg_escape(color) +
-           "\" stroke-width=\"" + px(width_px) + "\" stroke-linejoin=\"round\"/>\n";
+           "\" stroke-width=\"" + px(width_px) + "\"" + dash_attribute(dash) +
+           " stroke-linejoin=\"round\"/>\n";
 }
 
 void SvgCanvas::polygon(const std::vector<Eigen::Vector2d>& points, const std::string& fill,
-                        const std::string& stroke, double stroke_px, double opacity) {
+                        const std::string& stroke, double stroke_px, double opacity,
+                        const std::string& dash) {
   std::string list;
   for (const Eigen::Vector2d& w : points) {
     const Eigen::Vector2d p = to_px(w);
@@ -119,7 +152,7 @@ void SvgCanvas::polygon(const std::vector<Eigen::Vector2d>& points, const std::s
   }
   body_ += "<polygon points=\"" + list + "\" fill=\"" + svg_escape(fill) + "\" stroke=\"" +
            svg_escape(stroke) + "\" stroke-width=\"" + px(stroke_px) + "\" fill-opacity=\"" +
-           px(opacity) + "\"/>\n";
+           px(opacity) + "\"" + dash_attribute(dash) + "/>\n";
 }
 
 void SvgCanvas::diamond(const Eigen::Vector2d& center, double radius_px, const std::string& fill) {
@@ -137,6 +170,61 @@ void SvgCanvas::circle(const Eigen::Vector2d& center, double radius_px, const st
            "\" fill=\"" + svg_escape(fill) + "\" fill-opacity=\"" + px(opacity) + "\"/>\n";
 }
 
+void SvgCanvas::marker(const Eigen::Vector2d& center, MarkerShape shape, double size_px,
+                       const std::string& color, bool filled) {
+  const Eigen::Vector2d c = to_px(center);
+  marker_px(c.x(), c.y(), shape, size_px, color, filled);
+}
+
+void SvgCanvas::marker_px(double x, double y, MarkerShape shape, double size_px,
+                          const std::string& color, bool filled) {
+  const double r = size_px / 2.0;
+  const std::string paint = " fill=\"" + (filled ? svg_escape(color) : std::string("white")) +
+                            "\" stroke=\"" + svg_escape(color) + "\" stroke-width=\"" +
+                            px(std::max(1.0, size_px / 5.0)) + "\"/>\n";
+  switch (shape) {
+    case MarkerShape::kCircle:
+      body_ += "<circle class=\"marker\" cx=\"" + px(x) + "\" cy=\"" + px(y) + "\" r=\"" + px(r) +
+               "\"" + paint;
+      break;
+    case MarkerShape::kSquare:
+      body_ += "<rect class=\"marker\" x=\"" + px(x - r) + "\" y=\"" + px(y - r) + "\" width=\"" +
+               px(2 * r) + "\" height=\"" + px(2 * r) + "\"" + paint;
+      break;
+    case MarkerShape::kDiamond:
+      body_ += "<polygon class=\"marker\" points=\"" + px(x) + "," + px(y - r) + " " + px(x + r) +
+               "," + px(y) + " " + px(x) + "," + px(y + r) + " " + px(x - r) + "," + px(y) + "\"" +
+               paint;
+      break;
+    case MarkerShape::kTriangle:
+      body_ += "<polygon class=\"marker\" points=\"" + px(x) + "," + px(y - r) + " " + px(x + r) +
+               "," + px(y + r) + " " + px(x - r) + "," + px(y + r) + "\"" + paint;
+      break;
+    case MarkerShape::kCross:
+      line_px(x - r, y - r, x + r, y + r, color, std::max(1.0, size_px / 5.0));
+      line_px(x - r, y + r, x + r, y - r, color, std::max(1.0, size_px / 5.0));
+      break;
+  }
+}
+
+void SvgCanvas::ellipse(const Eigen::Vector2d& center, double a_m, double b_m, double angle_rad,
+                        const std::string& stroke, double stroke_px, const std::string& dash) {
+  const Eigen::Vector2d c = to_px(center);
+  body_ += "<ellipse cx=\"" + px(c.x()) + "\" cy=\"" + px(c.y()) + "\" rx=\"" +
+           px(a_m * pixels_per_m_) + "\" ry=\"" + px(b_m * pixels_per_m_) +
+           "\" transform=\"rotate(" + px(-rad_to_deg(angle_rad)) + " " + px(c.x()) + " " +
+           px(c.y()) + ")\" fill=\"none\" stroke=\"" + svg_escape(stroke) + "\" stroke-width=\"" +
+           px(stroke_px) + "\"" + dash_attribute(dash) + "/>\n";
+}
+
+void SvgCanvas::rect_px(double x, double y, double w, double h, const std::string& fill,
+                        const std::string& stroke, double stroke_px, double fill_opacity) {
+  body_ += "<rect x=\"" + px(x) + "\" y=\"" + px(y) + "\" width=\"" + px(w) + "\" height=\"" +
+           px(h) + "\" fill=\"" + svg_escape(fill) + "\" fill-opacity=\"" + px(fill_opacity) +
+           "\" stroke=\"" + svg_escape(stroke.empty() ? "none" : stroke) + "\" stroke-width=\"" +
+           px(stroke_px) + "\"/>\n";
+}
+
 void SvgCanvas::text(const Eigen::Vector2d& at, const std::string& text, double size_px,
                      const std::string& color) {
   const Eigen::Vector2d p = to_px(at);
@@ -144,11 +232,63 @@ void SvgCanvas::text(const Eigen::Vector2d& at, const std::string& text, double 
 }
 
 void SvgCanvas::text_px(double x_px, double y_px, const std::string& text, double size_px,
-                        const std::string& color) {
-  body_ += "<text x=\"" + px(x_px) + "\" y=\"" + px(y_px) + "\" font-family=\"sans-serif\"" +
-           " font-size=\"" + px(size_px) + "\" fill=\"" + svg_escape(color) + "\">" +
-           svg_escape(text) + "</text>\n";
+                        const std::string& color, TextAnchor anchor, double rotate_deg) {
+  std::string transform;
+  if (rotate_deg != 0.0) {
+    transform = " transform=\"rotate(" + px(rotate_deg) + " " + px(x_px) + " " + px(y_px) + ")\"";
+  }
+  body_ += "<text x=\"" + px(x_px) + "\" y=\"" + px(y_px) + "\" font-family=\"" + kFontFamily +
+           "\" font-size=\"" + px(size_px) + "\" text-anchor=\"" + anchor_name(anchor) +
+           "\" fill=\"" + svg_escape(color) + "\"" + transform + ">" + svg_escape(text) +
+           "</text>\n";
+  text_boxes_.push_back(text_box(x_px, y_px, text, size_px, static_cast<int>(anchor), rotate_deg));
 }
+
+bool SvgCanvas::label(const Eigen::Vector2d& at, const std::string& text, double size_px,
+                      const std::string& color) {
+  const Eigen::Vector2d p = to_px(at);
+  const double w = text_width_px(text, size_px);
+  // Directions as (dx, dy) unit steps; the baseline point is chosen so the box sits
+  // on that side of the anchor with a gap.
+  static constexpr double kDirections[8][2] = {{1, -1}, {1, 1},  {-1, -1}, {-1, 1},
+                                               {1, 0},  {-1, 0}, {0, -1},  {0, 1}};
+  for (const double distance : {0.6 * size_px, 2.2 * size_px}) {
+    for (const auto& d : kDirections) {
+      const double cx = p.x() + d[0] * (distance + w / 2.0);
+      const double cy = p.y() + d[1] * (distance + 0.5 * size_px);
+      const double x = cx - w / 2.0;
+      const double y = cy + 0.3 * size_px;  // baseline for a box centred on cy
+      const TextBox box = text_box(x, y, text, size_px, 0, 0.0);
+      if (box.x0 < plot_left_px() || box.x1 > plot_right_px() || box.y0 < plot_top_px() ||
+          box.y1 > plot_bottom_px()) {
+        continue;
+      }
+      bool free = true;
+      for (const TextBox& other : text_boxes_) {
+        if (box.overlaps(other)) {
+          free = false;
+          break;
+        }
+      }
+      if (!free) continue;
+      if (distance > size_px) {
+        // A leader line from the anchor to the box's nearest edge.
+        const double ex = std::clamp(p.x(), box.x0, box.x1);
+        const double ey = std::clamp(p.y(), box.y0, box.y1);
+        line_px(p.x(), p.y(), ex, ey, color, 0.8);
+      }
+      text_px(x, y, text, size_px, color);
+      return true;
+    }
+  }
+  return false;
+}
+
+void SvgCanvas::group_begin(const std::string& css_class) {
+  body_ += "<g class=\"" + svg_escape(css_class) + "\">\n";
+}
+
+void SvgCanvas::group_end() { body_ += "</g>\n"; }
 
 void SvgCanvas::png_image(const Pose2& origin, double width_m, double height_m,
                           std::span<const uint8_t> png_bytes) {
@@ -159,11 +299,13 @@ void SvgCanvas::png_image(const Pose2& origin, double width_m, double height_m,
     transform = " transform=\"rotate(" + px(-rad_to_deg(origin.theta)) + " " + px(pivot.x()) + " " +
                 px(pivot.y()) + ")\"";
   }
+  // image-rendering: "pixelated" for browsers, "optimizeSpeed" for librsvg (--png):
+  // both mean nearest-neighbour, so each cell is a crisp square.
   body_ += "<image x=\"" + px(pivot.x()) + "\" y=\"" + px(pivot.y() - height_m * pixels_per_m_) +
            "\" width=\"" + px(width_m * pixels_per_m_) + "\" height=\"" +
            px(height_m * pixels_per_m_) + "\"" + transform +
-           " preserveAspectRatio=\"none\" style=\"image-rendering:pixelated\" "
-           "href=\"data:image/png;base64," +
+           " preserveAspectRatio=\"none\" image-rendering=\"optimizeSpeed\" "
+           "style=\"image-rendering:pixelated\" href=\"data:image/png;base64," +
            base64_encode(png_bytes) + "\"/>\n";
 }
 

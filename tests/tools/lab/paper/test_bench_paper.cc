@@ -1,5 +1,8 @@
-// The quick paper bench, in process: every section is present, every table's CSV
-// parses with finite numbers, and the same seed gives the same numbers.
+// The quick paper bench, in process: every section is present, the summary table
+// is at the top, every verdict agrees with the numbers it carries, no Markdown
+// table is wider than ten columns, every figure has axis titles, a legend and no
+// overlapping text, every table's CSV parses with finite numbers, and the same
+// seed gives the same numbers.
 
 #include <gtest/gtest.h>
 
@@ -8,6 +11,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -15,6 +19,8 @@
 #include "tools/lab/paper/paper_bench.h"
 #include "tools/lab/paper/paper_reference.h"
 #include "tools/lab/report/report_writer.h"
+#include "tools/lab/report/verdict.h"
+#include "tools/psoloc/render/text_box.h"
 #include "tools/psoloc/run/progress.h"
 
 namespace psoloc {
@@ -81,6 +87,14 @@ bool numeric_cell_is_finite(const std::string& cell) {
   return end != nullptr && *end == '\0' && std::isfinite(v);
 }
 
+size_t count_cells(const std::string& markdown_row) {
+  size_t n = 0;
+  for (size_t i = 1; i < markdown_row.size(); ++i) {
+    if (markdown_row[i] == '|' && markdown_row[i - 1] != '\\') ++n;
+  }
+  return n;
+}
+
 class QuickPaperBench : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
@@ -111,18 +125,191 @@ TEST_F(QuickPaperBench, WritesEverySection) {
   ASSERT_TRUE(report_summary->ok()) << report_summary->error();
   const std::string report = read_file(*report_dir / "report.md");
   for (const char* section :
-       {"## 1. Simulation grid", "## 2. Population and iterations", "## 3. Field of view",
-        "## 4. Odometry vs. PSO-ALM", "## 5. Optimizers with and without ALM", "## 6. Obstacles",
-        "## 7. Convergence", "## Where psoloc loses to the paper", "Machine: "}) {
+       {"## Summary", "## 0. Accuracy with an exact map", "## 1. Simulation grid",
+        "## 2. Population and iterations", "## 3. Field of view", "## 4. Odometry vs. PSO-ALM",
+        "## 5. Optimizers with and without ALM", "## 6. Obstacles", "## 7. Convergence",
+        "## Machine"}) {
     EXPECT_NE(report.find(section), std::string::npos) << section;
   }
   EXPECT_EQ(report.find("**ERROR**"), std::string::npos);
+  EXPECT_EQ(report.find("beat the paper"), std::string::npos);  // a reproduction, not a contest
+  EXPECT_EQ(report.find("psoloc:fill"), std::string::npos);
+}
+
+TEST_F(QuickPaperBench, QuickRunSaysItIsIndicative) {
+  ASSERT_TRUE(report_summary->ok()) << report_summary->error();
+  const std::string report = read_file(*report_dir / "report.md");
+  const size_t banner = report.find("INDICATIVE ONLY");
+  ASSERT_NE(banner, std::string::npos);
+  EXPECT_LT(banner, report.find("## Summary"));
+  EXPECT_NE(report.find("1 seeds per row"), std::string::npos);
+  EXPECT_TRUE(report_summary->value().quick);
+  EXPECT_EQ(report_summary->value().seeds, 1);
+}
+
+TEST_F(QuickPaperBench, SummaryTableComesFirstWithOneRowPerPaperResult) {
+  ASSERT_TRUE(report_summary->ok()) << report_summary->error();
+  const std::string report = read_file(*report_dir / "report.md");
+  const size_t summary = report.find("## Summary");
+  const size_t first_table = report.find("\n| ");
+  ASSERT_NE(summary, std::string::npos);
+  EXPECT_GT(first_table, summary);
+  EXPECT_LT(first_table, report.find("## 0."));
+  const auto rows = read_csv(*report_dir / "summary.csv");
+  ASSERT_GE(rows.size(), 2u);
+  EXPECT_EQ(rows[0][0], "paper result");
+  EXPECT_EQ(rows[0].size(), 6u);  // result, paper, and value + verdict per preset
+  std::string results;
+  for (size_t r = 1; r < rows.size(); ++r) results += rows[r][0] + "\n";
+  for (const char* result : {"Table 2:", "Table 3:", "Table 4:", "Table 5: PSO local minima",
+                             "Table 5: PSO-ALM", "pcL 5 % / pcc 5 %", "pcL 10 % / pcc 10 %",
+                             "handheld map", "RANSAC map", "Fig. 12", "Obstacles"}) {
+    EXPECT_NE(results.find(result), std::string::npos) << result << " in\n" << results;
+  }
+  for (size_t r = 1; r < rows.size(); ++r) {
+    for (size_t c : {3u, 5u}) {
+      const std::string& v = rows[r][c];
+      EXPECT_TRUE(v.rfind("reproduced", 0) == 0 || v.rfind("not reproduced", 0) == 0 ||
+                  v.rfind("differs because", 0) == 0 || v == "no comparison")
+          << rows[r][0] << ": " << v;
+    }
+  }
+}
+
+// Every "(M vs P, within|tolerance +-T)" verdict in every table: "reproduced" only
+// when |M - P| <= T, "higher"/"lower"/"differs" only when it is not.
+TEST_F(QuickPaperBench, EveryVerdictAgreesWithItsNumbers) {
+  ASSERT_TRUE(report_summary->ok()) << report_summary->error();
+  const std::regex form(
+      R"(^(reproduced|not reproduced: higher|not reproduced: lower|differs because .*) \((-?[0-9.]+) vs (-?[0-9.]+), (within|tolerance) \+-([0-9.]+)\)$)");
+  int checked = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(*report_dir)) {
+    if (entry.path().extension() != ".csv") continue;
+    const auto rows = read_csv(entry.path());
+    for (size_t r = 1; r < rows.size(); ++r) {
+      for (const std::string& cell : rows[r]) {
+        std::smatch m;
+        if (!std::regex_match(cell, m, form)) continue;
+        const double measured = std::stod(m[2]);
+        const double paper = std::stod(m[3]);
+        const double tolerance = std::stod(m[5]);
+        const double slack = 0.011;  // the printed numbers are rounded
+        const std::string kind = m[1];
+        if (kind == "reproduced") {
+          EXPECT_EQ(m[4], "within") << cell;
+          EXPECT_LE(std::abs(measured - paper), tolerance + slack) << entry.path() << ": " << cell;
+        } else {
+          EXPECT_EQ(m[4], "tolerance") << cell;
+          EXPECT_GE(std::abs(measured - paper), tolerance - slack) << entry.path() << ": " << cell;
+          if (kind == "not reproduced: higher") {
+            EXPECT_GT(measured, paper) << cell;
+          }
+          if (kind == "not reproduced: lower") {
+            EXPECT_LT(measured, paper) << cell;
+          }
+        }
+        ++checked;
+      }
+    }
+  }
+  EXPECT_GE(checked, 10);
+}
+
+// The defect of issue 14: "no extra error (Q_e within 0.25)" for 36.75 -> 21.83.
+TEST_F(QuickPaperBench, ObstacleVerdictsAgreeWithTheirNumbers) {
+  ASSERT_TRUE(report_summary->ok()) << report_summary->error();
+  const auto rows = read_csv(*report_dir / "obstacles.csv");
+  ASSERT_GE(rows.size(), 3u);
+  const std::regex form(
+      R"(^(no significant change|worse|lower than without it) \(dQ_e ([+-][0-9.]+), (within|beyond) \+-([0-9.]+)(;.*)?\)$)");
+  int checked = 0;
+  for (size_t c = 0; c < rows[0].size(); ++c) {
+    if (rows[0][c].find("vs no obstacle") == std::string::npos) continue;
+    EXPECT_EQ(rows[1][c], "baseline");
+    for (size_t r = 2; r < rows.size(); ++r) {
+      std::smatch m;
+      ASSERT_TRUE(std::regex_match(rows[r][c], m, form)) << rows[r][c];
+      const double d = std::stod(m[2]);
+      const double tolerance = std::stod(m[4]);
+      if (m[1] == "no significant change") {
+        EXPECT_LE(std::abs(d), tolerance + 0.006) << rows[r][c];
+      } else {
+        EXPECT_GT(std::abs(d), tolerance - 0.006) << rows[r][c];
+        EXPECT_EQ(m[1] == "worse", d > 0) << rows[r][c];
+      }
+      ++checked;
+    }
+  }
+  EXPECT_GE(checked, 4);
+}
+
+// The obstacle-free row of the obstacle table is the grid's pcL 1 % / pcc 1 % cell:
+// the same seeds, so the same Q_e (one seed here: pooled and per-seed means agree).
+TEST_F(QuickPaperBench, ObstacleBaselineIsTheGridsSameCondition) {
+  ASSERT_TRUE(report_summary->ok()) << report_summary->error();
+  const auto grid = read_csv(*report_dir / "sim_grid.csv");
+  const auto obstacles = read_csv(*report_dir / "obstacles.csv");
+  for (const std::string label : {"paper_preset", "default_preset"}) {
+    std::string grid_qe, obstacle_qe;
+    for (size_t c = 0; c < grid[0].size(); ++c) {
+      if (grid[0][c] == label + ": Q_e mean") {
+        for (size_t r = 1; r < grid.size(); ++r) {
+          if (grid[r][0] == "1" && grid[r][1] == "1") grid_qe = grid[r][c];
+        }
+      }
+    }
+    for (size_t c = 0; c < obstacles[0].size(); ++c) {
+      if (obstacles[0][c] == label + ": Q_e") obstacle_qe = obstacles[1][c];
+    }
+    ASSERT_FALSE(grid_qe.empty()) << label;
+    EXPECT_EQ(grid_qe, obstacle_qe) << label;
+  }
+  EXPECT_NE(read_file(*report_dir / "report.md").find("(the same runs)"), std::string::npos);
+}
+
+TEST_F(QuickPaperBench, NoMarkdownTableIsWiderThanTenColumns) {
+  ASSERT_TRUE(report_summary->ok()) << report_summary->error();
+  std::stringstream report(read_file(*report_dir / "report.md"));
+  int tables = 0;
+  for (std::string line; std::getline(report, line);) {
+    if (line.rfind("| --- |", 0) == 0) {
+      ++tables;
+      EXPECT_LE(count_cells(line), kMaxMarkdownColumns) << line;
+    }
+  }
+  EXPECT_GE(tables, 10);
+}
+
+TEST_F(QuickPaperBench, FiguresHaveAxisTitlesLegendAndNoOverlappingText) {
+  ASSERT_TRUE(report_summary->ok()) << report_summary->error();
+  int figures = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(*report_dir)) {
+    if (entry.path().extension() != ".svg") continue;
+    const std::string svg = read_file(entry.path());
+    ++figures;
+    EXPECT_NE(svg.find("class=\"axes\""), std::string::npos) << entry.path();
+    EXPECT_NE(svg.find("class=\"legend\""), std::string::npos) << entry.path();
+    const std::vector<TextBox> boxes = svg_text_boxes(svg);
+    // The axes' titles are the two texts after the tick labels in the axes group.
+    const bool metric = svg.find(">x [m]</text>") != std::string::npos &&
+                        svg.find(">y [m]</text>") != std::string::npos;
+    const bool chart = svg.find(">iteration</text>") != std::string::npos;
+    EXPECT_TRUE(metric || chart) << entry.path() << ": no axis titles";
+    if (metric) {
+      EXPECT_NE(svg.find("class=\"scale-bar\""), std::string::npos) << entry.path();
+    }
+    const auto overlap = first_overlap(boxes);
+    EXPECT_FALSE(overlap.has_value()) << entry.path() << ": '" << overlap->first.text
+                                      << "' overlaps '" << overlap->second.text << "'";
+  }
+  EXPECT_GE(figures, 6);
 }
 
 TEST_F(QuickPaperBench, TablesParseWithFiniteNumbers) {
   ASSERT_TRUE(report_summary->ok()) << report_summary->error();
-  for (const char* name : {"sim_grid", "table2_population", "table3_fov", "table4_odometry",
-                           "table5_optimizers", "obstacles", "convergence"}) {
+  for (const char* name :
+       {"headline_accuracy", "sim_grid", "table2_population", "table3_fov", "lab_maps",
+        "table4_odometry", "table5_optimizers", "obstacles", "convergence", "summary"}) {
     const auto rows = read_csv(*report_dir / (std::string(name) + ".csv"));
     ASSERT_GE(rows.size(), 2u) << name;
     for (size_t r = 1; r < rows.size(); ++r) {
@@ -133,21 +320,6 @@ TEST_F(QuickPaperBench, TablesParseWithFiniteNumbers) {
       }
     }
   }
-}
-
-TEST_F(QuickPaperBench, ComparesWithThePaperInWords) {
-  ASSERT_TRUE(report_summary->ok()) << report_summary->error();
-  const auto rows = read_csv(*report_dir / "sim_grid.csv");
-  // The 5 % / 5 % row has a paper number, so both presets get a verdict.
-  int verdicts = 0;
-  for (size_t c = 0; c < rows[0].size(); ++c) {
-    if (rows[0][c].find("vs paper") == std::string::npos) continue;
-    const std::string& v = rows[1][c];
-    EXPECT_TRUE(v == "beats the paper" || v == "does NOT beat the paper" || v == "ties the paper")
-        << v;
-    ++verdicts;
-  }
-  EXPECT_EQ(verdicts, 2);
 }
 
 TEST_F(QuickPaperBench, WritesFigures) {
@@ -199,36 +371,57 @@ TEST(PaperReference, NamesTheKeyOfABadEntry) {
   EXPECT_NE(reference.error().find("a.b"), std::string::npos);
 }
 
-TEST(ReportWriter, QuotesCsvFieldsAndComparesLowerIsBetter) {
+TEST(ReportWriter, QuotesCsvFieldsAndFormatsNumbers) {
   EXPECT_EQ(csv_field("plain"), "plain");
   EXPECT_EQ(csv_field("a,b"), "\"a,b\"");
   EXPECT_EQ(csv_field("say \"hi\""), "\"say \"\"hi\"\"\"");
-  EXPECT_EQ(compare_to_paper(1.0, 2.0), "beats the paper");
-  EXPECT_EQ(compare_to_paper(3.0, 2.0), "does NOT beat the paper");
-  EXPECT_EQ(compare_to_paper(2.0, 2.0), "ties the paper");
   EXPECT_EQ(fixed(2.256, 2), "2.26");
   EXPECT_EQ(fixed(std::nan(""), 2), "n/a");
 }
 
-TEST(ReportWriter, LossesSectionListsEveryLosingRowPerColumn) {
+TEST(Verdict, ReproducedOnlyWithinTheStatedTolerance) {
+  EXPECT_DOUBLE_EQ(reproduction_tolerance(2.0, 0.0), 2.0 * kReproducedRelative);
+  EXPECT_DOUBLE_EQ(reproduction_tolerance(0.0, 5.0), 5.0);
+  EXPECT_EQ(reproduction_verdict(2.31, 2.25, 0.56, 2), "reproduced (2.31 vs 2.25, within +-0.56)");
+  EXPECT_EQ(reproduction_verdict(16.05, 2.25, 0.56, 2),
+            "not reproduced: higher (16.05 vs 2.25, tolerance +-0.56)");
+  EXPECT_EQ(reproduction_verdict(0.79, 2.25, 0.56, 2),
+            "not reproduced: lower (0.79 vs 2.25, tolerance +-0.56)");
+  EXPECT_EQ(reproduction_verdict(0.79, 2.25, 0.56, 2, "the lab"),
+            "differs because the lab (0.79 vs 2.25, tolerance +-0.56)");
+  // A cause never overrides a reproduction.
+  EXPECT_EQ(reproduction_verdict(2.3, 2.25, 0.56, 2, "the lab").rfind("reproduced", 0), 0u);
+  EXPECT_EQ(reproduction_verdict(std::nan(""), 2.25, 0.56, 2), "no comparison");
+}
+
+TEST(ReportWriter, SplitsAWideTableIntoGroupsAndFillsPlaceholders) {
   const auto dir = std::filesystem::temp_directory_path() /
-                   ("psoloc_report_losses_" + std::to_string(::getpid()));
+                   ("psoloc_report_split_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   ReportWriter report(dir);
-  report.table({"t5",
-                {"OA", "paper LM %", "a: LM %", "a: vs paper", "b: vs paper"},
-                {{"GA", "48", "70", "does NOT beat the paper", "beats the paper"},
-                 {"GEO", "80", "90", "does NOT beat the paper", "does NOT beat the paper"},
-                 {"PSO", "60", "0", "beats the paper", "ties the paper"}}});
-  report.losses_section("Losses");
+  report.placeholder("top");
+  ReportTable wide{"wide", {"key", "paper a", "paper b"}, {{"k1", "1", "2"}}};
+  for (const char* group : {"g1", "g2"}) {
+    for (int i = 0; i < 5; ++i) {
+      wide.headers.push_back(std::string(group) + ": c" + std::to_string(i));
+      wide.rows[0].push_back(std::string(group) + "v" + std::to_string(i));
+    }
+  }
+  report.table(wide);
+  ReportTable narrow{"narrow", {"a", "b"}, {{"1", "2"}}};
+  EXPECT_FALSE(report.finish().ok());  // "top" not filled yet
+  report.fill("top", report.table_markdown(narrow));
   ASSERT_TRUE(report.finish().ok());
   const std::string md = read_file(dir / "report.md");
-  EXPECT_NE(md.find("## Losses"), std::string::npos) << md;
-  EXPECT_NE(md.find("**a** does NOT beat the paper in 2 rows: t5: (OA GA), (OA GEO)."),
-            std::string::npos)
-      << md;
-  EXPECT_NE(md.find("**b** does NOT beat the paper in 1 row: t5: (OA GEO)."), std::string::npos)
-      << md;
+  EXPECT_EQ(md.find("psoloc:fill"), std::string::npos);
+  EXPECT_LT(md.find("| a | b |"), md.find("| key |"));
+  // Shared (key + paper), then g1 and g2 each with the key: 3, 6 and 6 columns.
+  EXPECT_NE(md.find("| key | paper a | paper b |"), std::string::npos) << md;
+  EXPECT_NE(md.find("**g1**"), std::string::npos) << md;
+  EXPECT_NE(md.find("| key | c0 | c1 | c2 | c3 | c4 |\n"), std::string::npos) << md;
+  EXPECT_NE(md.find("| k1 | g2v0 | g2v1 |"), std::string::npos) << md;
+  // The CSV keeps every column.
+  EXPECT_EQ(read_csv(dir / "wide.csv")[0].size(), 13u);
   std::filesystem::remove_all(dir);
 }
 

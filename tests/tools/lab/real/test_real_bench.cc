@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "tests/support/shared_data.h"
+#include "tools/psoloc/render/text_box.h"
 
 namespace psoloc {
 namespace {
@@ -130,6 +131,10 @@ TEST(RealBench, QuickRunWritesAParsableReport) {
     const std::string svg = read_text(out / "real" / figure);
     EXPECT_THAT(svg, ::testing::HasSubstr("<svg")) << figure;
     EXPECT_THAT(svg, ::testing::HasSubstr("</svg>")) << figure;
+    // The figure style of issue 14: axes, a legend, no text on top of other text.
+    EXPECT_THAT(svg, ::testing::HasSubstr("class=\"axes\"")) << figure;
+    EXPECT_THAT(svg, ::testing::HasSubstr("class=\"legend\"")) << figure;
+    EXPECT_FALSE(first_overlap(svg_text_boxes(svg)).has_value()) << figure;
   }
   std::filesystem::remove_all(out);
 }

@@ -43,10 +43,13 @@ struct Box {
   int count = 0;
 };
 
-Box dark_box(const Image8& image) {
+// Dark pixels inside [col0, col1) x [row0, row1) (default: the whole image).
+Box dark_box(const Image8& image, int col0 = 0, int row0 = 0, int col1 = -1, int row1 = -1) {
   Box box;
-  for (int row = 0; row < image.height; ++row) {
-    for (int col = 0; col < image.width; ++col) {
+  if (col1 < 0) col1 = image.width;
+  if (row1 < 0) row1 = image.height;
+  for (int row = row0; row < row1; ++row) {
+    for (int col = col0; col < col1; ++col) {
       if (!is_dark(image, col, row)) continue;
       box.min_col = std::min(box.min_col, col);
       box.max_col = std::max(box.max_col, col);
@@ -71,18 +74,18 @@ TEST(PngExport, WallSceneDecodesAtTheSvgSizeAndIsNotBlank) {
   ASSERT_TRUE(image.ok()) << image.error();
   EXPECT_EQ(image->width, static_cast<int>(std::ceil(svg_attribute(*svg, "width"))));
   EXPECT_EQ(image->height, static_cast<int>(std::ceil(svg_attribute(*svg, "height"))));
-  // The walls are black 2 px lines around most of the picture; the truth is green.
+  // The walls are black 2 px lines around most of the picture; the truth is blue.
   const Box walls = dark_box(*image);
   EXPECT_GT(walls.count, 1000);
   EXPECT_GT(walls.max_col - walls.min_col, image->width / 2);
-  int green = 0;
+  int blue = 0;
   for (int row = 0; row < image->height; ++row) {
     for (int col = 0; col < image->width; ++col) {
       const uint8_t* p = image->pixel(col, row);
-      if (image->channels >= 3 && p[1] > p[0] + 40 && p[1] > p[2] + 40) ++green;
+      if (image->channels >= 3 && p[2] > p[0] + 40 && p[2] > p[1] + 40) ++blue;
     }
   }
-  EXPECT_GT(green, 20);
+  EXPECT_GT(blue, 20);
 
   const Result<std::string> doubled = svg_to_png(*svg, 2.0);
   ASSERT_TRUE(doubled.ok()) << doubled.error();
@@ -113,16 +116,17 @@ TEST(PngExport, YawedGridIsDrawnRotatedAboutItsOrigin) {
   ASSERT_TRUE(png.ok()) << png.error();
   const Result<Image8> image = parse_png(*png, "grid.png");
   ASSERT_TRUE(image.ok()) << image.error();
-  // Bounds x -1..0, y 0..2, padded by 0.1 m, 10 px margin, 100 px/m: world x maps to
-  // column 10 + (x + 1.1) * 100, world y to row 10 + (2.1 - y) * 100.
-  // librsvg filters the stretched image, so the wall's edge towards the free cells
-  // blurs over part of a cell (10 px); the tolerance is half a cell.
-  const Box wall = dark_box(*image);
+  // Bounds x -1..0, y 0..2, padded by 0.1 m (one cell), 100 px/m, the plot area's
+  // top-left corner at (62, 14) (the axes' left margin, no title): world x maps to
+  // column 62 + (x + 1.1) * 100, world y to row 14 + (2.1 - y) * 100. The cells are
+  // whole 10 px squares drawn nearest-neighbour, so the wall's edges are crisp: one
+  // pixel of tolerance. Only the plot area is searched (the frame is dark too).
+  const Box wall = dark_box(*image, 64, 16, 62 + 120 - 2, 14 + 220 - 2);
   ASSERT_GT(wall.count, 0);
-  EXPECT_NEAR(wall.min_col, 10 + 100, 5);  // x = -0.1
-  EXPECT_NEAR(wall.max_col, 10 + 110, 5);  // x = 0
-  EXPECT_NEAR(wall.min_row, 10 + 10, 5);   // y = 2
-  EXPECT_NEAR(wall.max_row, 10 + 210, 5);  // y = 0
+  EXPECT_NEAR(wall.min_col, 62 + 100, 1);      // x = -0.1
+  EXPECT_NEAR(wall.max_col, 62 + 110 - 1, 1);  // x = 0
+  EXPECT_NEAR(wall.min_row, 14 + 10, 1);       // y = 2
+  EXPECT_NEAR(wall.max_row, 14 + 210 - 1, 1);  // y = 0
 }
 
 TEST(PngExport, BadInputFailsWithAReason) {

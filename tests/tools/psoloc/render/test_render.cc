@@ -4,8 +4,10 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -14,6 +16,7 @@
 #include "tools/psoloc/render/line_plot.h"
 #include "tools/psoloc/render/scene.h"
 #include "tools/psoloc/render/svg_canvas.h"
+#include "tools/psoloc/render/text_box.h"
 
 namespace psoloc {
 namespace {
@@ -50,8 +53,8 @@ TEST(RenderScene, WallMapHasWallsCornersRobotsAndPoints) {
   Scene scene;
   scene.map = bundled_workspace();
   scene.title = "walls & <corners>";
-  scene.robots = {{bundled_trap_pose(), kTruthColor, "P1"},
-                  {bundled_trap_twin_pose(), kEstimateColor, ""}};
+  scene.robots = {{bundled_trap_pose(), kTruthColor, "P1", "truth"},
+                  {bundled_trap_twin_pose(), kEstimateColor, "", "estimate", kEstimateDash}};
   scene.scan_points = {{1.0, 1.0}, {2.0, 1.5}};
   scene.swarm = {Pose2(1, 1, 0), Pose2(2, 2, 1), Pose2(3, 1, 2)};
   const Result<std::string> svg = render_scene_svg(scene);
@@ -59,13 +62,64 @@ TEST(RenderScene, WallMapHasWallsCornersRobotsAndPoints) {
   EXPECT_EQ(svg->rfind("<?xml", 0), 0u);
   EXPECT_TRUE(tags_balanced(*svg));
   const WallMap map = bundled_workspace();
-  EXPECT_EQ(count(*svg, "stroke=\"black\" stroke-width=\"2.00\""), map.walls().size());
-  // Corners (red) and scan points (green) are diamonds.
-  EXPECT_EQ(count(*svg, "class=\"diamond\""), map.corners().size() + 2);
-  EXPECT_EQ(count(*svg, "<circle"), 3u);
+  // One black 2 px line per wall, and one more: the legend's "map walls".
+  EXPECT_EQ(count(*svg, "stroke=\"#000000\" stroke-width=\"2.00\" stroke-linecap"),
+            map.walls().size() + 1);
+  EXPECT_EQ(count(*svg, "class=\"diamond\""), map.corners().size());
+  EXPECT_EQ(count(*svg, std::string("fill=\"") + kSwarmColor + "\" fill-opacity=\"0.70\""), 3u);
   EXPECT_NE(svg->find(kTruthColor), std::string::npos);
   EXPECT_NE(svg->find(kEstimateColor), std::string::npos);
   EXPECT_NE(svg->find("walls &amp; &lt;corners&gt;"), std::string::npos);
+  EXPECT_NE(svg->find(">P1</text>"), std::string::npos);
+}
+
+// The issue-14 defects of the old figures: no axes, no legend, no scale, labels
+// drawn on top of each other.
+TEST(RenderScene, HasMetricAxesLegendScaleBarAndNoOverlappingText) {
+  Scene scene;
+  scene.map = bundled_workspace();
+  scene.title = "two robots at one place";
+  // Truth and estimate 1 cm apart, both labelled: the labels must not collide.
+  scene.robots = {{bundled_trap_pose(), kTruthColor, "truth", "true pose"},
+                  {bundled_trap_pose() * Pose2(0.01, 0.0, 0.0), kEstimateColor, "estimate",
+                   "estimate", kEstimateDash}};
+  scene.notes = {"error 1.0 cm"};
+  const Result<std::string> svg = render_scene_svg(scene);
+  ASSERT_TRUE(svg.ok()) << svg.error();
+  EXPECT_NE(svg->find(">x [m]</text>"), std::string::npos);
+  EXPECT_NE(svg->find(">y [m]</text>"), std::string::npos);
+  EXPECT_NE(svg->find("class=\"axes\""), std::string::npos);
+  EXPECT_NE(svg->find("class=\"legend\""), std::string::npos);
+  EXPECT_NE(svg->find("class=\"scale-bar\""), std::string::npos);
+  EXPECT_NE(svg->find(">true pose</text>"), std::string::npos);
+  EXPECT_NE(svg->find(" m</text>"), std::string::npos);  // the scale bar's length
+  EXPECT_EQ(svg->find("font-family=\"sans-serif\""), std::string::npos);
+  EXPECT_NE(svg->find(kFontFamily), std::string::npos);
+  const auto overlap = first_overlap(svg_text_boxes(*svg));
+  EXPECT_FALSE(overlap.has_value())
+      << "'" << overlap->first.text << "' overlaps '" << overlap->second.text << "'";
+}
+
+TEST(RenderScene, FootprintIsTheRobotRadius) {
+  Scene scene;
+  scene.map = bundled_workspace();
+  scene.pixels_per_m = 100.0;
+  scene.robot_radius_m = 0.25;
+  scene.robots = {{Pose2(1.0, 1.0, 0.0), kTruthColor, "", "truth"}};
+  const Result<std::string> svg = render_scene_svg(scene);
+  ASSERT_TRUE(svg.ok()) << svg.error();
+  // The footprint polygon: its points span 2 * 0.25 m = 50 px across.
+  const size_t at = svg->find("<polygon points=");
+  ASSERT_NE(at, std::string::npos);
+  const size_t begin = svg->find('"', at) + 1;
+  std::stringstream points(svg->substr(begin, svg->find('"', begin) - begin));
+  double min_x = 1e9, max_x = -1e9;
+  for (std::string pair; points >> pair;) {
+    const double x = std::stod(pair.substr(0, pair.find(',')));
+    min_x = std::min(min_x, x);
+    max_x = std::max(max_x, x);
+  }
+  EXPECT_NEAR(max_x - min_x, 50.0, 0.5);
 }
 
 TEST(RenderScene, OccupancyGridIsAnEmbeddedPng) {
@@ -100,30 +154,50 @@ TEST(RenderScene, YawedGridImageIsRotatedAboutItsOrigin) {
   scene.pixels_per_m = 100.0;
   const Result<std::string> svg = render_scene_svg(scene);
   ASSERT_TRUE(svg.ok()) << svg.error();
-  // Bounds x -1..0, y 0..2 padded by 0.1 m, 10 px margin: the origin is at pixel
-  // (120, 220); the unrotated 200 x 100 px image hangs up from it, turned -90 deg
-  // in SVG's y-down frame.
-  EXPECT_NE(svg->find("<image x=\"120.00\" y=\"120.00\" width=\"200.00\" height=\"100.00\" "
-                      "transform=\"rotate(-90.00 120.00 220.00)\""),
+  // Bounds x -1..0, y 0..2 padded by 0.1 m (one cell), the plot area from (62, 14):
+  // the origin is at pixel (172, 224); the unrotated 200 x 100 px image hangs up
+  // from it, turned -90 deg in SVG's y-down frame.
+  EXPECT_NE(svg->find("<image x=\"172.00\" y=\"124.00\" width=\"200.00\" height=\"100.00\" "
+                      "transform=\"rotate(-90.00 172.00 224.00)\""),
             std::string::npos)
       << svg->substr(0, 600);
+  // Crisp cells: nearest-neighbour for browsers and for librsvg.
+  EXPECT_NE(svg->find("image-rendering:pixelated"), std::string::npos);
+  EXPECT_NE(svg->find("image-rendering=\"optimizeSpeed\""), std::string::npos);
   grid.origin.theta = 0.0;
   scene.map = grid;
   const Result<std::string> flat = render_scene_svg(scene);
   ASSERT_TRUE(flat.ok()) << flat.error();
-  EXPECT_EQ(flat->find("transform="), std::string::npos);
+  const size_t image = flat->find("<image");
+  ASSERT_NE(image, std::string::npos);
+  EXPECT_EQ(flat->substr(image, flat->find("href=", image) - image).find("transform="),
+            std::string::npos);
 }
 
-TEST(RenderLinePlot, OnePolylinePerSeries) {
+TEST(RenderLinePlot, OnePolylinePerSeriesPieceWithAxisTitlesAndRoundLogTicks) {
   LinePlot plot;
   plot.title = "fitness";
+  plot.x_label = "iteration";
+  plot.y_label = "best fitness [m]";
   plot.log_y = true;
-  plot.series = {{"a", "red", {1.0, 0.5, 0.1}}, {"b", "green", {2.0, 0.0, 0.2}}};
+  plot.series = {{"a", "", {1.0, 0.5, 0.1}}, {"b", "", {2.0, 0.0, 0.2, 0.3}}};
   const std::string svg = render_line_plot_svg(plot);
   EXPECT_TRUE(tags_balanced(svg));
+  // a: one piece; b: 2.0 alone (a marker: its 0.0 cannot be drawn on a log axis),
+  // then 0.2-0.3.
   EXPECT_EQ(count(svg, "<polyline"), 2u);
-  // The 0.0 of series b cannot be drawn on a log axis and is skipped.
   EXPECT_EQ(svg.find("nan"), std::string::npos);
+  EXPECT_NE(svg.find(">iteration</text>"), std::string::npos);
+  EXPECT_NE(svg.find(">best fitness [m]</text>"), std::string::npos);
+  // Log ticks at round values: 0.1 and 1 are on the axis, 0.3 (a data value) is not.
+  EXPECT_NE(svg.find(">0.1</text>"), std::string::npos);
+  EXPECT_NE(svg.find(">1</text>"), std::string::npos);
+  EXPECT_EQ(svg.find(">0.3</text>"), std::string::npos);
+  // The two series differ in dash as well as in colour (greyscale-safe).
+  EXPECT_NE(svg.find("stroke-dasharray"), std::string::npos);
+  EXPECT_NE(svg.find("class=\"legend\""), std::string::npos);
+  const auto overlap = first_overlap(svg_text_boxes(svg));
+  EXPECT_FALSE(overlap.has_value()) << overlap->first.text << " / " << overlap->second.text;
 }
 
 TEST(SvgCanvas, FlipsYAndEncodesBase64) {

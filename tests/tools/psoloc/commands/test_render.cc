@@ -1,0 +1,112 @@
+// `psoloc render` of a whole run, through its command line: simulate a log with
+// TRUEPOS, localize it with a report and a TUM trajectory, render both. The
+// figure must show the true and the estimated path, the verified poses, the
+// chosen footprints and scans, metric axes, a legend, and no overlapping text.
+
+#include <gtest/gtest.h>
+#include <CLI/CLI.hpp>
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "tools/psoloc/commands/commands.h"
+#include "tools/psoloc/render/text_box.h"
+#include "tools/psoloc/run/command_error.h"
+
+namespace psoloc {
+namespace {
+
+void run_cli(const std::vector<std::string>& args) {
+  CLI::App app{"psoloc"};
+  add_localize_command(app);
+  add_simulate_command(app);
+  add_render_command(app);
+  std::vector<const char*> argv{"psoloc"};
+  for (const std::string& a : args) argv.push_back(a.c_str());
+  app.parse(static_cast<int>(argv.size()), argv.data());
+}
+
+std::string read_text(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+size_t count(const std::string& text, const std::string& what) {
+  size_t n = 0;
+  for (size_t i = text.find(what); i != std::string::npos; i = text.find(what, i + 1)) ++n;
+  return n;
+}
+
+class RenderCommandTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new std::filesystem::path(std::filesystem::temp_directory_path() /
+                                     ("psoloc_render_cmd_" + std::to_string(::getpid())));
+    std::filesystem::create_directories(*dir_);
+    run_cli({"simulate", "--out", (*dir_ / "robot.log").string(), "--map-out",
+             (*dir_ / "room.yaml").string(), "--pcl", "1", "--seed", "3"});
+    run_cli({"localize", "--map", (*dir_ / "room.yaml").string(), "--log",
+             (*dir_ / "robot.log").string(), "--out", (*dir_ / "traj.tum").string(), "--report",
+             (*dir_ / "scans.csv").string()});
+  }
+  static void TearDownTestSuite() {
+    std::error_code ec;
+    std::filesystem::remove_all(*dir_, ec);
+    delete dir_;
+  }
+  static std::filesystem::path* dir_;
+};
+
+std::filesystem::path* RenderCommandTest::dir_ = nullptr;
+
+TEST_F(RenderCommandTest, ReportRunShowsPathsPosesFootprintsAndLegend) {
+  const std::string out = (*dir_ / "run.svg").string();
+  run_cli({"render", "--map", (*dir_ / "room.yaml").string(), "--log",
+           (*dir_ / "robot.log").string(), "--report", (*dir_ / "scans.csv").string(), "--scans",
+           "0,3", "--out", out});
+  const std::string svg = read_text(out);
+  ASSERT_FALSE(svg.empty());
+  for (const char* legend : {">true path (TRUEPOS)</text>", ">estimated path</text>",
+                             ">verified pose (LOCALIZED)</text>", ">true footprint</text>",
+                             ">estimated footprint</text>", ">x [m]</text>", ">y [m]</text>"}) {
+    EXPECT_NE(svg.find(legend), std::string::npos) << legend;
+  }
+  EXPECT_NE(svg.find(">scan 3"), std::string::npos);
+  EXPECT_NE(svg.find("scans LOCALIZED</text>"), std::string::npos);
+  // Two paths (true, estimated), markers for the verified poses.
+  EXPECT_GE(count(svg, "<polyline"), 2u);
+  EXPECT_GE(count(svg, "class=\"marker\""), 5u);
+  const auto overlap = first_overlap(svg_text_boxes(svg));
+  EXPECT_FALSE(overlap.has_value())
+      << "'" << overlap->first.text << "' overlaps '" << overlap->second.text << "'";
+}
+
+TEST_F(RenderCommandTest, TrajectoryAndStrideWork) {
+  const std::string out = (*dir_ / "traj.svg").string();
+  run_cli({"render", "--map", (*dir_ / "room.yaml").string(), "--log",
+           (*dir_ / "robot.log").string(), "--traj", (*dir_ / "traj.tum").string(), "--stride", "2",
+           "--robot-radius", "0.3", "--out", out});
+  const std::string svg = read_text(out);
+  EXPECT_NE(svg.find(">estimated path</text>"), std::string::npos);
+  EXPECT_NE(svg.find("footprint radius 0.30 m"), std::string::npos);
+  // A stride draws no scan endpoints (they would bury the map).
+  EXPECT_EQ(svg.find("scan endpoints"), std::string::npos);
+  EXPECT_FALSE(first_overlap(svg_text_boxes(svg)).has_value());
+}
+
+TEST_F(RenderCommandTest, RefusesAScanBeyondTheLog) {
+  EXPECT_THROW(run_cli({"render", "--map", (*dir_ / "room.yaml").string(), "--log",
+                        (*dir_ / "robot.log").string(), "--scans", "99", "--out",
+                        (*dir_ / "x.svg").string()}),
+               CommandError);
+}
+
+}  // namespace
+}  // namespace psoloc
