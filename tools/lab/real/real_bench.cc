@@ -470,7 +470,7 @@ Result<RealBenchSummary> run_real_bench(const RealBenchOptions& options) {
       Result<std::string> map_svg = trajectory_figure_svg(r.data, r.tracking);
       if (!map_svg.ok()) return make_error(map_svg.error());
       report.figure(std::string(kAssetDir) + "/" + r.data.name + "_trajectories.svg",
-                    r.data.name + ": map, reference (green) and verified tracking poses", *map_svg);
+                    r.data.name + ": map, reference path and verified tracking poses", *map_svg);
       report.figure(std::string(kAssetDir) + "/" + r.data.name + "_error.svg",
                     r.data.name + ": translational error over time (log scale)",
                     error_figure_svg(r.data, r.tracking));
