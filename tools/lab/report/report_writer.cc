@@ -84,7 +84,11 @@ std::string ReportWriter::table_markdown(const ReportTable& table) {
   }
 
   std::string md;
-  if (columns <= kMaxMarkdownColumns) {
+  // Without column groups there is nothing to split by: the table is shown whole.
+  const bool grouped_columns =
+      std::any_of(table.headers.begin(), table.headers.end(),
+                  [](const std::string& h) { return h.find(": ") != std::string::npos; });
+  if (columns <= kMaxMarkdownColumns || !grouped_columns) {
     std::vector<size_t> all(columns);
     for (size_t i = 0; i < columns; ++i) all[i] = i;
     markdown_rows(table.headers, table.rows, all, md);

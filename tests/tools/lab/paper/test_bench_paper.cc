@@ -422,6 +422,17 @@ TEST(ReportWriter, SplitsAWideTableIntoGroupsAndFillsPlaceholders) {
   EXPECT_NE(md.find("| k1 | g2v0 | g2v1 |"), std::string::npos) << md;
   // The CSV keeps every column.
   EXPECT_EQ(read_csv(dir / "wide.csv")[0].size(), 13u);
+  // A wide table without groups cannot be split: shown whole, never dropped.
+  ReportWriter plain(dir / "plain");
+  std::filesystem::create_directories(dir / "plain");
+  ReportTable flat{"flat", {}, {{}}};
+  for (int i = 0; i < 12; ++i) {
+    flat.headers.push_back("h" + std::to_string(i));
+    flat.rows[0].push_back("v" + std::to_string(i));
+  }
+  plain.table(flat);
+  EXPECT_NE(plain.markdown().find("| v0 | v1 |"), std::string::npos) << plain.markdown();
+  EXPECT_NE(plain.markdown().find("| v11 |"), std::string::npos) << plain.markdown();
   std::filesystem::remove_all(dir);
 }
 
