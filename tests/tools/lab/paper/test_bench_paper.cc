@@ -427,8 +427,9 @@ TEST(ReportWriter, SplitsAWideTableIntoGroupsAndFillsPlaceholders) {
   std::filesystem::create_directories(dir / "plain");
   ReportTable flat{"flat", {}, {{}}};
   for (int i = 0; i < 12; ++i) {
-    flat.headers.push_back("h" + std::to_string(i));
-    flat.rows[0].push_back("v" + std::to_string(i));
+    // Appends only: GCC 12 warns (-Wrestrict, a false positive) on "x" + str chains.
+    flat.headers.push_back(std::string("h").append(std::to_string(i)));
+    flat.rows[0].push_back(std::string("v").append(std::to_string(i)));
   }
   plain.table(flat);
   EXPECT_NE(plain.markdown().find("| v0 | v1 |"), std::string::npos) << plain.markdown();
