@@ -1,13 +1,17 @@
 #!/usr/bin/env bash
-# The main job on the embedded default: install the dependencies, build, start a
-# psoloc-server, upload the bundled workspace map, localize a simulated robot through
-# a session, print its poses and errors, and stop the server.
+# The main job on the embedded default: install the dependencies, build the two
+# programs it runs (psoloc, psoloc-server), start a psoloc-server, upload the
+# bundled workspace map, localize a simulated robot through a session, print its
+# poses and errors, and stop the server.
 #   PSOLOC_SKIP_DEPS=1   skip the apt-get step
 #   PSOLOC_BUILD_DIR=DIR build somewhere else than ./build
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 if [[ "${PSOLOC_SKIP_DEPS:-0}" != "1" ]]; then "$root/scripts/install-deps.sh"; fi
-"$root/scripts/build.sh"
+# Only the two programs the demo runs: the tests and benchmarks (most of the build)
+# are scripts/test.sh's job. The configuration is unchanged, so a later
+# scripts/test.sh in the same build directory builds the rest.
+PSOLOC_BUILD_TARGETS="psoloc psoloc-server" "$root/scripts/build.sh"
 build=${PSOLOC_BUILD_DIR:-$root/build}
 psoloc="$build/bin/psoloc"
 server_bin="$build/bin/psoloc-server"

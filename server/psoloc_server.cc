@@ -20,6 +20,7 @@
 #include "server/service/session_service.h"
 #include "server/session/session_manager.h"
 #include "server/storage/map_store.h"
+#include "server/storage/prepared_map_cache.h"
 
 namespace psoloc {
 
@@ -75,6 +76,7 @@ Result<int> PsolocServer::start(const ServerOptions& options) {
   Result<std::unique_ptr<MapStore>> store = MapStore::open(options_.data_dir);
   if (!store.ok()) return make_error(store.error());
   maps_ = std::move(store).value();
+  prepared_maps_ = std::make_unique<PreparedMapCache>();
 
   const int threads = options_.threads > 0
                           ? options_.threads
@@ -101,8 +103,13 @@ Result<int> PsolocServer::start(const ServerOptions& options) {
     http_ = std::move(http).value();
   }
   LocalizerFactory factory = options_.localizer_factory;
-  if (!factory) factory = make_localizer;
+  if (!factory) {
+    factory = [](std::shared_ptr<const PreparedMap> prepared, const LocalizerConfig& config) {
+      return make_localizer(std::move(prepared), config);
+    };
+  }
   ctx_.reset(new ServiceContext{*maps_,
+                                *prepared_maps_,
                                 *sessions_,
                                 streams_,
                                 pool_->get_executor(),
@@ -198,6 +205,7 @@ void PsolocServer::shutdown() {
   sessions_.reset();
   feed_.reset();
   metrics_.reset();
+  prepared_maps_.reset();
   maps_.reset();
   pool_.reset();
   spdlog::info("psoloc-server: stopped");

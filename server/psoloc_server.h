@@ -20,6 +20,7 @@ namespace psoloc {
 
 class HttpServer;
 class MapStore;
+class PreparedMapCache;
 class ServerMetrics;
 class SessionFeed;
 class SessionManager;
@@ -57,12 +58,14 @@ class PsolocServer {
 
   // For tests and main: the running server's parts (null before start).
   MapStore* maps() { return maps_.get(); }
+  PreparedMapCache* prepared_maps() { return prepared_maps_.get(); }
   SessionManager* sessions() { return sessions_.get(); }
 
  private:
   ServerOptions options_;
   std::unique_ptr<boost::asio::thread_pool> pool_;
   std::unique_ptr<MapStore> maps_;
+  std::unique_ptr<PreparedMapCache> prepared_maps_;  // sessions hold what it gives out
   // With --http: the metrics and the sessions' taps (declared before sessions_, so
   // they outlive every session), and the HTTP port.
   std::unique_ptr<ServerMetrics> metrics_;

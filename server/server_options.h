@@ -12,7 +12,7 @@
 #include "core/common/result.h"
 #include "core/localize/localizer.h"
 #include "core/localize/localizer_config.h"
-#include "core/map/map.h"
+#include "core/localize/prepared_map.h"
 #include "server/http/http_options.h"
 
 namespace psoloc {
@@ -32,8 +32,10 @@ struct ServerLimits {
   size_t max_concurrent_localize_once = 4;
 };
 
-using LocalizerFactory =
-    std::function<Result<std::unique_ptr<Localizer>>(const Map&, const LocalizerConfig&)>;
+// Builds a localizer on a prepared map shared by every session on it
+// (PreparedMapCache); the default is make_localizer.
+using LocalizerFactory = std::function<Result<std::unique_ptr<Localizer>>(
+    std::shared_ptr<const PreparedMap>, const LocalizerConfig&)>;
 
 struct ServerOptions {
   std::string listen = "127.0.0.1:50051";  // host:port; port 0 picks a free one

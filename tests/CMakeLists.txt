@@ -89,6 +89,7 @@ psoloc_test_tier(integration
   client/test_session.cc
   tools/lab/load/test_latency_bench.cc        # through an in-process server
   tools/lab/load/test_load_run.cc
+  tools/lab/load/test_open_sessions.cc
   tools/lab/real/test_real_bench.cc           # bench real --quick on the public logs
 )
 psoloc_test_tier(unit
@@ -98,6 +99,7 @@ psoloc_test_tier(unit
   server/convert/test_scan_convert.cc
   server/storage/test_map_name.cc
   server/storage/test_map_store.cc
+  server/storage/test_prepared_map_cache.cc
   server/session/test_session.cc
   server/session/test_session_manager.cc
   server/http/test_api_json.cc                # the HTTP port's pieces without a socket

@@ -22,8 +22,10 @@ double elapsed_ms(std::chrono::steady_clock::time_point start) {
 
 }  // namespace
 
-AlmLocalizer::AlmLocalizer(LocalizerConfig config, std::unique_ptr<NearestWallDistance> distance,
-                           std::unique_ptr<SearchSpace> space, std::unique_ptr<Optimizer> optimizer)
+AlmLocalizer::AlmLocalizer(LocalizerConfig config,
+                           std::shared_ptr<const NearestWallDistance> distance,
+                           std::shared_ptr<const SearchSpace> space,
+                           std::unique_ptr<Optimizer> optimizer)
     : config_(std::move(config)),
       distance_(std::move(distance)),
       space_(std::move(space)),

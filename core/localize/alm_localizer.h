@@ -34,8 +34,8 @@ namespace psoloc {
 
 class AlmLocalizer final : public Localizer {
  public:
-  AlmLocalizer(LocalizerConfig config, std::unique_ptr<NearestWallDistance> distance,
-               std::unique_ptr<SearchSpace> space, std::unique_ptr<Optimizer> optimizer);
+  AlmLocalizer(LocalizerConfig config, std::shared_ptr<const NearestWallDistance> distance,
+               std::shared_ptr<const SearchSpace> space, std::unique_ptr<Optimizer> optimizer);
 
   LocalizationResult process(const Scan& scan, const Pose2& odometry_delta) override;
   void reset() override;
@@ -62,8 +62,8 @@ class AlmLocalizer final : public Localizer {
   std::optional<SearchWindow> tracking_window(const Pose2& prediction) const;
 
   LocalizerConfig config_;
-  std::unique_ptr<NearestWallDistance> distance_;
-  std::unique_ptr<SearchSpace> space_;
+  std::shared_ptr<const NearestWallDistance> distance_;
+  std::shared_ptr<const SearchSpace> space_;
   std::unique_ptr<Optimizer> optimizer_;
   PoseSearch search_;
   Rng rng_;

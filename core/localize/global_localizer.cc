@@ -5,7 +5,6 @@
 #include <cmath>
 #include <limits>
 
-#include "core/distance/distance_field.h"
 #include "core/localize/alm_check.h"
 #include "core/localize/alm_localizer.h"
 #include "core/localize/local_refinement.h"
@@ -27,8 +26,8 @@ LocalizerConfig tracker_config(const LocalizerConfig& config) {
 
 }  // namespace
 
-Result<std::unique_ptr<GlobalLocalizer>> GlobalLocalizer::create(const Map& map,
-                                                                 const LocalizerConfig& config) {
+Result<std::unique_ptr<GlobalLocalizer>> GlobalLocalizer::create(
+    std::shared_ptr<const PreparedMap> prepared, const LocalizerConfig& config) {
   if (Status s = validate(config); !s.ok()) return make_error("config: " + s.error());
   if (!config.global.enabled) return make_error("config: global.enabled is false");
   const OptimizerKind kind = config.optimizer.kind;
@@ -36,15 +35,16 @@ Result<std::unique_ptr<GlobalLocalizer>> GlobalLocalizer::create(const Map& map,
     return make_error("config: optimizer.kind is " + to_string(kind) +
                       ", global search needs pso, ga or geo");
   }
-  if (Status s = validate(map); !s.ok()) return make_error("map: " + s.error());
-  auto distance = make_nearest_wall_distance(map, config.distance);
-  if (!distance.ok()) return make_error("map: " + distance.error());
-  std::unique_ptr<SearchSpace> space = make_search_space(map);
-  auto swarm = make_global_optimizer(config.optimizer, config.global, *space);
+  if (prepared == nullptr) return make_error("map: not prepared");
+  if (!same_distance_structure(prepared->distance_config, config.distance)) {
+    return make_error("map: prepared with other distance settings than config.distance");
+  }
+  auto swarm = make_global_optimizer(config.optimizer, config.global, *prepared->space);
   if (!swarm.ok()) return make_error("config: " + swarm.error());
   std::unique_ptr<Localizer> alm;
   if (config.global.tracker == GlobalTracker::kAlm) {
-    auto made = make_localizer(map, tracker_config(config));
+    // On the same prepared map: the tracker reads this field (it used to build its own).
+    auto made = make_localizer(prepared, tracker_config(config));
     if (!made.ok()) return make_error(made.error());
     alm = std::move(made).value();
     if (dynamic_cast<AlmLocalizer*>(alm.get()) == nullptr) {
@@ -55,19 +55,16 @@ Result<std::unique_ptr<GlobalLocalizer>> GlobalLocalizer::create(const Map& map,
     return make_error("config: " + s.error());
   }
   return std::unique_ptr<GlobalLocalizer>(
-      new GlobalLocalizer(map, config, std::move(distance).value(), std::move(space),
-                          std::move(swarm).value(), std::move(alm)));
+      new GlobalLocalizer(std::move(prepared), config, std::move(swarm).value(), std::move(alm)));
 }
 
-GlobalLocalizer::GlobalLocalizer(Map map, LocalizerConfig config,
-                                 std::unique_ptr<NearestWallDistance> distance,
-                                 std::unique_ptr<SearchSpace> space,
-                                 std::unique_ptr<Optimizer> swarm,
+GlobalLocalizer::GlobalLocalizer(std::shared_ptr<const PreparedMap> prepared,
+                                 LocalizerConfig config, std::unique_ptr<Optimizer> swarm,
                                  std::unique_ptr<Localizer> alm_tracker)
-    : map_(std::move(map)),
+    : prepared_(std::move(prepared)),
       config_(std::move(config)),
-      distance_(std::move(distance)),
-      space_(std::move(space)),
+      distance_(prepared_->distance.get()),
+      space_(prepared_->space.get()),
       swarm_(std::move(swarm)),
       alm_tracker_(std::move(alm_tracker)),
       rng_(config_.seed),
@@ -143,7 +140,7 @@ GlobalSearchResult GlobalLocalizer::search(const Scan& scan, const ScanFitness& 
   const GlobalSearchConfig& global = config_.global;
   FitnessConfig search_config = config_.fitness;
   search_config.truncate_m = global.search_truncate_m;
-  ScanFitness search_fitness(*distance_, space_.get(), search_config);
+  ScanFitness search_fitness(*distance_, space_, search_config);
   BeamSelection beams = config_.beams;
   beams.max_beams_per_laser = global.beams;
   search_fitness.set_points(select_wall_points(scan, beams));
@@ -155,7 +152,7 @@ GlobalSearchResult GlobalLocalizer::search(const Scan& scan, const ScanFitness& 
 
 void GlobalLocalizer::acquire(const Scan& scan, const Pose2& delta, LocalizationResult* result) {
   const GlobalSearchConfig& global = config_.global;
-  ScanFitness fitness(*distance_, space_.get(), config_.fitness);
+  ScanFitness fitness(*distance_, space_, config_.fitness);
   fitness.set_points(select_wall_points(scan, config_.beams));
   if (fitness.point_count() < kMinWallPoints) {
     hypotheses_.move(delta);  // nothing to check against
@@ -204,7 +201,7 @@ void GlobalLocalizer::acquire(const Scan& scan, const Pose2& delta, Localization
 void GlobalLocalizer::watch(const Scan& scan, const Pose2& delta, LocalizationResult* result) {
   const GlobalSearchConfig& global = config_.global;
   if (global.background_seed_samples <= 0 || !result->has_pose) return;
-  ScanFitness fitness(*distance_, space_.get(), config_.fitness);
+  ScanFitness fitness(*distance_, space_, config_.fitness);
   fitness.set_points(select_wall_points(scan, config_.beams));
   if (fitness.point_count() < kMinWallPoints) {
     hypotheses_.move(delta);
@@ -300,16 +297,8 @@ Status GlobalLocalizer::start_mcl(const Pose2& pose, const Scan& scan, Localizat
   mcl.optimizer.kind = OptimizerKind::kMcl;
   mcl.mcl.global_localization = false;
   mcl.initial_pose = pose;
-  std::unique_ptr<NearestWallDistance> distance;
-  if (const auto* field = dynamic_cast<const DistanceField*>(distance_.get())) {
-    distance = std::make_unique<DistanceField>(*field);  // a copy: no second EDT
-  } else {
-    auto made = make_nearest_wall_distance(map_, mcl.distance);
-    if (!made.ok()) return make_error("map: " + made.error());
-    distance = std::move(made).value();
-  }
-  mcl_tracker_ =
-      std::make_unique<MonteCarloLocalizer>(mcl, std::move(distance), make_search_space(map_));
+  // tracker_config() keeps config.distance, so the filter reads the prepared field.
+  mcl_tracker_ = std::make_unique<MonteCarloLocalizer>(mcl, prepared_->distance, prepared_->space);
   // The filter's first update weighs this scan at the fix (amcl weighs its first scan at once).
   *result = mcl_tracker_->process(scan, Pose2());
   tracker_ = mcl_tracker_.get();

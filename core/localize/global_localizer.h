@@ -33,6 +33,7 @@
 #include "core/localize/hypothesis_set.h"
 #include "core/localize/localizer.h"
 #include "core/localize/localizer_config.h"
+#include "core/localize/prepared_map.h"
 #include "core/map/map.h"
 #include "core/map/search_space.h"
 #include "core/optimize/optimizer.h"
@@ -43,8 +44,9 @@ class GlobalLocalizer final : public Localizer {
  public:
   // config.global must be enabled and valid; optimizer.kind PSO, GA or GEO (its
   // PSO coefficients drive the global swarm; the tracker uses the optimizer as is).
-  static Result<std::unique_ptr<GlobalLocalizer>> create(const Map& map,
-                                                         const LocalizerConfig& config);
+  // The prepared map is shared with the tracker (and the hybrid's MCL): one field.
+  static Result<std::unique_ptr<GlobalLocalizer>> create(
+      std::shared_ptr<const PreparedMap> prepared, const LocalizerConfig& config);
 
   LocalizationResult process(const Scan& scan, const Pose2& odometry_delta) override;
   void reset() override;
@@ -58,9 +60,8 @@ class GlobalLocalizer final : public Localizer {
   const HypothesisSet& hypotheses() const { return hypotheses_; }
 
  private:
-  GlobalLocalizer(Map map, LocalizerConfig config, std::unique_ptr<NearestWallDistance> distance,
-                  std::unique_ptr<SearchSpace> space, std::unique_ptr<Optimizer> swarm,
-                  std::unique_ptr<Localizer> alm_tracker);
+  GlobalLocalizer(std::shared_ptr<const PreparedMap> prepared, LocalizerConfig config,
+                  std::unique_ptr<Optimizer> swarm, std::unique_ptr<Localizer> alm_tracker);
 
   void acquire(const Scan& scan, const Pose2& delta, LocalizationResult* result);
   // Failure detection on a tracked scan: follows the track and its rivals, runs the
@@ -78,10 +79,10 @@ class GlobalLocalizer final : public Localizer {
   // Builds the hybrid's MCL around `pose` and weighs `scan` with it.
   Status start_mcl(const Pose2& pose, const Scan& scan, LocalizationResult* result);
 
-  Map map_;
+  std::shared_ptr<const PreparedMap> prepared_;
   LocalizerConfig config_;
-  std::unique_ptr<NearestWallDistance> distance_;
-  std::unique_ptr<SearchSpace> space_;
+  const NearestWallDistance* distance_;  // prepared_->distance
+  const SearchSpace* space_;             // prepared_->space
   std::unique_ptr<Optimizer> swarm_;
   std::unique_ptr<Localizer> alm_tracker_;  // kAlm; built once, reset per fix
   std::unique_ptr<Localizer> mcl_tracker_;  // kMcl; built at each fix around it

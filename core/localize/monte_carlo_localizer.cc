@@ -13,8 +13,8 @@
 namespace psoloc {
 
 MonteCarloLocalizer::MonteCarloLocalizer(LocalizerConfig config,
-                                         std::unique_ptr<NearestWallDistance> distance,
-                                         std::unique_ptr<SearchSpace> space)
+                                         std::shared_ptr<const NearestWallDistance> distance,
+                                         std::shared_ptr<const SearchSpace> space)
     : config_(std::move(config)),
       distance_(std::move(distance)),
       space_(std::move(space)),

@@ -34,8 +34,8 @@ struct Particle {
 class MonteCarloLocalizer final : public Localizer {
  public:
   // config.mcl must be valid (validate(MclConfig)); make_localizer checks it.
-  MonteCarloLocalizer(LocalizerConfig config, std::unique_ptr<NearestWallDistance> distance,
-                      std::unique_ptr<SearchSpace> space);
+  MonteCarloLocalizer(LocalizerConfig config, std::shared_ptr<const NearestWallDistance> distance,
+                      std::shared_ptr<const SearchSpace> space);
 
   LocalizationResult process(const Scan& scan, const Pose2& odometry_delta) override;
   void reset() override;
@@ -56,8 +56,8 @@ class MonteCarloLocalizer final : public Localizer {
   void estimate();
 
   LocalizerConfig config_;
-  std::unique_ptr<NearestWallDistance> distance_;
-  std::unique_ptr<SearchSpace> space_;
+  std::shared_ptr<const NearestWallDistance> distance_;
+  std::shared_ptr<const SearchSpace> space_;
   Rng rng_;
   OdometryNoise noise_;
   std::vector<Particle> particles_;

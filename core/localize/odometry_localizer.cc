@@ -8,7 +8,7 @@
 namespace psoloc {
 
 OdometryLocalizer::OdometryLocalizer(LocalizerConfig config,
-                                     std::unique_ptr<NearestWallDistance> distance)
+                                     std::shared_ptr<const NearestWallDistance> distance)
     : config_(std::move(config)), distance_(std::move(distance)), pose_(config_.initial_pose) {}
 
 void OdometryLocalizer::reset() {

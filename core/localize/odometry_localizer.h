@@ -14,14 +14,14 @@ namespace psoloc {
 
 class OdometryLocalizer final : public Localizer {
  public:
-  OdometryLocalizer(LocalizerConfig config, std::unique_ptr<NearestWallDistance> distance);
+  OdometryLocalizer(LocalizerConfig config, std::shared_ptr<const NearestWallDistance> distance);
 
   LocalizationResult process(const Scan& scan, const Pose2& odometry_delta) override;
   void reset() override;
 
  private:
   LocalizerConfig config_;
-  std::unique_ptr<NearestWallDistance> distance_;
+  std::shared_ptr<const NearestWallDistance> distance_;
   Pose2 pose_;
   bool first_scan_ = true;
 };

@@ -1,3 +1,4 @@
+#include "server/convert/session_convert.h"
 #include "server/handlers/handlers.h"
 #include "server/handlers/unary.h"
 #include "server/session/session_id.h"
@@ -17,7 +18,7 @@ grpc::ServerUnaryReactor* handle_close_session(ServiceContext& ctx,
       id, grpc::Status(grpc::StatusCode::ABORTED, "session " + id + " was closed by CloseSession"));
   if (session == nullptr)
     return finish_now(call, {grpc::StatusCode::NOT_FOUND, "no session " + id});
-  *response->mutable_session() = session->info();
+  *response->mutable_session() = to_proto(session->info());
   return finish_now(call, grpc::Status::OK);
 }
 

@@ -1,5 +1,5 @@
 #include "server/convert/config_convert.h"
-#include "server/convert/map_convert.h"
+#include "server/convert/session_convert.h"
 #include "server/handlers/handlers.h"
 #include "server/handlers/limits.h"
 #include "server/handlers/unary.h"
@@ -26,10 +26,12 @@ grpc::ServerUnaryReactor* handle_create_session(ServiceContext& ctx,
       if (map == nullptr) return {grpc::StatusCode::NOT_FOUND, "no map named '" + map_name + "'"};
       if (grpc::Status s = ctx.sessions.reserve(map_name); !s.ok()) return s;
     }
-    Result<Map> core_map = from_proto(*map);
+    // Shared with every session on this map: built by the first one only.
+    Result<std::shared_ptr<const PreparedMap>> prepared =
+        ctx.prepared_maps.get(map, config->distance);
     Result<std::unique_ptr<Localizer>> localizer =
-        core_map.ok() ? ctx.localizer_factory(*core_map, *config)
-                      : Result<std::unique_ptr<Localizer>>(make_error(core_map.error()));
+        prepared.ok() ? ctx.localizer_factory(*prepared, *config)
+                      : Result<std::unique_ptr<Localizer>>(make_error(prepared.error()));
     if (!localizer.ok()) {
       ctx.sessions.cancel(map_name);
       return invalid_argument("cannot build a localizer for map '" + map_name +
@@ -38,7 +40,7 @@ grpc::ServerUnaryReactor* handle_create_session(ServiceContext& ctx,
     std::shared_ptr<Session> session =
         ctx.sessions.commit(map_name, *config, std::move(localizer).value());
     if (session->closed()) return {grpc::StatusCode::UNAVAILABLE, "server is shutting down"};
-    *response->mutable_session() = session->info();
+    *response->mutable_session() = to_proto(session->info());
     return grpc::Status::OK;
   });
 }

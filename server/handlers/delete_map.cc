@@ -20,6 +20,7 @@ grpc::ServerUnaryReactor* handle_delete_map(ServiceContext& ctx, grpc::CallbackS
     Result<bool> removed = ctx.maps.remove(name);
     if (!removed.ok()) return {grpc::StatusCode::INTERNAL, removed.error()};
     if (!*removed) return {grpc::StatusCode::NOT_FOUND, "no map named '" + name + "'"};
+    ctx.prepared_maps.purge();  // its prepared map, unless a call still holds the map
     spdlog::info("map={} event=delete", name);
     return grpc::Status::OK;
   });

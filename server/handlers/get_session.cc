@@ -1,3 +1,4 @@
+#include "server/convert/session_convert.h"
 #include "server/handlers/handlers.h"
 #include "server/handlers/unary.h"
 #include "server/session/session_id.h"
@@ -14,7 +15,7 @@ grpc::ServerUnaryReactor* handle_get_session(ServiceContext& ctx, grpc::Callback
   if (session == nullptr) {
     return finish_now(call, {grpc::StatusCode::NOT_FOUND, "no session " + request->id()});
   }
-  *response->mutable_session() = session->info();  // a snapshot under a short lock
+  *response->mutable_session() = to_proto(session->info());  // a snapshot under a short lock
   return finish_now(call, grpc::Status::OK);
 }
 

@@ -1,3 +1,4 @@
+#include "server/convert/session_convert.h"
 #include "server/handlers/handlers.h"
 #include "server/handlers/unary.h"
 
@@ -8,7 +9,7 @@ grpc::ServerUnaryReactor* handle_list_sessions(ServiceContext& ctx,
                                                const v1::ListSessionsRequest* /*request*/,
                                                v1::ListSessionsResponse* response) {
   for (const std::shared_ptr<Session>& session : ctx.sessions.list()) {
-    *response->add_sessions() = session->info();
+    *response->add_sessions() = to_proto(session->info());
   }
   return finish_now(call, grpc::Status::OK);
 }

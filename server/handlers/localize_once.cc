@@ -8,7 +8,6 @@
 
 #include "server/convert/config_convert.h"
 #include "server/convert/estimate_convert.h"
-#include "server/convert/map_convert.h"
 #include "server/convert/pose_convert.h"
 #include "server/convert/scan_convert.h"
 #include "server/handlers/handlers.h"
@@ -77,11 +76,12 @@ grpc::ServerUnaryReactor* handle_localize_once(ServiceContext& ctx,
     if (map == nullptr) {
       return {grpc::StatusCode::NOT_FOUND, "no map named '" + request->map_name() + "'"};
     }
-    Result<Map> core_map = from_proto(*map);
-    if (!core_map.ok()) return {grpc::StatusCode::INTERNAL, core_map.error()};
     const auto start = std::chrono::steady_clock::now();
     spdlog::debug("map={} event=localize_once_start", request->map_name());
-    Result<std::unique_ptr<Localizer>> localizer = ctx.localizer_factory(*core_map, *config);
+    Result<std::shared_ptr<const PreparedMap>> prepared =
+        ctx.prepared_maps.get(map, config->distance);
+    if (!prepared.ok()) return invalid_argument("cannot build a localizer: " + prepared.error());
+    Result<std::unique_ptr<Localizer>> localizer = ctx.localizer_factory(*prepared, *config);
     if (!localizer.ok()) return invalid_argument("cannot build a localizer: " + localizer.error());
     const LocalizationResult a = (*localizer)->process(*first, Pose2());
     const LocalizationResult b = (*localizer)->process(*second, *delta);

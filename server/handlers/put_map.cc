@@ -23,6 +23,7 @@ grpc::ServerUnaryReactor* handle_put_map(ServiceContext& ctx, grpc::CallbackServ
       spdlog::error("map={} event=put_failed error=\"{}\"", map.name(), replaced.error());
       return {grpc::StatusCode::INTERNAL, replaced.error()};
     }
+    if (*replaced) ctx.prepared_maps.purge();  // the old copy's, once nobody holds it
     *response->mutable_info() = map_info(map);
     response->set_replaced(*replaced);
     spdlog::info("map={} event=put kind={} bytes={} replaced={}", map.name(),

@@ -12,11 +12,13 @@
 #include "server/server_options.h"
 #include "server/session/session_manager.h"
 #include "server/storage/map_store.h"
+#include "server/storage/prepared_map_cache.h"
 
 namespace psoloc {
 
 struct ServiceContext {
   MapStore& maps;
+  PreparedMapCache& prepared_maps;  // what sessions and LocalizeOnce build on
   SessionManager& sessions;
   StreamRegistry& streams;
   boost::asio::any_io_executor pool;  // all compute and file I/O runs here

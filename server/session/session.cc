@@ -4,10 +4,6 @@
 
 #include <spdlog/spdlog.h>
 
-#include "server/convert/config_convert.h"
-#include "server/convert/estimate_convert.h"
-#include "server/convert/pose_convert.h"
-
 namespace psoloc {
 
 Session::Session(std::string id, std::string map_name, const LocalizerConfig& config,
@@ -15,7 +11,7 @@ Session::Session(std::string id, std::string map_name, const LocalizerConfig& co
                  std::shared_ptr<SessionTap> tap)
     : id_(std::move(id)),
       map_name_(std::move(map_name)),
-      config_proto_(to_proto(config)),
+      config_(config),
       localizer_(std::move(localizer)),
       strand_(boost::asio::make_strand(pool)),
       tap_(std::move(tap)),
@@ -39,13 +35,13 @@ void Session::detach(const EstimateSink* sink) {
   if (sink_.get() != sink || sink == nullptr) return;
   sink_.reset();
   last_activity_ = Clock::now();
-  spdlog::info("session={} event=detach scans={} answered={} dropped={}", id_, counters_.scans(),
-               counters_.answered(), counters_.dropped());
+  spdlog::info("session={} event=detach scans={} answered={} dropped={}", id_, counters_.scans,
+               counters_.answered, counters_.dropped);
 }
 
 void Session::submit(ScanRequest request) {
   std::lock_guard<std::mutex> lock(mutex_);
-  counters_.set_scans(counters_.scans() + 1);
+  ++counters_.scans;
   last_activity_ = Clock::now();
   request.received_at = last_activity_;
   if (tap_ != nullptr) tap_->scan_received();
@@ -63,7 +59,7 @@ void Session::submit(ScanRequest request) {
     request.odometry_delta = pending_->odometry_delta * request.odometry_delta;
     pending_ = std::move(request);
     ++pending_dropped_;
-    counters_.set_dropped(counters_.dropped() + 1);
+    ++counters_.dropped;
     if (tap_ != nullptr) tap_->scan_dropped();
   } else {
     pending_ = std::move(request);
@@ -96,15 +92,11 @@ void Session::run_current() {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     const LocalizationResult& r = estimate.result;
-    counters_.set_repeats(counters_.repeats() + static_cast<uint64_t>(std::max(r.repeats, 0)));
-    counters_.set_compute_ms(counters_.compute_ms() + r.compute_ms);
-    if (r.status == LocalizationStatus::kLocalized) {
-      counters_.set_localized(counters_.localized() + 1);
-    }
-    if (r.status == LocalizationStatus::kUnverified) {
-      counters_.set_unverified(counters_.unverified() + 1);
-    }
-    last_status_ = to_proto(r.status);
+    counters_.repeats += static_cast<uint64_t>(std::max(r.repeats, 0));
+    counters_.compute_ms += r.compute_ms;
+    if (r.status == LocalizationStatus::kLocalized) ++counters_.localized;
+    if (r.status == LocalizationStatus::kUnverified) ++counters_.unverified;
+    last_status_ = r.status;
     if (r.has_pose) last_pose_ = r.pose;
     sink = sink_;
     inflight_dropped_ = dropped;
@@ -132,12 +124,12 @@ void Session::delivered(bool ok) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     if (ok) {
-      counters_.set_answered(counters_.answered() + 1);
+      ++counters_.answered;
       if (tap_ != nullptr) tap_->estimate_answered();
     } else {
       // Nobody received this estimate: count it (and what it covered) in the next one.
       carried_dropped_ += 1 + inflight_dropped_;
-      counters_.set_dropped(counters_.dropped() + 1);
+      ++counters_.dropped;
       if (tap_ != nullptr) tap_->scan_dropped();
     }
     inflight_dropped_ = 0;
@@ -205,19 +197,10 @@ double Session::idle_seconds(Clock::time_point now) const {
   return std::chrono::duration<double>(now - last_activity_).count();
 }
 
-v1::SessionInfo Session::info() const {
+SessionSnapshot Session::info() const {
   const double idle = idle_seconds();
   std::lock_guard<std::mutex> lock(mutex_);
-  v1::SessionInfo out;
-  out.set_id(id_);
-  out.set_map_name(map_name_);
-  *out.mutable_config() = config_proto_;
-  out.set_state(sink_ != nullptr ? v1::SESSION_STREAMING : v1::SESSION_OPEN);
-  *out.mutable_counters() = counters_;
-  out.set_idle_seconds(idle);
-  out.set_last_status(last_status_);
-  if (last_pose_.has_value()) *out.mutable_last_pose() = to_proto(*last_pose_);
-  return out;
+  return {id_, map_name_, config_, sink_ != nullptr, counters_, idle, last_status_, last_pose_};
 }
 
 }  // namespace psoloc

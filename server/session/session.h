@@ -27,8 +27,8 @@
 
 #include "core/localize/localizer.h"
 #include "core/localize/localizer_config.h"
-#include "psoloc/v1/session_service.pb.h"
 #include "server/session/estimate_sink.h"
+#include "server/session/session_snapshot.h"
 #include "server/session/session_tap.h"
 
 namespace psoloc {
@@ -73,7 +73,7 @@ class Session : public std::enable_shared_from_this<Session> {
   bool attached() const;
   // Seconds since the last activity, 0 while a scan is in flight.
   double idle_seconds(Clock::time_point now = Clock::now()) const;
-  v1::SessionInfo info() const;
+  SessionSnapshot info() const;
 
  private:
   void run_current();  // on the strand
@@ -81,7 +81,7 @@ class Session : public std::enable_shared_from_this<Session> {
 
   const std::string id_;
   const std::string map_name_;
-  const v1::SessionConfig config_proto_;
+  const LocalizerConfig config_;
   std::unique_ptr<Localizer> localizer_;  // touched only on the strand
   boost::asio::strand<boost::asio::any_io_executor> strand_;
   const std::shared_ptr<SessionTap> tap_;
@@ -98,8 +98,8 @@ class Session : public std::enable_shared_from_this<Session> {
   std::shared_ptr<EstimateSink> sink_;
   std::vector<std::function<void()>> idle_callbacks_;
   Clock::time_point last_activity_;
-  v1::SessionCounters counters_;
-  v1::LocalizationStatus last_status_ = v1::STATUS_UNSPECIFIED;
+  SessionCounters counters_;
+  std::optional<LocalizationStatus> last_status_;
   std::optional<Pose2> last_pose_;
 };
 

@@ -150,7 +150,8 @@ class FakeLocalizer : public Localizer {
 
 inline LocalizerFactory fake_factory(const std::shared_ptr<FakeLog>& log,
                                      const std::shared_ptr<Gate>& gate = nullptr) {
-  return [log, gate](const Map&, const LocalizerConfig&) -> Result<std::unique_ptr<Localizer>> {
+  return [log, gate](std::shared_ptr<const PreparedMap>,
+                     const LocalizerConfig&) -> Result<std::unique_ptr<Localizer>> {
     return std::unique_ptr<Localizer>(new FakeLocalizer(log, gate));
   };
 }

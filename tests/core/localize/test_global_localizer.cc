@@ -100,8 +100,10 @@ TEST(GlobalLocalizer, NeverVerifiesAPoseInASymmetricRoom) {
 
 TEST(GlobalLocalizer, StartTrackingSkipsTheSearch) {
   const WallMap map = multi_room_building();
-  Result<std::unique_ptr<GlobalLocalizer>> made =
-      GlobalLocalizer::create(Map(map), building_config(4));
+  const LocalizerConfig config = building_config(4);
+  Result<std::shared_ptr<const PreparedMap>> prepared = prepare_map(Map(map), config.distance);
+  ASSERT_TRUE(prepared.ok()) << prepared.error();
+  Result<std::unique_ptr<GlobalLocalizer>> made = GlobalLocalizer::create(*prepared, config);
   ASSERT_TRUE(made.ok()) << made.error();
   const Pose2 start(14.0, 5.0, 1.0);
   (*made)->start_tracking(start * Pose2(0.1, 0.0, 0.0).inverse());
@@ -127,7 +129,10 @@ TEST(GlobalLocalizer, RejectsABadConfigNamingTheField) {
   EXPECT_FALSE(make_localizer(Map(multi_room_building()), config).ok());
   config = building_config(1);
   config.optimizer.kind = OptimizerKind::kOdometry;
-  EXPECT_FALSE(GlobalLocalizer::create(Map(multi_room_building()), config).ok());
+  Result<std::shared_ptr<const PreparedMap>> prepared =
+      prepare_map(Map(multi_room_building()), config.distance);
+  ASSERT_TRUE(prepared.ok()) << prepared.error();
+  EXPECT_FALSE(GlobalLocalizer::create(*prepared, config).ok());
 }
 
 TEST(GlobalLocalizer, ConfigYamlRoundTripsTheGlobalKeys) {

@@ -49,10 +49,11 @@ ServerOptions gated_options(const std::shared_ptr<Gate>& gate,
   options.threads = threads;
   options.limits.max_concurrent_localize_once = max_concurrent;
   LocalizerFactory fake = testing::fake_factory(std::make_shared<FakeLog>(), gate);
-  options.localizer_factory = [fake, probe](const Map& map, const LocalizerConfig& config) {
+  options.localizer_factory = [fake, probe](std::shared_ptr<const PreparedMap> map,
+                                            const LocalizerConfig& config) {
     PsolocServer* server = probe->server.load();
     ++(server != nullptr && server->on_worker_pool() ? probe->on_pool : probe->off_pool);
-    return fake(map, config);
+    return fake(std::move(map), config);
   };
   return options;
 }

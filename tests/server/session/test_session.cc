@@ -67,12 +67,12 @@ TEST_F(SessionTest, CoalescesPendingScansAndComposesOdometry) {
   }
   // The fake dead-reckons from scan 1: no motion was lost to coalescing.
   EXPECT_THAT(estimates[1].result.pose, PoseNear(d2 * d3 * d4, 1e-12, 1e-12));
-  const v1::SessionCounters counters = session->info().counters();
-  EXPECT_EQ(counters.scans(), 4U);
-  EXPECT_EQ(counters.answered(), 2U);
-  EXPECT_EQ(counters.dropped(), 2U);
-  EXPECT_EQ(counters.localized(), 2U);
-  EXPECT_EQ(counters.scans(), counters.answered() + counters.dropped());
+  const SessionCounters counters = session->info().counters;
+  EXPECT_EQ(counters.scans, 4U);
+  EXPECT_EQ(counters.answered, 2U);
+  EXPECT_EQ(counters.dropped, 2U);
+  EXPECT_EQ(counters.localized, 2U);
+  EXPECT_EQ(counters.scans, counters.answered + counters.dropped);
 }
 
 TEST_F(SessionTest, EstimatesWithoutAStreamAreCountedInTheNextOne) {

@@ -15,6 +15,7 @@ void add_bench_command(CLI::App& app) {
   add_bench_latency_subcommand(*bench);
   add_bench_load_subcommand(*bench);
   add_bench_soak_subcommand(*bench);
+  add_bench_sessions_subcommand(*bench);
 }
 
 }  // namespace psoloc

@@ -14,10 +14,11 @@ namespace psoloc {
 
 void add_bench_command(CLI::App& app);  // the group, with every subcommand below
 
-void add_bench_paper_subcommand(CLI::App& bench);    // the paper's experiments side by side
-void add_bench_real_subcommand(CLI::App& bench);     // real logs: tracking + global (real/)
-void add_bench_latency_subcommand(CLI::App& bench);  // loopback latency vs offline compute
-void add_bench_load_subcommand(CLI::App& bench);     // N robots at 6.25 Hz; --ramp: the knee
-void add_bench_soak_subcommand(CLI::App& bench);     // long run: RSS flat, nothing lost
+void add_bench_paper_subcommand(CLI::App& bench);     // the paper's experiments side by side
+void add_bench_real_subcommand(CLI::App& bench);      // real logs: tracking + global (real/)
+void add_bench_latency_subcommand(CLI::App& bench);   // loopback latency vs offline compute
+void add_bench_load_subcommand(CLI::App& bench);      // N robots at 6.25 Hz; --ramp: the knee
+void add_bench_soak_subcommand(CLI::App& bench);      // long run: RSS flat, nothing lost
+void add_bench_sessions_subcommand(CLI::App& bench);  // N open sessions: RSS, CreateSession
 
 }  // namespace psoloc

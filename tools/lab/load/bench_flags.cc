@@ -1,5 +1,6 @@
 #include "tools/lab/load/bench_flags.h"
 
+#include "core/sim/bundled_workspace.h"
 #include "tools/psoloc/run/command_error.h"
 
 namespace psoloc {
@@ -14,11 +15,13 @@ void add_net_bench_flags(CLI::App& command, NetBenchFlags& flags) {
   add_config_options(command, flags.config);
 }
 
-std::unique_ptr<BenchTarget> open_bench_target(const NetBenchFlags& flags) {
+std::unique_ptr<BenchTarget> open_bench_target(const NetBenchFlags& flags, const Map* map) {
+  const Map bundled = map == nullptr ? Map(bundled_workspace()) : Map();
+  const Map& uploaded = map == nullptr ? bundled : *map;
   Result<std::unique_ptr<BenchTarget>> target =
       flags.server_option != nullptr && flags.server_option->count() > 0
-          ? BenchTarget::attach(connect_client(flags.connection))
-          : BenchTarget::start_in_process(flags.in_process);
+          ? BenchTarget::attach(connect_client(flags.connection), uploaded)
+          : BenchTarget::start_in_process(flags.in_process, uploaded);
   if (!target.ok()) throw CommandError(target.error());
   return std::move(*target);
 }

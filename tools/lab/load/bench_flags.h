@@ -26,8 +26,10 @@ struct NetBenchFlags {
 // --timeout, --threads (in-process), --preset/--config/--optimizer/--no-alm/--seed.
 void add_net_bench_flags(CLI::App& command, NetBenchFlags& flags);
 
-// Throws CommandError with a one-line cause.
-std::unique_ptr<BenchTarget> open_bench_target(const NetBenchFlags& flags);
+// The target with `map` on it (null: the bundled workspace). Throws CommandError
+// with a one-line cause.
+std::unique_ptr<BenchTarget> open_bench_target(const NetBenchFlags& flags,
+                                               const Map* map = nullptr);
 
 // "in-process server 127.0.0.1:41234 (2 worker threads)" or "server 10.0.0.5:50051".
 std::string describe(const BenchTarget& target);

@@ -5,14 +5,13 @@
 #include <algorithm>
 #include <thread>
 
-#include "core/sim/bundled_workspace.h"
 #include "server/convert/map_convert.h"
 #include "server/psoloc_server.h"
 
 namespace psoloc {
 
 Result<std::unique_ptr<BenchTarget>> BenchTarget::start_in_process(
-    const InProcessServerParams& params) {
+    const InProcessServerParams& params, const Map& map) {
   std::unique_ptr<BenchTarget> target(new BenchTarget());
   if (params.quiet) {
     target->previous_log_level_ = static_cast<int>(spdlog::get_level());
@@ -35,16 +34,17 @@ Result<std::unique_ptr<BenchTarget>> BenchTarget::start_in_process(
   if (!client.ok())
     return make_error("client for " + target->address_ + ": " + client.status().to_string());
   target->client_ = std::move(*client);
-  if (Status s = target->upload_map(); !s.ok()) return make_error(s.error());
+  if (Status s = target->upload_map(map); !s.ok()) return make_error(s.error());
   return target;
 }
 
-Result<std::unique_ptr<BenchTarget>> BenchTarget::attach(std::unique_ptr<client::Client> client) {
+Result<std::unique_ptr<BenchTarget>> BenchTarget::attach(std::unique_ptr<client::Client> client,
+                                                         const Map& map) {
   if (client == nullptr) return make_error("attach: no client");
   std::unique_ptr<BenchTarget> target(new BenchTarget());
   target->address_ = client->options().address;
   target->client_ = std::move(client);
-  if (Status s = target->upload_map(); !s.ok()) return make_error(s.error());
+  if (Status s = target->upload_map(map); !s.ok()) return make_error(s.error());
   return target;
 }
 
@@ -57,9 +57,8 @@ BenchTarget::~BenchTarget() {
   }
 }
 
-Status BenchTarget::upload_map() {
-  client::StatusOr<v1::PutMapResponse> put =
-      client_->put_map(to_proto(Map(bundled_workspace()), map_name_));
+Status BenchTarget::upload_map(const Map& map) {
+  client::StatusOr<v1::PutMapResponse> put = client_->put_map(to_proto(map, map_name_));
   if (!put.ok()) {
     return make_error("put map '" + map_name_ + "' on " + address_ + ": " +
                       put.status().to_string());

@@ -2,12 +2,14 @@
 
 // BenchTarget: the server a network benchmark talks to, either one started in this
 // process on 127.0.0.1:0 (the default) or an external one given by --server, with
-// the bundled workspace uploaded as `map_name()`.
+// the map (the bundled workspace unless a bench gives another, e.g. --map) uploaded
+// as `map_name()`.
 
 #include <memory>
 #include <string>
 
 #include "core/common/result.h"
+#include "core/map/map.h"
 #include "psoloc/client/client.h"
 
 namespace psoloc {
@@ -24,10 +26,12 @@ struct InProcessServerParams {
 
 class BenchTarget {
  public:
-  // Starts a server in this process and connects a client to it.
-  static Result<std::unique_ptr<BenchTarget>> start_in_process(const InProcessServerParams& params);
-  // Uses an external server through `client`.
-  static Result<std::unique_ptr<BenchTarget>> attach(std::unique_ptr<client::Client> client);
+  // Starts a server in this process and connects a client to it; uploads `map`.
+  static Result<std::unique_ptr<BenchTarget>> start_in_process(const InProcessServerParams& params,
+                                                               const Map& map);
+  // Uses an external server through `client`; uploads `map`.
+  static Result<std::unique_ptr<BenchTarget>> attach(std::unique_ptr<client::Client> client,
+                                                     const Map& map);
   ~BenchTarget();  // shuts an in-process server down
   BenchTarget(const BenchTarget&) = delete;
   BenchTarget& operator=(const BenchTarget&) = delete;
@@ -41,7 +45,7 @@ class BenchTarget {
 
  private:
   BenchTarget() = default;
-  Status upload_map();
+  Status upload_map(const Map& map);
 
   std::unique_ptr<PsolocServer> server_;
   std::unique_ptr<client::Client> client_;

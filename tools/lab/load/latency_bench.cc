@@ -99,7 +99,7 @@ Result<LatencyBenchReport> run_latency_bench(client::Client& client,
       std::chrono::milliseconds(static_cast<int64_t>(params.answer_timeout_s * 1000.0));
   Status failure;
   for (size_t k = 0; k < params.scans && failure.ok(); ++k) {
-    client::Scan& scan = robot->sdk_scan(k);
+    const client::Scan& scan = robot->sdk_scan(k);
     const client::OdometryDelta delta = robot->sdk_delta(k);
     const Clock::time_point t0 = Clock::now();
     client::StatusOr<uint64_t> sequence = (*session)->send(scan, delta);

@@ -153,11 +153,18 @@ Result<LoadReport> run_load(client::Client& client, const LoadRunParams& params,
   std::vector<std::unique_ptr<Robot>> robots;
   robots.reserve(params.sessions);
   for (size_t i = 0; i < params.sessions; ++i) {
-    RobotLogParams log_params;
-    log_params.seed = params.seed + i;
-    log_params.period_s = 1.0 / params.hz;
-    log_params.start_step = i * 37;  // spread the robots over the loop
-    Result<RobotLog> log = RobotLog::create(log_params);
+    Result<RobotLog> log = make_error("no robot");
+    if (params.track != nullptr) {
+      // Spread evenly over the recorded loop, so the robots see different places.
+      const size_t start = i * params.track->scans.size() / params.sessions;
+      log = RobotLog::replay(params.track, start, 1.0 / params.hz);
+    } else {
+      RobotLogParams log_params;
+      log_params.seed = params.seed + i;
+      log_params.period_s = 1.0 / params.hz;
+      log_params.start_step = i * 37;  // spread the robots over the loop
+      log = RobotLog::create(log_params);
+    }
     if (!log.ok()) return make_error("load: robot " + std::to_string(i) + ": " + log.error());
     robots.push_back(std::make_unique<Robot>(std::move(*log), schedule->scans_per_session()));
   }

@@ -13,6 +13,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -20,16 +21,20 @@
 #include "psoloc/client/client.h"
 #include "psoloc/v1/session_service.pb.h"
 #include "tools/lab/load/latency_stats.h"
+#include "tools/lab/load/robot_log.h"
 
 namespace psoloc {
 
 struct LoadRunParams {
-  size_t sessions = 10;            // robots streaming at once
-  double hz = 6.25;                // scans per second per robot (paper: 6.25)
-  double duration_s = 10.0;        // s of streaming
-  double warmup_s = 2.0;           // s at the start left out of the latency percentiles
-  uint64_t seed = 1;               // robot i: log seed and session seed seed + i
-  std::string map_name;            // the bundled workspace, already on the server
+  size_t sessions = 10;      // robots streaming at once
+  double hz = 6.25;          // scans per second per robot (paper: 6.25)
+  double duration_s = 10.0;  // s of streaming
+  double warmup_s = 2.0;     // s at the start left out of the latency percentiles
+  uint64_t seed = 1;         // robot i: log seed and session seed seed + i
+  std::string map_name;      // already on the server: the bundled workspace or --map
+  // The scans every robot replays, each from its own offset (--log); null: each robot
+  // drives its own simulated loop of the bundled workspace.
+  std::shared_ptr<const RobotTrack> track;
   v1::SessionConfig config;        // its seed is replaced per robot
   double answer_timeout_s = 30.0;  // s to wait for the last answers after the schedule
   double monitor_period_s = 0.0;   // s between monitor calls; 0 = none

@@ -6,6 +6,7 @@
 
 #include <memory>
 
+#include "core/sim/bundled_workspace.h"
 #include "tools/lab/load/bench_target.h"
 
 namespace psoloc {
@@ -14,7 +15,8 @@ namespace {
 TEST(LatencyBench, EveryScanIsTimedAndMatchesTheOfflineRun) {
   InProcessServerParams server;
   server.threads = 2;
-  Result<std::unique_ptr<BenchTarget>> target = BenchTarget::start_in_process(server);
+  Result<std::unique_ptr<BenchTarget>> target =
+      BenchTarget::start_in_process(server, Map(bundled_workspace()));
   ASSERT_TRUE(target.ok()) << target.error();
   LatencyBenchParams params;
   params.scans = 12;
@@ -36,7 +38,8 @@ TEST(LatencyBench, EveryScanIsTimedAndMatchesTheOfflineRun) {
 }
 
 TEST(LatencyBench, BadParametersNameTheField) {
-  Result<std::unique_ptr<BenchTarget>> target = BenchTarget::start_in_process({});
+  Result<std::unique_ptr<BenchTarget>> target =
+      BenchTarget::start_in_process({}, Map(bundled_workspace()));
   ASSERT_TRUE(target.ok()) << target.error();
   LatencyBenchParams params;
   params.scans = 0;

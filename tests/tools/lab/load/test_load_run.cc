@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "core/localize/localizer_config.h"
+#include "core/sim/bundled_workspace.h"
 #include "server/convert/config_convert.h"
 #include "tools/lab/load/bench_target.h"
 
@@ -18,7 +19,8 @@ class LoadRunTest : public ::testing::Test {
   void SetUp() override {
     InProcessServerParams server;
     server.threads = 2;
-    Result<std::unique_ptr<BenchTarget>> target = BenchTarget::start_in_process(server);
+    Result<std::unique_ptr<BenchTarget>> target =
+        BenchTarget::start_in_process(server, Map(bundled_workspace()));
     ASSERT_TRUE(target.ok()) << target.error();
     target_ = std::move(*target);
   }

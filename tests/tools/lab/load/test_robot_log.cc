@@ -70,5 +70,43 @@ TEST(RobotLog, BadParametersNameTheField) {
   EXPECT_NE(RobotLog::create(params).error().find("steps_between"), std::string::npos);
 }
 
+// Three FLASER scans along a short drive, as a recorded log gives them.
+CarmenLog three_scan_log() {
+  const std::string text =
+      "FLASER 4 1.0 2.0 3.0 4.0 0 0 0 0.0 0.0 0.0 1.0 host 1.0\n"
+      "FLASER 4 1.1 2.1 3.1 4.1 0 0 0 0.3 0.0 0.1 1.2 host 1.2\n"
+      "FLASER 4 1.2 2.2 3.2 4.2 0 0 0 0.5 0.2 0.3 1.4 host 1.4\n";
+  Result<CarmenLog> log = parse_carmen_log(text, "three.clf");
+  EXPECT_TRUE(log.ok()) << log.error();
+  return log.ok() ? std::move(log).value() : CarmenLog{};
+}
+
+TEST(RobotLog, AReplayedLogIsAClosedLoopForwardAndBack) {
+  Result<std::shared_ptr<const RobotTrack>> track = RobotTrack::from_log(three_scan_log());
+  ASSERT_TRUE(track.ok()) << track.error();
+  // 0, 1, 2, then back through 1: the next lap starts at 0 again.
+  ASSERT_EQ((*track)->scans.size(), 4U);
+  EXPECT_FLOAT_EQ((*track)->scans[3].lasers[0].ranges_m[0], 1.1F);
+  Result<RobotLog> log = RobotLog::replay(*track, 0, 0.2);
+  ASSERT_TRUE(log.ok()) << log.error();
+  Pose2 pose;
+  for (size_t k = 1; k <= log->loop_size(); ++k) pose = pose * log->delta(k);
+  EXPECT_THAT(pose, PoseNear(Pose2(), 1e-9, 1e-9));
+  // The step back from scan 2 to scan 1 undoes the step forward.
+  EXPECT_THAT(log->delta(2) * log->delta(3), PoseNear(Pose2(), 1e-9, 1e-9));
+}
+
+TEST(RobotLog, ReplayingRobotsShareTheTrackFromTheirOwnOffsets) {
+  Result<std::shared_ptr<const RobotTrack>> track = RobotTrack::from_log(three_scan_log());
+  ASSERT_TRUE(track.ok()) << track.error();
+  Result<RobotLog> a = RobotLog::replay(*track, 0, 0.2);
+  Result<RobotLog> b = RobotLog::replay(*track, 2, 0.2);
+  ASSERT_TRUE(a.ok() && b.ok());
+  EXPECT_EQ(a->sdk_scan(2).lasers[0].ranges_m, b->sdk_scan(0).lasers[0].ranges_m);
+  EXPECT_DOUBLE_EQ(b->sdk_scan(3).timestamp_s, 0.6);
+  EXPECT_FALSE(RobotTrack::from_log(CarmenLog{}).ok());
+  EXPECT_NE(RobotLog::replay(*track, 0, 0.0).error().find("period_s"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace psoloc

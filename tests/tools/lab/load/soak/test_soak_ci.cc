@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <memory>
 
+#include "core/sim/bundled_workspace.h"
 #include "server/convert/config_convert.h"
 #include "tests/support/sanitizers.h"
 #include "tools/lab/load/bench_target.h"
@@ -18,7 +19,8 @@ namespace {
 
 TEST(SoakCi, TwentySessionsForSixtySecondsStayFlatAndLoseNothing) {
   InProcessServerParams server;
-  Result<std::unique_ptr<BenchTarget>> target = BenchTarget::start_in_process(server);
+  Result<std::unique_ptr<BenchTarget>> target =
+      BenchTarget::start_in_process(server, Map(bundled_workspace()));
   ASSERT_TRUE(target.ok()) << target.error();
   SoakParams params;
   params.load.sessions = 20;
