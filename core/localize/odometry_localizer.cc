@@ -9,7 +9,7 @@
 namespace psoloc {
 
 OdometryLocalizer::OdometryLocalizer(LocalizerConfig config,
-                                     std::unique_ptr<NearestWallDistance> distance)
+                                     std::shared_ptr<const NearestWallDistance> distance)
     : config_(std::move(config)),
       distance_(std::move(distance)),
       noise_{config_.mcl.alpha1, config_.mcl.alpha2, config_.mcl.alpha3, config_.mcl.alpha4},

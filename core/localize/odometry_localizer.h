@@ -15,14 +15,14 @@ namespace psoloc {
 
 class OdometryLocalizer final : public Localizer {
  public:
-  OdometryLocalizer(LocalizerConfig config, std::unique_ptr<NearestWallDistance> distance);
+  OdometryLocalizer(LocalizerConfig config, std::shared_ptr<const NearestWallDistance> distance);
 
   LocalizationResult process(const Scan& scan, const Pose2& odometry_delta) override;
   void reset() override;
 
  private:
   LocalizerConfig config_;
-  std::unique_ptr<NearestWallDistance> distance_;
+  std::shared_ptr<const NearestWallDistance> distance_;
   // The MCL's odometry noise model (mcl.alpha1..4) grows the covariance.
   OdometryNoise noise_;
   Pose2 pose_;

@@ -27,9 +27,9 @@
 
 #include "core/localize/localizer.h"
 #include "core/localize/localizer_config.h"
-#include "psoloc/v1/session_service.pb.h"
 #include "server/session/estimate_sink.h"
 #include "server/session/latency_histogram.h"
+#include "server/session/session_snapshot.h"
 #include "server/session/session_tap.h"
 
 namespace psoloc {
@@ -74,7 +74,7 @@ class Session : public std::enable_shared_from_this<Session> {
   bool attached() const;
   // Seconds since the last activity, 0 while a scan is in flight.
   double idle_seconds(Clock::time_point now = Clock::now()) const;
-  v1::SessionInfo info() const;
+  SessionSnapshot info() const;
   // One line for the operator's log, written at close: "map=lab preset=default
   // scans=1200 duration_s=120.0 rate_hz=10.0 localized_pct=98.5 latency_p50_ms=0.7
   // latency_p99_ms=2.1 dropped=0" (rate over the first to last scan received;
@@ -87,7 +87,7 @@ class Session : public std::enable_shared_from_this<Session> {
 
   const std::string id_;
   const std::string map_name_;
-  const v1::SessionConfig config_proto_;
+  const LocalizerConfig config_;
   std::unique_ptr<Localizer> localizer_;  // touched only on the strand
   boost::asio::strand<boost::asio::any_io_executor> strand_;
   const std::shared_ptr<SessionTap> tap_;
@@ -105,8 +105,8 @@ class Session : public std::enable_shared_from_this<Session> {
   std::shared_ptr<EstimateSink> sink_;
   std::vector<std::function<void()>> idle_callbacks_;
   Clock::time_point last_activity_;
-  v1::SessionCounters counters_;
-  v1::LocalizationStatus last_status_ = v1::STATUS_UNSPECIFIED;
+  SessionCounters counters_;
+  std::optional<LocalizationStatus> last_status_;
   std::optional<Pose2> last_pose_;
   std::optional<Clock::time_point> first_scan_at_;
   Clock::time_point last_scan_at_;

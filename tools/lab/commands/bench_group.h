@@ -20,5 +20,6 @@ void add_bench_integrity_subcommand(CLI::App& bench);  // wrong verified poses, 
 void add_bench_latency_subcommand(CLI::App& bench);    // loopback latency vs offline compute
 void add_bench_load_subcommand(CLI::App& bench);       // N robots at 6.25 Hz; --ramp: the knee
 void add_bench_soak_subcommand(CLI::App& bench);       // long run: RSS flat, nothing lost
+void add_bench_sessions_subcommand(CLI::App& bench);   // N open sessions: RSS, CreateSession
 
 }  // namespace psoloc
