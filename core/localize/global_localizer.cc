@@ -131,7 +131,7 @@ LocalizationResult GlobalLocalizer::process(const Scan& scan, const Pose2& odome
   } else {
     acquire(scan, delta, &result);
     // The trackers attach their own; acquisition's poses are scan matches.
-    ScanFitness fitness(*distance_, space_.get(), config_.fitness);
+    ScanFitness fitness(*distance_, space_, config_.fitness);
     fitness.set_points(select_wall_points(scan, config_.beams));
     attach_scan_covariance(fitness, &result);
   }

@@ -51,8 +51,20 @@ def main():
             assert m["pose"] is not None and len(m["scan"]) >= 2 and len(m["scan"]) % 2 == 0
             assert m["stats"]["scans_received"] >= m["sequence"] - m["dropped"] - 1
 
+        # The server counts an RPC when its reactor is done, which can come after the
+        # client has seen the stream end and exited: scrape until the Localize stream
+        # is counted (with any code, so a wrong code still fails below).
+        localize = "/psoloc.v1.SessionService/Localize"
+
+        def scrape():
+            text = server.get("/metrics")
+            counted = any(s.name == "psoloc_rpcs_total" and s.labels.get("method") == localize
+                          for f in text_string_to_metric_families(text) for s in f.samples)
+            return text if counted else None
+
+        metrics_text = op.wait_for(scrape, "the Localize stream in psoloc_rpcs_total")
         # The parser names counter families without their _total; samples keep it.
-        families = {f.name: f for f in text_string_to_metric_families(server.get("/metrics"))}
+        families = {f.name: f for f in text_string_to_metric_families(metrics_text)}
         samples = [s for f in families.values() for s in f.samples]
 
         def value(name, **labels):
@@ -73,7 +85,7 @@ def main():
         assert value("psoloc_latency_seconds_bucket", le="+Inf") == by_status
         assert value("psoloc_maps") == 1
         assert value("psoloc_sessions", state="open") == 0  # the replay closed its session
-        assert value("psoloc_rpcs_total", method="/psoloc.v1.SessionService/Localize", code="OK") == 1
+        assert value("psoloc_rpcs_total", method=localize, code="OK") == 1
         assert value("psoloc_rpcs_total", method="/psoloc.v1.MapService/PutMap", code="OK") == 1
         assert value("psoloc_http_viewer_messages_total") >= len(messages) - 1
         assert families["psoloc_build_info"].samples[0].labels["version"]
