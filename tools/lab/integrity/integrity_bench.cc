@@ -1,6 +1,5 @@
 #include "tools/lab/integrity/integrity_bench.h"
 
-#include <sys/utsname.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -24,6 +23,7 @@
 #include "core/sim/worlds/worlds.h"
 #include "tools/lab/integrity/integrity_score.h"
 #include "tools/lab/real/real_dataset.h"
+#include "tools/lab/report/machine_load.h"
 #include "tools/lab/report/report_writer.h"
 #include "tools/psoloc/render/line_plot.h"
 #include "tools/psoloc/run/config_options.h"
@@ -59,17 +59,6 @@ double thread_cpu_ms() {
   timespec t{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
   return 1e3 * static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_nsec);
-}
-
-std::string load_line() {
-  utsname u{};
-  uname(&u);
-  double load[3] = {0, 0, 0};
-  std::ifstream in("/proc/loadavg");
-  in >> load[0] >> load[1] >> load[2];
-  return std::string(u.machine) + ", " + std::to_string(std::thread::hardware_concurrency()) +
-         " hardware threads, load average " + fixed(load[0], 2) + " / " + fixed(load[1], 2) +
-         " / " + fixed(load[2], 2) + " (1/5/15 min; shared machine)";
 }
 
 // The configuration `psoloc localize` uses without flags, with this run's seed.
@@ -462,7 +451,7 @@ Result<IntegrityBenchSummary> run_integrity_bench(const IntegrityBenchOptions& o
   }
   report.paragraph("Command: `" + options.command_line + "`  \nWall time: " +
                    fixed(summary.wall_s, 1) + " s on " + std::to_string(std::max(1, options.jobs)) +
-                   " thread(s)  \nMachine: " + load_line() + " (at the end of the run)");
+                   " thread(s)  \nMachine: " + machine_load_line("") + " (at the end of the run)");
   ReportTable table{"integrity", kRowHeaders, {}};
   for (const Row& r : rows) table.rows.push_back(row_cells(r));
   report.table(table);

@@ -1,6 +1,5 @@
 #include "tools/lab/real/real_bench.h"
 
-#include <sys/utsname.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -15,6 +14,7 @@
 #include "tools/lab/real/real_dataset.h"
 #include "tools/lab/real/real_experiments.h"
 #include "tools/lab/real/real_figures.h"
+#include "tools/lab/report/machine_load.h"
 #include "tools/lab/report/report_writer.h"
 #include "tools/psoloc/run/progress.h"
 
@@ -82,17 +82,6 @@ double quantile(std::vector<double> values, double q) {
   std::sort(values.begin(), values.end());
   const auto k = static_cast<size_t>(std::ceil(q * static_cast<double>(values.size()))) - 1;
   return values[std::min(k, values.size() - 1)];
-}
-
-std::string machine_line() {
-  utsname u{};
-  uname(&u);
-  double load[3] = {0, 0, 0};
-  std::ifstream in("/proc/loadavg");
-  in >> load[0] >> load[1] >> load[2];
-  return std::string(u.machine) + ", " + std::to_string(std::thread::hardware_concurrency()) +
-         " hardware threads, load average at the end " + fixed(load[0], 2) + " / " +
-         fixed(load[1], 2) + " / " + fixed(load[2], 2) + " (1/5/15 min; shared machine)";
 }
 
 ReportTable maps_table(const std::vector<LogResults>& logs) {
@@ -386,7 +375,7 @@ Result<RealBenchSummary> run_real_bench(const RealBenchOptions& options) {
   report.heading(1, "Real data: tracking and global localization on Intel and ACES");
   report.paragraph(std::string("Written by `psoloc-lab bench real") +
                    (options.quick ? " --quick" : "") + "` (seed " + std::to_string(options.seed) +
-                   "). Machine: " + machine_line() + ".");
+                   "). Machine: " + machine_load_line("at the end ") + ".");
   report.paragraph(
       "**Maps.** An occupancy grid (0.05 m, log-odds ray casting) built from each "
       "GMapping-corrected log (`stachniss_gfs_corrected/<log>-corrected.log.gz`), exactly as "
