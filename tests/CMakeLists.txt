@@ -33,6 +33,19 @@ macro(psoloc_test_tier tier)
   endforeach()
 endmacro()
 
+# psoloc_test_one_process(<files...>): these test files run as ONE ctest test (the
+# whole executable in one process) instead of one process per TEST, because their
+# TESTs share one expensive fixture built in SetUpTestSuite (a whole benchmark run).
+# Per-TEST processes would rebuild it for every TEST (11 quick paper benches).
+macro(psoloc_test_one_process)
+  foreach(file ${ARGN})
+    if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${file})
+      message(FATAL_ERROR "psoloc_test_one_process: tests/${file} does not exist")
+    endif()
+    set(psoloc_one_process_${file} ON)
+  endforeach()
+endmacro()
+
 # psoloc_add_tests(<folder> TIER <unit|integration|system> LIBS <libs...>
 #                  [EXCLUDE <subfolders...>] [LABELS <extra labels...>]
 #                  [DEPENDS <targets...>])
@@ -58,17 +71,23 @@ function(psoloc_add_tests folder)
     if(ARG_DEPENDS)
       add_dependencies(${name} ${ARG_DEPENDS})
     endif()
+    set(tier ${ARG_TIER})
+    if(DEFINED psoloc_tier_${rel})
+      set(tier ${psoloc_tier_${rel}})
+    endif()
+    set(labels ${tier} ${ARG_LABELS})
+    if(psoloc_one_process_${rel})
+      add_test(NAME ${name} COMMAND ${name})
+      set_tests_properties(${name} PROPERTIES LABELS "${labels}"
+        ENVIRONMENT "PSOLOC_SHARED_DIR=${PSOLOC_SHARED_DIR};PSOLOC_BINARY_DIR=${PROJECT_BINARY_DIR}")
+      continue()
+    endif()
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
       PROPERTIES ENVIRONMENT "PSOLOC_SHARED_DIR=${PSOLOC_SHARED_DIR}"
                  ENVIRONMENT_MODIFICATION "PSOLOC_BINARY_DIR=set:${PROJECT_BINARY_DIR}")
     # The labels are a list, which gtest_discover_tests' PROPERTIES cannot carry
     # (it splits values at ';'): a script ctest reads after the discovered tests
     # sets them on ${name}_TESTS, the list the discovery defines.
-    set(tier ${ARG_TIER})
-    if(DEFINED psoloc_tier_${rel})
-      set(tier ${psoloc_tier_${rel}})
-    endif()
-    set(labels ${tier} ${ARG_LABELS})
     set(labels_file ${CMAKE_CURRENT_BINARY_DIR}/${name}_labels.cmake)
     file(WRITE ${labels_file} "if(DEFINED ${name}_TESTS)\n"
          "  set_tests_properties(\${${name}_TESTS} PROPERTIES LABELS \"${labels}\")\n"
@@ -91,6 +110,9 @@ psoloc_test_tier(integration
   tools/lab/load/test_load_run.cc
   tools/lab/load/test_open_sessions.cc
   tools/lab/real/test_real_bench.cc           # bench real --quick on the public logs
+)
+psoloc_test_one_process(
+  tools/lab/paper/test_bench_paper.cc         # 11 checks of one quick paper bench run
 )
 psoloc_test_tier(unit
   server/convert/test_config_convert.cc       # converters, storage and the session

@@ -35,7 +35,21 @@ inline void* counted_allocate(size_t size) {
 
 void* operator new(size_t size) { return psoloc::testing::counted_allocate(size); }
 void* operator new[](size_t size) { return psoloc::testing::counted_allocate(size); }
+// The nothrow forms must be replaced too: std::stable_sort's temporary buffer uses them
+// and frees with the plain delete below (ASan reports a new/free mismatch otherwise).
+void* operator new(size_t size, const std::nothrow_t& /*tag*/) noexcept {
+  try {
+    return psoloc::testing::counted_allocate(size);
+  } catch (const std::bad_alloc&) {
+    return nullptr;
+  }
+}
+void* operator new[](size_t size, const std::nothrow_t& tag) noexcept {
+  return operator new(size, tag);
+}
 void operator delete(void* p) noexcept { std::free(p); }
 void operator delete[](void* p) noexcept { std::free(p); }
 void operator delete(void* p, size_t /*size*/) noexcept { std::free(p); }
 void operator delete[](void* p, size_t /*size*/) noexcept { std::free(p); }
+void operator delete(void* p, const std::nothrow_t& /*tag*/) noexcept { std::free(p); }
+void operator delete[](void* p, const std::nothrow_t& /*tag*/) noexcept { std::free(p); }
