@@ -1,17 +1,24 @@
 // stream_log: a small robot program on the psoloc SDK alone. It reads a CARMEN log
 // (FLASER / ROBOTLASER1 lines; the odometry pose on each line gives the motion),
-// streams every scan to a server session and prints the poses as they arrive.
+// streams every scan to a server session at the log's own pace and prints the poses
+// as they arrive. Consecutive ROBOTLASER1 lines with the same timestamp are the
+// lasers of one scan (psoloc's multi-laser logs, e.g. Pepper's three), as psoloc's
+// own log reader groups them.
 //
 //   psoloc_stream_log --server 127.0.0.1:50051 --map lab --log intel.clf [--token T]
-//                     [--max-scans N]
+//                     [--max-scans N] [--rate R]
+//   --rate R  replay speed: 1 = the log's real time (default), 2 = twice as fast,
+//             0 = as fast as the server takes them
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "psoloc/client/client.h"
@@ -24,6 +31,7 @@ namespace {
 struct LogScan {
   pc::Scan scan;
   pc::Pose2 odometry;  // odometry pose at scan time
+  bool multi_laser_line = false;  // ROBOTLASER1: may share its timestamp with the next
 };
 
 // One FLASER or ROBOTLASER1 line, or false. FLASER carries no range limit: readings at
@@ -73,6 +81,7 @@ bool parse_line(const std::string& line, LogScan* out) {
   out->scan.timestamp_s = timestamp;
   out->scan.lasers = {std::move(laser)};
   out->odometry = robot_pose;
+  out->multi_laser_line = tag == "ROBOTLASER1";
   return true;
 }
 
@@ -90,8 +99,14 @@ int main(int argc, char** argv) {
   const char* map = arg_value(argc, argv, "--map", nullptr);
   const char* log_path = arg_value(argc, argv, "--log", nullptr);
   const size_t max_scans = std::strtoul(arg_value(argc, argv, "--max-scans", "0"), nullptr, 10);
-  if (map == nullptr || log_path == nullptr) {
-    std::fprintf(stderr, "usage: %s --map NAME --log FILE [--server ADDR] [--token T]\n", argv[0]);
+  char* rate_end = nullptr;
+  const char* rate_text = arg_value(argc, argv, "--rate", "1");
+  const double rate = std::strtod(rate_text, &rate_end);
+  if (map == nullptr || log_path == nullptr || *rate_end != '\0' || !(rate >= 0.0)) {
+    std::fprintf(stderr,
+                 "usage: %s --map NAME --log FILE [--server ADDR] [--token T] [--max-scans N] "
+                 "[--rate R >= 0]\n",
+                 argv[0]);
     return 2;
   }
 
@@ -109,12 +124,18 @@ int main(int argc, char** argv) {
     if (laser.range_max_m == 0.0) {
       for (const float r : laser.ranges_m) flaser_max = std::max(flaser_max, r);
     }
-    scans.push_back(std::move(scan));
+    if (scan.multi_laser_line && !scans.empty() && scans.back().multi_laser_line &&
+        scans.back().scan.timestamp_s == scan.scan.timestamp_s) {
+      scans.back().scan.lasers.push_back(std::move(laser));
+      continue;
+    }
     if (max_scans > 0 && scans.size() >= max_scans) break;
+    scans.push_back(std::move(scan));
   }
   for (LogScan& scan : scans) {
-    pc::Laser& laser = scan.scan.lasers[0];
-    if (laser.range_max_m == 0.0) laser.range_max_m = flaser_max;
+    for (pc::Laser& laser : scan.scan.lasers) {
+      if (laser.range_max_m == 0.0) laser.range_max_m = flaser_max;
+    }
   }
   std::printf("read %zu scans from %s\n", scans.size(), log_path);
 
@@ -145,7 +166,15 @@ int main(int argc, char** argv) {
   std::printf("session %s\n", (*session)->id().c_str());
 
   pc::Pose2 previous = scans.empty() ? pc::Pose2{} : scans.front().odometry;
+  // Paced at the log's rate: a robot's driver delivers scans at the sensor's rate,
+  // and a session sized for that rate coalesces scans that arrive faster.
+  const auto start = std::chrono::steady_clock::now();
+  const double first_timestamp = scans.empty() ? 0.0 : scans.front().scan.timestamp_s;
   for (const LogScan& scan : scans) {
+    if (rate > 0.0) {
+      const double offset_s = (scan.scan.timestamp_s - first_timestamp) / rate;
+      std::this_thread::sleep_until(start + std::chrono::duration<double>(offset_s));
+    }
     const pc::OdometryDelta delta = pc::to_delta(pc::between(previous, scan.odometry));
     previous = scan.odometry;
     auto sent = (*session)->send(scan.scan, delta);
