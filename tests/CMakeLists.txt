@@ -109,6 +109,8 @@ psoloc_test_tier(integration
   tools/lab/load/test_latency_bench.cc        # through an in-process server
   tools/lab/load/test_load_run.cc
   tools/lab/load/test_open_sessions.cc
+  tools/lab/link/test_link_proxy.cc           # sockets on loopback
+  tools/lab/link/test_link_bench.cc           # a robot over the impaired link, 14 s
   tools/lab/real/test_real_bench.cc           # bench real --quick on the public logs
 )
 psoloc_test_one_process(

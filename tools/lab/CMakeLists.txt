@@ -6,6 +6,7 @@ add_subdirectory(paper)
 add_subdirectory(real)
 add_subdirectory(integrity)
 add_subdirectory(load)
+add_subdirectory(link)
 add_subdirectory(commands)
 
 add_executable(psoloc-lab main.cc)

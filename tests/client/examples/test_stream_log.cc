@@ -84,10 +84,10 @@ class StreamLog : public ::testing::Test {
   void TearDown() override { fs::remove_all(dir_); }
 
   Ran stream(const std::string& rate) {
-    return run({testing::built_binary("client/psoloc_stream_log").string(), "--server",
-                server_->address(), "--map", "room", "--log", (dir_ / "robot.log").string(),
-                "--rate", rate},
-               dir_ / ("stream_" + rate + ".out"));
+    return run(
+        {testing::built_binary("client/psoloc_stream_log").string(), "--server", server_->address(),
+         "--map", "room", "--log", (dir_ / "robot.log").string(), "--rate", rate},
+        dir_ / ("stream_" + rate + ".out"));
   }
 
   fs::path dir_;
@@ -106,8 +106,8 @@ TEST_F(StreamLog, SendsOneScanPerTimestampWithAllItsLasers) {
   // Every estimate line carries the timestamp of a scan of the log.
   std::istringstream lines(ran.output);
   std::set<double> estimated;
-  const std::set<std::string> known_statuses = {"need_more_data", "localized", "unverified",
-                                                "lost", "ambiguous"};
+  const std::set<std::string> known_statuses = {"need_more_data", "localized", "unverified", "lost",
+                                                "ambiguous"};
   for (std::string line; std::getline(lines, line);) {
     std::istringstream fields(line);
     unsigned long long sequence = 0;

@@ -28,7 +28,7 @@
 #include "tests/server/process/server_process.h"
 #include "tests/server/server_test_support.h"
 #include "tests/support/sanitizers.h"
-#include "tests/support/tcp_proxy.h"
+#include "tools/lab/link/link_proxy.h"
 
 namespace psoloc {
 namespace {
@@ -521,7 +521,7 @@ TEST_F(ServerFault, NetworkCutSdkReconnectsAndTheComposedOdometryArrives) {
   std::unique_ptr<ServerProcess> server = start({});
   ASSERT_NE(server, nullptr);
   ASSERT_TRUE(put_map(*server, testing::room_map("room")).ok());
-  Result<std::unique_ptr<testing::TcpProxy>> proxy = testing::TcpProxy::start(server->address());
+  Result<std::unique_ptr<LinkProxy>> proxy = LinkProxy::start(server->address());
   ASSERT_TRUE(proxy.ok()) << proxy.error();
   std::unique_ptr<client::Client> sdk = testing::make_client((*proxy)->address());
   ASSERT_NE(sdk, nullptr);

@@ -17,6 +17,7 @@ void add_bench_command(CLI::App& app) {
   add_bench_load_subcommand(*bench);
   add_bench_soak_subcommand(*bench);
   add_bench_sessions_subcommand(*bench);
+  add_bench_link_subcommand(*bench);
 }
 
 }  // namespace psoloc
