@@ -30,7 +30,7 @@ namespace {
 
 struct LogScan {
   pc::Scan scan;
-  pc::Pose2 odometry;  // odometry pose at scan time
+  pc::Pose2 odometry;             // odometry pose at scan time
   bool multi_laser_line = false;  // ROBOTLASER1: may share its timestamp with the next
 };
 
