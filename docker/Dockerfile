@@ -1,6 +1,8 @@
 # psoloc-server image: Debian bookworm, built with the same install script as CI.
 # Not built on the development machines (they have no Docker engine); keep this in
-# step with scripts/install-deps.sh by reading the two side by side.
+# step with scripts/install-deps.sh by reading the two side by side. The install
+# script also brings ROS 1 (for ros/ and its tests); this image ships the server and
+# the CLI only, so the ROS node is not configured here (PSOLOC_ROS=OFF).
 
 FROM debian:bookworm AS build
 COPY scripts/install-deps.sh /tmp/install-deps.sh
@@ -8,7 +10,7 @@ RUN bash /tmp/install-deps.sh && rm -rf /var/lib/apt/lists/*
 WORKDIR /src
 COPY . /src
 RUN cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release \
-      -DPSOLOC_BUILD_TESTS=OFF -DPSOLOC_BUILD_BENCHMARKS=OFF \
+      -DPSOLOC_BUILD_TESTS=OFF -DPSOLOC_BUILD_BENCHMARKS=OFF -DPSOLOC_ROS=OFF \
  && cmake --build build -j"$(nproc)" --target psoloc-server psoloc \
  && cmake --install build --prefix /opt/psoloc
 

@@ -20,6 +20,15 @@ packages=(
   # text parser, and a real browser (headless)
   libgtest-dev libgmock-dev libbenchmark-dev openssl
   python3 python3-websocket python3-prometheus-client chromium
+  # the ROS 1 bridge (ros/): roscpp, tf2 and the message headers the node builds
+  # against; roscore, rosbag play/record and rospy for its system test and
+  # ros/scripts/log2bag. Debian packages ROS 1 (not ROS 2). Measured on the dev
+  # machine: about 85 s more install time (download + unpack, 148 packages).
+  ros-core libroscpp-dev librosbag-dev libtf2-ros-dev libtf2-geometry-msgs-dev
+  libsensor-msgs-dev libnav-msgs-dev libgeometry-msgs-dev libstd-srvs-dev
+  libdiagnostic-msgs-dev python3-rosbag python3-rospy python3-sensor-msgs
+  python3-nav-msgs python3-geometry-msgs python3-tf2-msgs python3-diagnostic-msgs
+  python3-std-srvs
   # sanitizers, fuzzing and static checks
   clang libclang-rt-14-dev clang-format clang-tidy
 )
