@@ -44,6 +44,7 @@ if(PSOLOC_BUILD_NETWORK)
   add_subdirectory(client)
   add_subdirectory(remote)
   add_subdirectory(tools)
+  add_subdirectory(ros)
 endif()
 
 if(PSOLOC_BUILD_TESTS)

@@ -143,6 +143,9 @@ if(PSOLOC_BUILD_NETWORK)
   psoloc_add_tests(tools/lab/load/soak TIER system LIBS psoloc::lab LABELS soak)
   # The HTTP port as a user meets it (Python, real processes and a browser).
   include(server/http/python_tests.cmake)
+  # The ROS bridge core (plain C++), and the node against a real ROS master.
+  psoloc_add_tests(ros/bridge TIER unit LIBS psoloc::ros_bridge)
+  include(ros/node/ros_tests.cmake)
 endif()
 
 if(PSOLOC_BUILD_BENCHMARKS)

@@ -1,0 +1,130 @@
+// The node's only use of the SDK's Client/Session API and of generated types
+// (v1::SessionConfig, v1::Map). When the SDK's create_session takes its own config
+// type and maps load from a file SDK-side, only this file changes.
+#include "ros/node/psoloc_link.h"
+
+#include <mutex>
+#include <utility>
+
+#include "core/io/map_file.h"
+#include "psoloc/client/client.h"
+#include "server/convert/config_convert.h"
+#include "server/convert/map_convert.h"
+#include "tools/psoloc/run/command_error.h"
+#include "tools/psoloc/run/config_options.h"
+#include "tools/psoloc/run/server_options.h"
+
+namespace psoloc::ros_node {
+
+namespace {
+
+client::Status invalid(const std::string& message) {
+  return client::make_status(client::StatusCode::kInvalidArgument, message);
+}
+
+}  // namespace
+
+class PsolocLink::Impl {
+ public:
+  LinkSettings settings;
+  LinkCallbacks callbacks;
+  std::unique_ptr<client::Client> client;
+  v1::SessionConfig config;
+  std::optional<v1::Map> map;  // from map_file, uploaded on every start_session
+
+  mutable std::mutex mutex;  // guards session
+  std::unique_ptr<client::Session> session;
+};
+
+client::StatusOr<std::unique_ptr<PsolocLink>> PsolocLink::create(const LinkSettings& settings,
+                                                                 LinkCallbacks callbacks) {
+  auto impl = std::make_unique<Impl>();
+  impl->settings = settings;
+  impl->callbacks = std::move(callbacks);
+  if (settings.map_name.empty()) return invalid("~map_name is empty: name the map on the server");
+  try {
+    // The CLI's rules for the same settings (its flag names appear in its messages).
+    ConnectionOptions connection;
+    connection.address = settings.server;
+    connection.token_file = settings.token_file;
+    connection.tls_ca = settings.tls_ca;
+    impl->client = connect_client(connection);
+    ConfigOptions config;
+    config.preset = settings.preset;
+    config.config_path = settings.config_file;
+    config.seed = settings.seed;
+    impl->config = to_proto(resolve_config(config));
+  } catch (const CommandError& error) {
+    return invalid(error.what());
+  }
+  if (!settings.map_file.empty()) {
+    Result<Map> map = load_map(settings.map_file);
+    if (!map.ok()) return invalid("~map_file: " + map.error());
+    impl->map = to_proto(*map, settings.map_name);
+  }
+  return std::unique_ptr<PsolocLink>(new PsolocLink(std::move(impl)));
+}
+
+PsolocLink::PsolocLink(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+
+PsolocLink::~PsolocLink() { close_session(); }
+
+client::Status PsolocLink::start_session() {
+  close_session();
+  if (impl_->map) {
+    client::StatusOr<v1::PutMapResponse> put = impl_->client->put_map(*impl_->map);
+    if (!put.ok()) return put.status();
+  }
+  client::SessionOptions options;
+  options.on_pose = impl_->callbacks.on_estimate;
+  if (impl_->callbacks.on_state) {
+    options.on_state = [on_state = impl_->callbacks.on_state](client::SessionState state,
+                                                              const client::Status& why) {
+      on_state(state, why.ok() ? std::string() : why.to_string());
+    };
+  }
+  client::StatusOr<std::unique_ptr<client::Session>> session =
+      impl_->client->start_session(impl_->settings.map_name, impl_->config, std::move(options));
+  if (!session.ok()) return session.status();
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  impl_->session = std::move(*session);
+  return client::Status::Ok();
+}
+
+client::StatusOr<uint64_t> PsolocLink::send(const client::Scan& scan,
+                                            const client::OdometryDelta& delta) {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  if (!impl_->session) {
+    return client::make_status(client::StatusCode::kFailedPrecondition,
+                               "no psoloc session is open");
+  }
+  return impl_->session->send(scan, delta);
+}
+
+std::optional<client::SessionState> PsolocLink::session_state() const {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  if (!impl_->session) return std::nullopt;
+  return impl_->session->state();
+}
+
+std::string PsolocLink::session_id() const {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  return impl_->session ? impl_->session->id() : std::string();
+}
+
+std::string PsolocLink::server() const { return impl_->client->options().address; }
+
+void PsolocLink::close_session() {
+  std::unique_ptr<client::Session> session;
+  {
+    std::lock_guard<std::mutex> lock(impl_->mutex);
+    session = std::move(impl_->session);
+  }
+  if (!session) return;
+  const std::string id = session->id();
+  session->close();  // joins the SDK threads: never under the lock their callbacks take
+  // Best effort: a server that restarted has no such session any more.
+  (void)impl_->client->close_session(id);
+}
+
+}  // namespace psoloc::ros_node

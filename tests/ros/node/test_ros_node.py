@@ -1,0 +1,417 @@
+#!/usr/bin/env python3
+"""psoloc_ros_node against a real ROS master, as a ROS user runs it in AMCL's place.
+
+roscore (free port), psoloc-server and two nodes (odometry from TF, and from /odom) play
+a bag that ros/scripts/log2bag made from a `psoloc simulate` log. Checked:
+  - every scan is answered, with the statuses and poses of offline `psoloc localize`
+    on the same log with the same seed and config (poses equal to float32 rounding of
+    the LaserScan fields), so also its accuracy against the truth;
+  - amcl_pose only for verified scans; map->odom composed with odom->base at that scan
+    is the verified pose, and every map->odom comes from a verified pose (held between);
+  - a malformed LaserScan is logged and skipped; global_localization opens a new search;
+  - a psoloc-server restart: the nodes open a new session on their own.
+Prints the bridge's latency (scan message in -> amcl_pose out, p50/p99) on loopback.
+Exits 77 (SKIP) when ROS 1 or the node is missing.
+"""
+
+import csv
+import math
+import os
+import signal
+import socket
+import subprocess
+import sys
+import tempfile
+import threading
+import time
+
+SKIP = 77
+HERE = os.path.dirname(os.path.abspath(__file__))
+
+
+def skip(why):
+    print("SKIP: " + why)
+    sys.exit(SKIP)
+
+
+BUILD = os.environ.get("PSOLOC_BINARY_DIR") or (sys.argv[1] if len(sys.argv) > 1 else "")
+SOURCE = sys.argv[2] if len(sys.argv) > 2 else os.path.join(HERE, "..", "..", "..")
+if not BUILD:
+    sys.exit("pass the build directory (or set PSOLOC_BINARY_DIR)")
+NODE = os.path.join(BUILD, "bin", "psoloc_ros_node")
+if not os.path.exists(NODE):
+    skip("psoloc_ros_node is not built (PSOLOC_ROS=OFF or ROS 1 missing at configure time; "
+         "scripts/install-deps.sh installs ROS 1)")
+for tool in ("roscore", "rosbag", "rosparam"):
+    if subprocess.run(["which", tool], stdout=subprocess.DEVNULL).returncode != 0:
+        skip("'%s' is missing (Debian's ros-core; scripts/install-deps.sh installs it)" % tool)
+
+sys.path.insert(0, os.path.join(SOURCE, "tests", "server", "http"))
+import operator_process as op  # noqa: E402
+
+
+def free_port():
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+WORK = tempfile.mkdtemp(prefix="psoloc-ros-test-")
+MASTER_PORT = free_port()
+os.environ.update({
+    "ROS_MASTER_URI": "http://127.0.0.1:%d" % MASTER_PORT, "ROS_HOSTNAME": "127.0.0.1",
+    "ROS_HOME": WORK, "ROS_LOG_DIR": os.path.join(WORK, "log")})
+try:
+    import rosgraph  # noqa: E402
+    import rospy  # noqa: E402
+    from diagnostic_msgs.msg import DiagnosticStatus  # noqa: E402
+    from geometry_msgs.msg import PoseArray, PoseWithCovarianceStamped, TransformStamped  # noqa
+    from nav_msgs.msg import Odometry  # noqa: E402
+    from sensor_msgs.msg import LaserScan  # noqa: E402
+    from std_srvs.srv import Empty  # noqa: E402
+    from tf2_msgs.msg import TFMessage  # noqa: E402
+except ImportError as error:
+    skip("ROS 1 Python packages missing (%s); scripts/install-deps.sh installs them" % error)
+
+SEED = 11        # the localizer's seed, for the nodes and offline
+SIM_SEED = 4     # the simulated log's
+RATE = 5.0       # rosbag play -r: 5 simulated scans per second
+
+
+# --- SE(2) -------------------------------------------------------------------------------
+def yaw(q):
+    return math.atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z))
+
+
+def compose(a, b):
+    c, s = math.cos(a[2]), math.sin(a[2])
+    return (a[0] + c * b[0] - s * b[1], a[1] + s * b[0] + c * b[1], a[2] + b[2])
+
+
+def inverse(a):
+    c, s = math.cos(a[2]), math.sin(a[2])
+    return (-c * a[0] - s * a[1], s * a[0] - c * a[1], -a[2])
+
+
+def angle_diff(a, b):
+    return abs(math.atan2(math.sin(a - b), math.cos(a - b)))
+
+
+def pose_diff(a, b):
+    return math.hypot(a[0] - b[0], a[1] - b[1]), angle_diff(a[2], b[2])
+
+
+def key(stamp_s):
+    return round(stamp_s, 6)
+
+
+def percentile(values, q):
+    values = sorted(values)
+    return values[min(len(values) - 1, int(math.ceil(q * len(values))) - 1)]
+
+
+# --- processes ---------------------------------------------------------------------------
+class Processes:
+    def __init__(self):
+        self.items = []
+
+    def start(self, name, command):
+        log = open(os.path.join(WORK, name + ".log"), "w")
+        process = subprocess.Popen(command, stdout=log, stderr=subprocess.STDOUT,
+                                   start_new_session=True)
+        self.items.append((name, process, log))
+        return process
+
+    def stop(self, process):
+        if process.poll() is None:
+            os.killpg(process.pid, signal.SIGINT)
+            try:
+                process.wait(timeout=15)
+            except subprocess.TimeoutExpired:
+                os.killpg(process.pid, signal.SIGKILL)
+                process.wait()
+
+    def stop_all(self):
+        for _, process, log in reversed(self.items):
+            self.stop(process)
+            log.close()
+
+
+def text(name):
+    return open(os.path.join(WORK, name + ".log")).read()
+
+
+def run(*command, timeout=120):
+    done = subprocess.run(command, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                          timeout=timeout)
+    if done.returncode != 0:
+        raise AssertionError(" ".join(command) + " failed:\n" + done.stdout)
+    return done.stdout
+
+
+# --- recorder ----------------------------------------------------------------------------
+class Recorder:
+    """Everything the nodes publish, with the wall time each message arrived."""
+
+    def __init__(self, namespaces):
+        self.lock = threading.Lock()
+        self.scan_in = {}  # stamp -> wall time the last laser message of it arrived
+        self.poses = {ns: [] for ns in namespaces}     # (wall, stamp, pose, msg)
+        self.status = {ns: [] for ns in namespaces}    # (wall, DiagnosticStatus)
+        self.clouds = {ns: 0 for ns in namespaces}
+        self.map_odom = []                             # (wall, stamp, pose)
+        for k in range(3):
+            rospy.Subscriber("/scan_%d" % k, LaserScan, self.on_scan, queue_size=100)
+        for ns in namespaces:
+            rospy.Subscriber(ns + "/amcl_pose", PoseWithCovarianceStamped,
+                             lambda m, ns=ns: self.on_pose(ns, m), queue_size=100)
+            rospy.Subscriber(ns + "/psoloc/status", DiagnosticStatus,
+                             lambda m, ns=ns: self.on_status(ns, m), queue_size=100)
+            rospy.Subscriber(ns + "/particlecloud", PoseArray,
+                             lambda m, ns=ns: self.on_cloud(ns, m), queue_size=100)
+        rospy.Subscriber("/tf", TFMessage, self.on_tf, queue_size=1000)
+
+    def on_scan(self, m):
+        with self.lock:
+            self.scan_in[key(m.header.stamp.to_sec())] = time.monotonic()
+
+    def on_pose(self, ns, m):
+        p = m.pose.pose
+        with self.lock:
+            self.poses[ns].append((time.monotonic(), key(m.header.stamp.to_sec()),
+                                   (p.position.x, p.position.y, yaw(p.orientation)), m))
+
+    def on_status(self, ns, m):
+        with self.lock:
+            self.status[ns].append((time.monotonic(), m))
+
+    def on_cloud(self, ns, m):
+        with self.lock:
+            self.clouds[ns] += 1
+
+    def on_tf(self, m):
+        with self.lock:
+            for t in m.transforms:
+                if t.header.frame_id == "map" and t.child_frame_id == "odom":
+                    r = t.transform
+                    self.map_odom.append((time.monotonic(), t.header.stamp.to_sec(),
+                                          (r.translation.x, r.translation.y, yaw(r.rotation))))
+
+    def last_status(self, ns):
+        with self.lock:
+            return self.status[ns][-1][1] if self.status[ns] else None
+
+    def estimates(self, ns):
+        """stamp -> values of the last status message about that scan's estimate."""
+        out = {}
+        with self.lock:
+            for _, m in self.status[ns]:
+                values = {kv.key: kv.value for kv in m.values}
+                if "sequence" in values:
+                    out[key(float(values["stamp"]))] = values
+        return out
+
+
+def values(status):
+    return {kv.key: kv.value for kv in status.values} if status else {}
+
+
+def wait_for(condition, what, timeout_s=30.0):
+    return op.wait_for(condition, what, timeout_s)
+
+
+def main():
+    procs = Processes()
+    try:
+        check(procs)
+    finally:
+        procs.stop_all()
+
+
+def check(procs):
+    psoloc = os.path.join(BUILD, "bin", "psoloc")
+    python = sys.executable
+    log, room, truth = (os.path.join(WORK, n) for n in ("sim.clf", "room.yaml", "truth.tum"))
+    run(psoloc, "simulate", "--out", log, "--map-out", room, "--truth-out", truth, "--seed",
+        str(SIM_SEED), "--lasers", "pepper", "--steps-between", "9", "--pcl", "2")
+    offline_csv = os.path.join(WORK, "offline.csv")
+    summary = run(psoloc, "localize", "--map", room, "--log", log, "--seed", str(SEED),
+                  "--report", offline_csv)
+    offline = list(csv.DictReader(open(offline_csv)))
+    bag = os.path.join(WORK, "sim.bag")
+    print(run(python, os.path.join(SOURCE, "ros", "scripts", "log2bag"), log, bag,
+              "--time-offset", "1").strip())
+    offset = 1.0
+
+    procs.start("roscore", ["roscore", "-p", str(MASTER_PORT)])
+    master = rosgraph.Master("/psoloc_test")
+    wait_for(lambda: _master_up(master), "roscore")
+    run("rosparam", "set", "/use_sim_time", "true")
+
+    server = op.Server(BUILD)  # psoloc-server on free ports
+    grpc_address = server.grpc
+    common = ["_server:=" + grpc_address, "_map_name:=room", "_map_file:=" + room,
+              "_scan_topics:=/scan_0 /scan_1 /scan_2", "_seed:=%d" % SEED]
+    # The TF-odometry node through the launch file, as a user starts it in amcl's place.
+    os.environ["ROS_PACKAGE_PATH"] = os.path.join(BUILD, "ros_package")
+    procs.start("node_tf", ["roslaunch", "--wait", os.path.join(BUILD, "ros_package", "psoloc_ros",
+                                                                  "launch", "psoloc.launch"),
+                            "node_name:=psoloc_tf", "server:=" + grpc_address, "map_name:=room",
+                            "map_file:=" + room, "scan_topics:=/scan_0 /scan_1 /scan_2",
+                            "seed:=%d" % SEED])
+    procs.start("node_topic", [NODE, "__name:=psoloc_topic", "__ns:=/topic_odom",
+                               "_odometry_source:=topic", "_odom_topic:=/odom",
+                               "_tf_broadcast:=false"] + common)
+    namespaces = ["", "/topic_odom"]
+    rospy.init_node("psoloc_test_recorder", disable_signals=True)
+    recorder = Recorder(namespaces)
+    bad_scan = [rospy.Publisher("/scan_%d" % k, LaserScan, queue_size=3) for k in range(3)]
+    odom_pub = rospy.Publisher("/odom", Odometry, queue_size=3)
+    tf_pub = rospy.Publisher("/tf", TFMessage, queue_size=3)
+    for ns in namespaces:
+        wait_for(lambda ns=ns: (recorder.last_status(ns) is not None
+                                and recorder.last_status(ns).hardware_id), "a session of " + (ns or "/"))
+    first_sessions = {ns: recorder.last_status(ns).hardware_id for ns in namespaces}
+
+    # Play: -d gives subscribers time to connect before the first message.
+    run("rosbag", "play", "--clock", "-q", "-d", "2", "-r", str(RATE), bag, timeout=200)
+    scans = len(offline)
+    for ns in namespaces:
+        wait_for(lambda ns=ns: len(recorder.estimates(ns)) >= scans,
+                 "%d estimates from %s" % (scans, ns or "/"))
+
+    # --- same statuses and poses as offline, so the same accuracy -------------------------
+    for ns in namespaces:
+        estimates = recorder.estimates(ns)
+        with recorder.lock:
+            poses = {stamp: pose for _, stamp, pose, _ in recorder.poses[ns]}
+        worst_m = worst_rad = 0.0
+        localized = 0
+        for row in offline:
+            stamp = key(float(row["timestamp"]) + offset)
+            got = estimates.get(stamp)
+            assert got is not None, "%s: no estimate for scan %s" % (ns or "/", row["scan"])
+            assert got["dropped"] == "0", "%s: the server coalesced scans: %s" % (ns, got)
+            assert got["status"] == row["status"], \
+                "%s scan %s: status %s, offline %s" % (ns or "/", row["scan"], got["status"],
+                                                       row["status"])
+            if row["status"] == "LOCALIZED":
+                localized += 1
+                assert stamp in poses, "%s: LOCALIZED scan %s has no amcl_pose" % (ns, row["scan"])
+                d_m, d_rad = pose_diff(poses[stamp], (float(row["x"]), float(row["y"]),
+                                                      float(row["theta"])))
+                worst_m, worst_rad = max(worst_m, d_m), max(worst_rad, d_rad)
+            else:
+                assert stamp not in poses, "%s: amcl_pose for %s scan %s" % (ns, row["status"],
+                                                                             row["scan"])
+        # float32 LaserScan fields (angles, range limits) against the log's doubles.
+        assert worst_m < 1e-3 and worst_rad < 1e-3, \
+            "%s: poses differ from offline by up to %.6f m / %.6f rad" % (ns, worst_m, worst_rad)
+        assert localized > 0, "nothing LOCALIZED offline: the test proves nothing"
+        with recorder.lock:
+            first = recorder.poses[ns][0][3]
+        assert first.header.frame_id == "map"
+        cov = first.pose.covariance
+        assert cov[0] > 0 and cov[7] > 0 and cov[35] > 0, "amcl_pose covariance is empty"
+        assert recorder.clouds[ns] >= scans, "particlecloud: %d of %d" % (recorder.clouds[ns], scans)
+        print("%s: %d scans, %d LOCALIZED as offline; poses within %.2e m / %.2e rad of offline"
+              % (ns or "/ (tf odometry)", scans, localized, worst_m, worst_rad))
+    print("offline: " + [l for l in summary.splitlines() if l.startswith("errors")][0])
+
+    # --- map->odom * odom->base = the verified pose; TF only from verified poses ----------
+    odom_at = {}
+    for line in open(log):
+        f = line.split()
+        if f and f[0] == "ODOM":
+            odom_at[key(float(f[7]) + offset)] = (float(f[1]), float(f[2]), float(f[3]))
+    with recorder.lock:
+        verified = [(stamp, pose) for _, stamp, pose, _ in recorder.poses[""]]
+        map_odom = list(recorder.map_odom)
+    assert map_odom, "no map->odom TF"
+    corrections = [compose(pose, inverse(odom_at[stamp])) for stamp, pose in verified]
+    for stamp, pose in verified:
+        matches = [t for _, _, t in map_odom if max(pose_diff(compose(t, odom_at[stamp]), pose)) < 1e-6]
+        assert matches, "no map->odom composes with odom->base at %.3f to the verified pose" % stamp
+    for _, stamp, t in map_odom:
+        assert any(max(pose_diff(t, c)) < 1e-6 for c in corrections), \
+            "map->odom at %.3f is not the correction of a verified pose" % stamp
+    stamps = [s for _, s, _ in map_odom]
+    assert stamps == sorted(stamps) and len(set(stamps)) == len(stamps), "map->odom stamps repeat"
+    assert max(pose_diff(map_odom[-1][2], corrections[-1])) < 1e-6, "the last correction is not held"
+    print("map->odom: %d transforms, each the correction of one of %d verified poses; "
+          "composed with odom->base it gives the verified pose (1e-6)" % (len(map_odom), len(verified)))
+
+    # --- latency: scan message in -> amcl_pose out ----------------------------------------
+    for ns in namespaces:
+        with recorder.lock:
+            lat = [(wall - recorder.scan_in[stamp]) * 1000.0 for wall, stamp, _, _ in recorder.poses[ns]
+                   if stamp in recorder.scan_in]
+        node_ms = [float(v["latency_ms"]) for v in recorder.estimates(ns).values()]
+        server_ms = [float(v["compute_ms"]) for v in recorder.estimates(ns).values()]
+        print("latency %s: scan message in -> amcl_pose out p50 %.2f ms, p99 %.2f ms over %d; "
+              "node's own scan -> estimate p50 %.2f ms p99 %.2f ms; server compute p50 %.2f ms"
+              % (ns or "/", percentile(lat, 0.5), percentile(lat, 0.99), len(lat),
+                 percentile(node_ms, 0.5), percentile(node_ms, 0.99), percentile(server_ms, 0.5)))
+
+    # --- a malformed message is logged and skipped ----------------------------------------
+    stamp = rospy.Time.from_sec(max(odom_at) + 1.0)
+    odom = Odometry()
+    odom.header.stamp, odom.header.frame_id, odom.child_frame_id = stamp, "odom", "base_footprint"
+    odom.pose.pose.orientation.w = 1.0
+    tf = TransformStamped()
+    tf.header.stamp, tf.header.frame_id, tf.child_frame_id = stamp, "odom", "base_footprint"
+    tf.transform.rotation.w = 1.0
+    odom_pub.publish(odom)
+    tf_pub.publish(TFMessage([tf]))
+    time.sleep(0.3)
+    for k in range(3):
+        scan = LaserScan()
+        scan.header.stamp, scan.header.frame_id = stamp, "laser_%d" % k
+        scan.angle_min, scan.angle_increment, scan.range_max = -0.5, 0.0, 5.0  # increment 0: bad
+        scan.ranges = [1.0] * 15
+        bad_scan[k].publish(scan)
+    for ns in namespaces:
+        wait_for(lambda ns=ns: int(values(recorder.last_status(ns)).get("bad_messages", "0")) >= 1,
+                 "the bad scan counted by " + (ns or "/"))
+    assert "refused" in text("node_tf") and "angle_increment" in text("node_tf"), text("node_tf")
+
+    # --- global_localization: a new search (a new session) --------------------------------
+    rospy.wait_for_service("/global_localization", timeout=10)
+    rospy.ServiceProxy("/global_localization", Empty)()
+    wait_for(lambda: recorder.last_status("").hardware_id not in ("", first_sessions[""]),
+             "a new session after global_localization")
+    wait_for(lambda: values(recorder.last_status("")).get("map_odom_age_s") == "none",
+             "the correction forgotten")
+
+    # --- psoloc-server restart: each node opens a new session by itself --------------------
+    before = {ns: recorder.last_status(ns).hardware_id for ns in namespaces}
+    server.stop()
+    # The same address, as a restarted server (a new process: no sessions).
+    restarted = subprocess.Popen([os.path.join(BUILD, "bin", "psoloc-server"), "--listen",
+                                  grpc_address], stdout=open(os.path.join(WORK, "server2.log"), "w"),
+                                 stderr=subprocess.STDOUT)
+    try:
+        for ns in namespaces:
+            # A new session id: the node created it on the restarted server.
+            wait_for(lambda ns=ns: recorder.last_status(ns).hardware_id not in ("", before[ns]),
+                     "a new session of %s after the restart" % (ns or "/"), timeout_s=60)
+        for name in ("node_tf", "node_topic"):
+            assert procs.items[[n for n, _, _ in procs.items].index(name)][1].poll() is None, \
+                name + " exited:\n" + text(name)
+    finally:
+        restarted.terminate()
+        restarted.wait(timeout=20)
+    print("bad message skipped, global_localization and a server restart survived")
+
+
+def _master_up(master):
+    try:
+        master.getUri()
+        return True
+    except Exception:  # noqa: BLE001 (any error: not up yet)
+        return False
+
+
+if __name__ == "__main__":
+    main()
+    print("OK")
