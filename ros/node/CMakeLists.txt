@@ -1,14 +1,22 @@
 # psoloc_ros_node: the ROS 1 node. psoloc_link.cc is its only SDK user; it reuses
 # the CLI's connection and config rules (psoloc::cli_run) and the server's
 # converters for the generated types the SDK still takes.
-add_library(psoloc_ros_node_lib bridge_node.cc node_params.cc psoloc_link.cc ros_convert.cc)
-target_include_directories(psoloc_ros_node_lib PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(psoloc_ros_node_lib
-  PUBLIC psoloc::ros_bridge psoloc::ros1 psoloc::client
+#
+# ROS 1's generated message headers use std::allocator<void>::rebind, which C++20
+# removed: the files that include ROS headers are C++17. psoloc_link.cc includes no
+# ROS header and psoloc's C++20 headers, so it is its own C++20 library.
+add_library(psoloc_ros_link psoloc_link.cc)
+target_include_directories(psoloc_ros_link PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(psoloc_ros_link
+  PUBLIC psoloc::client
   PRIVATE psoloc::cli_run psoloc::server psoloc::core_io psoloc::warnings)
 
+add_library(psoloc_ros_node_lib bridge_node.cc node_params.cc ros_convert.cc)
+target_link_libraries(psoloc_ros_node_lib
+  PUBLIC psoloc_ros_link psoloc::ros_bridge psoloc::ros1 PRIVATE psoloc::warnings)
 add_executable(psoloc_ros_node main.cc)
 target_link_libraries(psoloc_ros_node PRIVATE psoloc_ros_node_lib psoloc::warnings)
+set_target_properties(psoloc_ros_node_lib psoloc_ros_node PROPERTIES CXX_STANDARD 17)
 set_target_properties(psoloc_ros_node PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PSOLOC_BIN_DIR})
 
 # A ROS package folder roslaunch finds (pkg="psoloc_ros" once ROS_PACKAGE_PATH holds
