@@ -22,9 +22,13 @@ sanitizer_flags=(-DCMAKE_BUILD_TYPE=RelWithDebInfo
   "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -gline-tables-only -DNDEBUG"
   -DPSOLOC_WERROR=ON -DPSOLOC_BUILD_BENCHMARKS=OFF)
 
+# PSOLOC_ROS=OFF: the ROS node links Debian's uninstrumented roscpp/log4cxx, whose
+# process-lifetime allocations LeakSanitizer would report (not verified on this tree
+# yet); the bridge core's unit tests still run here, and the node's system test runs
+# in the Release suite (here it reports SKIP).
 configure_asan() {
   cmake -S "$root" -B "$1" -G Ninja "${sanitizer_flags[@]}" \
-    -DPSOLOC_SANITIZE=address,undefined -DPSOLOC_BUILD_FUZZERS=ON >/dev/null
+    -DPSOLOC_SANITIZE=address,undefined -DPSOLOC_BUILD_FUZZERS=ON -DPSOLOC_ROS=OFF >/dev/null
 }
 
 run_asan() {

@@ -7,8 +7,18 @@ find_program(PSOLOC_DEBIAN_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(NOT PSOLOC_DEBIAN_PYTHON)
   find_program(PSOLOC_DEBIAN_PYTHON python3)
 endif()
+# The bundled room (every estimate LOCALIZED), and a world with look-alikes, where
+# UNVERIFIED and LOST estimates must publish no pose and the map->odom is held.
 add_test(NAME ros_node_bag_against_offline_localize
          COMMAND ${PSOLOC_DEBIAN_PYTHON} ${CMAKE_CURRENT_LIST_DIR}/test_ros_node.py
                  ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
-set_tests_properties(ros_node_bag_against_offline_localize PROPERTIES
+add_test(NAME ros_node_bag_against_offline_localize_office
+         COMMAND ${PSOLOC_DEBIAN_PYTHON} ${CMAKE_CURRENT_LIST_DIR}/test_ros_node.py
+                 ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(ros_node_bag_against_offline_localize_office PROPERTIES
+  ENVIRONMENT "PSOLOC_ROS_TEST_WORLD=office")
+# RUN_SERIAL: the latency it prints is for an otherwise idle machine, and a loaded one
+# could make the server coalesce scans, which the test refuses (it needs every estimate).
+set_tests_properties(ros_node_bag_against_offline_localize
+                     ros_node_bag_against_offline_localize_office PROPERTIES
   LABELS system SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE)

@@ -76,6 +76,9 @@ except ImportError as error:
 SEED = 11        # the localizer's seed, for the nodes and offline
 SIM_SEED = 4     # the simulated log's
 RATE = 5.0       # rosbag play -r: 5 simulated scans per second
+# The bundled room by default; a world with look-alikes (psoloc simulate --world) also
+# gives UNVERIFIED and LOST estimates, where the node must publish no pose.
+WORLD = os.environ.get("PSOLOC_ROS_TEST_WORLD", "")
 
 
 # --- SE(2) -------------------------------------------------------------------------------
@@ -232,8 +235,9 @@ def check(procs):
     psoloc = os.path.join(BUILD, "bin", "psoloc")
     python = sys.executable
     log, room, truth = (os.path.join(WORK, n) for n in ("sim.clf", "room.yaml", "truth.tum"))
+    world = ["--world", WORLD, "--steps-between", "0"] if WORLD else ["--steps-between", "9"]
     run(psoloc, "simulate", "--out", log, "--map-out", room, "--truth-out", truth, "--seed",
-        str(SIM_SEED), "--lasers", "pepper", "--steps-between", "9", "--pcl", "2")
+        str(SIM_SEED), "--lasers", "pepper", "--pcl", "2", *world)
     offline_csv = os.path.join(WORK, "offline.csv")
     summary = run(psoloc, "localize", "--map", room, "--log", log, "--seed", str(SEED),
                   "--report", offline_csv)
