@@ -79,6 +79,8 @@ RATE = 5.0       # rosbag play -r: 5 simulated scans per second
 # The bundled room by default; a world with look-alikes (psoloc simulate --world) also
 # gives UNVERIFIED and LOST estimates, where the node must publish no pose.
 WORLD = os.environ.get("PSOLOC_ROS_TEST_WORLD", "")
+# Scans between the path's poses in the bundled room: more for a latency measurement.
+STEPS_BETWEEN = os.environ.get("PSOLOC_ROS_TEST_STEPS_BETWEEN", "9")
 
 
 # --- SE(2) -------------------------------------------------------------------------------
@@ -235,7 +237,7 @@ def check(procs):
     psoloc = os.path.join(BUILD, "bin", "psoloc")
     python = sys.executable
     log, room, truth = (os.path.join(WORK, n) for n in ("sim.clf", "room.yaml", "truth.tum"))
-    world = ["--world", WORLD, "--steps-between", "0"] if WORLD else ["--steps-between", "9"]
+    world = ["--world", WORLD, "--steps-between", "0"] if WORLD else ["--steps-between", STEPS_BETWEEN]
     run(psoloc, "simulate", "--out", log, "--map-out", room, "--truth-out", truth, "--seed",
         str(SIM_SEED), "--lasers", "pepper", "--pcl", "2", *world)
     offline_csv = os.path.join(WORK, "offline.csv")
@@ -351,11 +353,16 @@ def check(procs):
         assert first.header.frame_id == "map"
         cov = first.pose.covariance
         assert cov[0] > 0 and cov[7] > 0 and cov[35] > 0, "amcl_pose covariance is empty"
+        sources = {}
+        for v in recorder.estimates(ns).values():
+            if v["status"] == "LOCALIZED":
+                sources[v["covariance"]] = sources.get(v["covariance"], 0) + 1
         assert recorder.clouds[ns] >= scans, "particlecloud: %d of %d" % (recorder.clouds[ns], scans)
         print("%s: %d scans, the same status for %d (%d LOCALIZED) as offline (%d anchor scans "
               "offline fills in later); poses within %.2e m / %.2e rad of offline"
               % (ns or "/ (tf odometry)", scans, scans - anchored, localized, anchored, worst_m,
                  worst_rad))
+        print("  covariance of the LOCALIZED estimates: %s" % sources)
         print("  error vs truth: node mean %.4f m max %.4f m, mean %.5f rad max %.5f rad; "
               "offline mean %.4f m max %.4f m, mean %.5f rad max %.5f rad" % accuracy[ns])
     print("offline: " + [l for l in summary.splitlines() if l.startswith("errors")][0])
