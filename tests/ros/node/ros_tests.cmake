@@ -22,3 +22,10 @@ set_tests_properties(ros_node_bag_against_offline_localize_office PROPERTIES
 set_tests_properties(ros_node_bag_against_offline_localize
                      ros_node_bag_against_offline_localize_office PROPERTIES
   LABELS system SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE)
+
+# The node's message conversions (no master needed): C++17 like the node (ROS 1's
+# message headers do not compile as C++20).
+if(TARGET psoloc_ros_node_lib)
+  psoloc_add_tests(ros/node TIER unit LIBS psoloc_ros_node_lib)
+  set_target_properties(ros_node_test_ros_convert PROPERTIES CXX_STANDARD 17)
+endif()
