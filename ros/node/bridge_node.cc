@@ -103,7 +103,29 @@ void BridgeNode::open_session() {
   ROS_INFO("psoloc_ros_node: session %s", link_->session_id().c_str());
 }
 
+bool BridgeNode::time_jumped_back() {
+  const ros::Time now = ros::Time::now();
+  std::lock_guard<std::mutex> lock(mutex_);
+  const bool jumped = now < last_now_;
+  const double back_s = (last_now_ - now).toSec();
+  last_now_ = now;
+  if (!jumped) return false;
+  // Everything stamped in the old timeline is void: the scan being assembled, the
+  // odometry, the held correction (its odom frame may not be the new one's).
+  ROS_WARN("psoloc_ros_node: ROS time jumped back (%.3f s); starting over with a new session",
+           back_s);
+  assembler_ = std::make_unique<bridge::ScanAssembler>(params_.scan_topics.size(),
+                                                       params_.scan_sync_tolerance_s);
+  odometry_.clear();
+  pending_.clear();
+  correction_.forget();
+  latest_scan_stamp_s_.reset();
+  last_broadcast_ = ros::Time();
+  return true;
+}
+
 void BridgeNode::on_scan(size_t laser_index, const sensor_msgs::LaserScan::ConstPtr& message) {
+  if (time_jumped_back()) open_session();
   client::Pose2 mount;
   try {
     // Mounts are static in practice: the latest TF.

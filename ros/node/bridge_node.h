@@ -69,6 +69,8 @@ class BridgeNode {
   void broadcast_map_odom_locked(double stamp_s);
   void publish_status_locked(const bridge::EstimatePublication* publication);
   void open_session();  // not under mutex_
+  // ROS time went backwards (a bag restarted, a simulator reset): true once per jump.
+  bool time_jumped_back();
 
   NodeParams params_;
   std::unique_ptr<PsolocLink> link_;
@@ -95,6 +97,7 @@ class BridgeNode {
   std::optional<double> latest_scan_stamp_s_;
   ros::Time last_broadcast_;  // map->odom stamps must increase (tf2 drops repeats)
   bool warned_initial_pose_ = false;
+  ros::Time last_now_;  // ros::Time::now() at the last scan message
   std::string session_state_ = "CONNECTING";
   std::string session_why_;
   bool restart_session_ = false;

@@ -402,6 +402,20 @@ def check(procs):
               % (ns or "/", percentile(lat, 0.5), percentile(lat, 0.99), len(lat),
                  percentile(node_ms, 0.5), percentile(node_ms, 0.99), percentile(server_ms, 0.5)))
 
+    # --- the bag again: ROS time jumps back, each node starts over with a new session -----
+    with recorder.lock:
+        counts = {ns: len(recorder.poses[ns]) for ns in namespaces}
+    sessions = {ns: recorder.last_status(ns).hardware_id for ns in namespaces}
+    run("rosbag", "play", "--clock", "-q", "-d", "1", "-r", str(2 * RATE), bag, timeout=200)
+    for ns in namespaces:
+        # Every verified scan again but up to two: the replay's first scan may arrive
+        # before the node's clock jumps back (dropped as stale), so the next one is the new
+        # session's first, answered before a pair can verify it.
+        wait_for(lambda ns=ns: len(recorder.poses[ns]) >= counts[ns] + localized - 2,
+                 "verified poses of the replayed bag from " + (ns or "/"))
+        assert recorder.last_status(ns).hardware_id != sessions[ns], "no new session on replay"
+    assert "jumped back" in text("node_topic"), text("node_topic")
+
     # --- a malformed message is logged and skipped ----------------------------------------
     stamp = rospy.Time.from_sec(max(odom_at) + 1.0)
     odom = Odometry()
