@@ -12,7 +12,9 @@ if(PSOLOC_ROS)
                         "(scripts/install-deps.sh installs it)")
   endif()
   add_subdirectory(node)
+elseif(PSOLOC_ROS1_FOUND)
+  message(WARNING "psoloc_ros_node is NOT built (PSOLOC_ROS=OFF); its system tests report SKIP")
 else()
-  message(WARNING "psoloc_ros_node is NOT built (PSOLOC_ROS=OFF; ROS 1 missing: "
-                  "${PSOLOC_ROS1_MISSING}); its system test will report SKIP")
+  message(WARNING "psoloc_ros_node is NOT built: ROS 1 is missing (${PSOLOC_ROS1_MISSING}; "
+                  "scripts/install-deps.sh installs it); its system tests report SKIP")
 endif()
