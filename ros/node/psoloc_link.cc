@@ -22,6 +22,20 @@ client::Status invalid(const std::string& message) {
   return client::make_status(client::StatusCode::kInvalidArgument, message);
 }
 
+// The CLI's messages name its flags; a ROS user set the node's parameters.
+std::string with_param_names(std::string message) {
+  static const std::pair<const char*, const char*> kNames[] = {
+      {"--token-file", "~token_file"}, {"--tls-ca", "~tls_ca"}, {"--server", "~server"},
+      {"--config", "~config_file"},    {"--preset", "~preset"}, {"--seed", "~seed"}};
+  for (const auto& [flag, param] : kNames) {
+    const std::string from(flag);
+    for (size_t at = message.find(from); at != std::string::npos; at = message.find(from, at + 1)) {
+      message.replace(at, from.size(), param);
+    }
+  }
+  return message;
+}
+
 }  // namespace
 
 class PsolocLink::Impl {
@@ -55,7 +69,7 @@ client::StatusOr<std::unique_ptr<PsolocLink>> PsolocLink::create(const LinkSetti
     config.seed = settings.seed;
     impl->config = to_proto(resolve_config(config));
   } catch (const CommandError& error) {
-    return invalid(error.what());
+    return invalid(with_param_names(error.what()));
   }
   if (!settings.map_file.empty()) {
     Result<Map> map = load_map(settings.map_file);
