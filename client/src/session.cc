@@ -71,6 +71,9 @@ StatusOr<uint64_t> Session::Impl::send(const Scan& scan, const OdometryDelta& od
     return make_status(StatusCode::kFailedPrecondition, "session " + id_ + " is closed");
   item.sequence = next_sequence_++;
   const uint64_t sequence = item.sequence;
+  odometry_pose_ = compose(odometry_pose_, to_pose(odometry));
+  last_timestamp_s_ = scan.timestamp_s;
+  correction_.remember(sequence, odometry_pose_);
   pending_.push_back(std::move(item));
   // While reconnecting keep only the newest scan; while connected bound the queue.
   const size_t limit = state_ == SessionState::kReconnecting ? 1 : options_.max_queued_scans;
@@ -181,6 +184,7 @@ void Session::Impl::read_loop(Stream* stream) {
       }
       answered_on_stream_ = true;
       ++stats_.answered;
+      correction_.on_estimate(estimate);
       poses_.push_back(std::move(estimate));
       while (poses_.size() > options_.max_queued_poses) poses_.pop_front();
     }
@@ -331,6 +335,22 @@ Session::~Session() { close(); }
 const std::string& Session::id() const { return impl_->id(); }
 StatusOr<uint64_t> Session::send(const Scan& scan, const OdometryDelta& odometry) {
   return impl_->send(scan, odometry);
+}
+
+std::optional<PoseNow> Session::Impl::pose_at(const OdometryDelta& since_last_send) const {
+  std::lock_guard lock(mu_);
+  const std::optional<Correction>& correction = correction_.current();
+  if (!correction) return std::nullopt;
+  PoseNow now;
+  now.pose = *correction_.map_pose(compose(odometry_pose_, to_pose(since_last_send)));
+  now.verified_sequence = correction->sequence;
+  now.verified_timestamp_s = correction->verified_stamp_s;
+  now.age_s = last_timestamp_s_ - correction->verified_stamp_s;
+  return now;
+}
+
+std::optional<PoseNow> Session::pose_at(const OdometryDelta& since_last_send) const {
+  return impl_->pose_at(since_last_send);
 }
 StatusOr<PoseEstimate> Session::next_pose(std::chrono::milliseconds timeout) {
   return impl_->next_pose(timeout);

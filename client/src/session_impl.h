@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "client/src/connection.h"
+#include "psoloc/client/map_odom_correction.h"
 #include "psoloc/client/session.h"
 #include "psoloc/v1/session_service.grpc.pb.h"
 
@@ -31,6 +32,7 @@ class Session::Impl {
   StatusOr<uint64_t> send(const Scan& scan, const OdometryDelta& odometry);
   StatusOr<PoseEstimate> next_pose(std::chrono::milliseconds timeout);
   Status drain(std::chrono::milliseconds timeout);
+  std::optional<PoseNow> pose_at(const OdometryDelta& since_last_send) const;
   SessionState state() const;
   Status failure() const;
   SessionStats stats() const;
@@ -78,6 +80,11 @@ class Session::Impl {
   Status failure_;
   SessionStats stats_;
   uint64_t next_sequence_ = 1;
+  // pose_at(): the odometry of the sent scans composed from the first (the SDK's
+  // own odom frame) and the map->odom correction of the last verified one.
+  Pose2 odometry_pose_;
+  double last_timestamp_s_ = 0.0;
+  MapOdomCorrection correction_;
   bool closing_ = false;
   bool stopped_ = false;  // the manager thread has finished
   bool stream_ended_ = false;

@@ -4,7 +4,6 @@
 add_library(psoloc_ros_bridge
   estimate_publication.cc
   laser_from_scan.cc
-  map_odom_correction.cc
   odometry_buffer.cc
   odometry_tracker.cc
   scan_assembler.cc)

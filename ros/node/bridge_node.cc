@@ -269,7 +269,7 @@ void BridgeNode::on_estimate(const client::PoseEstimate& estimate) {
 }
 
 void BridgeNode::broadcast_map_odom_locked(double stamp_s) {
-  const std::optional<bridge::Correction>& correction = correction_.current();
+  const std::optional<client::Correction>& correction = correction_.current();
   if (!params_.tf_broadcast || !correction) return;
   ros::Time stamp = to_ros_time(stamp_s + params_.transform_tolerance_s);
   // tf2 keeps the first transform of a stamp: a new correction needs a newer one.
@@ -311,7 +311,7 @@ void BridgeNode::publish_status_locked(const bridge::EstimatePublication* public
   };
   add("session_state", session_state_);
   if (!session_why_.empty()) add("session_error", session_why_);
-  const std::optional<bridge::Correction>& correction = correction_.current();
+  const std::optional<client::Correction>& correction = correction_.current();
   if (correction && latest_scan_stamp_s_) {
     add("map_odom_age_s", std::to_string(*latest_scan_stamp_s_ - correction->verified_stamp_s));
   } else {

@@ -30,8 +30,8 @@
 #include <string>
 #include <vector>
 
+#include "psoloc/client/map_odom_correction.h"
 #include "ros/bridge/estimate_publication.h"
-#include "ros/bridge/map_odom_correction.h"
 #include "ros/bridge/odometry_buffer.h"
 #include "ros/bridge/odometry_tracker.h"
 #include "ros/bridge/scan_assembler.h"
@@ -91,7 +91,7 @@ class BridgeNode {
   std::unique_ptr<bridge::ScanAssembler> assembler_;
   bridge::OdometryBuffer odometry_{2.0};
   bridge::OdometryTracker tracker_;
-  bridge::MapOdomCorrection correction_;
+  client::MapOdomCorrection correction_;
   std::deque<PendingScan> pending_;
   std::map<uint64_t, Clock::time_point> in_flight_;  // sequence -> scan received
   std::optional<double> latest_scan_stamp_s_;

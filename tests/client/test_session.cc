@@ -109,6 +109,33 @@ TEST_F(SessionTest, StreamsScansAndDeliversEstimatesToCallbackAndQueue) {
   EXPECT_EQ(seen, (std::vector<uint64_t>{1, 2, 3, 4, 5}));
 }
 
+// pose_at's wiring: the SDK composes the odometry it sends and pairs each verified
+// estimate with its scan's (the correction's arithmetic: test_map_odom_correction).
+// The fake localizer verifies dead reckoning from the origin, so map == SDK odometry.
+TEST_F(SessionTest, PoseAtIsTheLastVerifiedPoseExtrapolatedByTheOdometry) {
+  std::unique_ptr<Session> session = start();
+  ASSERT_NE(session, nullptr);
+  EXPECT_FALSE(session->pose_at().has_value()) << "nothing verified yet";
+  Pose2 expected;
+  for (int i = 0; i < 4; ++i) {
+    const OdometryDelta delta{i == 0 ? 0.0 : 0.2, 0.05, i == 0 ? 0.0 : 0.1};
+    StatusOr<uint64_t> sequence = session->send(sdk_scan(20.0 + i), delta);
+    ASSERT_TRUE(sequence.ok()) << sequence.status().to_string();
+    if (i > 0) expected = compose(expected, to_pose(delta));
+    ASSERT_TRUE(session->next_pose(seconds(30)).ok());
+    const OdometryDelta since{0.3, -0.1, 0.4};  // the controller's motion since send()
+    const std::optional<PoseNow> now = session->pose_at(since);
+    ASSERT_TRUE(now.has_value());
+    const Pose2 want = compose(expected, to_pose(since));
+    EXPECT_NEAR(now->pose.x, want.x, 1e-9);
+    EXPECT_NEAR(now->pose.y, want.y, 1e-9);
+    EXPECT_NEAR(normalize_angle(now->pose.theta - want.theta), 0.0, 1e-9);
+    EXPECT_EQ(now->verified_sequence, *sequence);
+    EXPECT_DOUBLE_EQ(now->verified_timestamp_s, 20.0 + i);
+    EXPECT_DOUBLE_EQ(now->age_s, 0.0);
+  }
+}
+
 TEST_F(SessionTest, NextPoseTimesOutWithDeadlineExceeded) {
   std::unique_ptr<Session> session = start();
   ASSERT_NE(session, nullptr);

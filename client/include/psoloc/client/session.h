@@ -18,6 +18,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "psoloc/client/backoff.h"
@@ -54,6 +55,19 @@ struct SessionOptions {
   size_t max_queued_poses = 1024;
 };
 
+// The robot's map pose now, between estimates (Session::pose_at).
+struct PoseNow {
+  Pose2 pose;  // map frame
+  // The scan whose verified (LOCALIZED) pose it extrapolates, and that scan's
+  // timestamp (the clock of the scans' timestamp_s).
+  uint64_t verified_sequence = 0;
+  double verified_timestamp_s = 0.0;
+  // Staleness: the newest sent scan's timestamp minus verified_timestamp_s. It grows
+  // while estimates are not verified or do not arrive (a link outage): the pose is
+  // then dead reckoning from an older fix, and its error grows with the odometry's.
+  double age_s = 0.0;
+};
+
 struct SessionStats {
   uint64_t sent = 0;        // scans written to a stream (re-sends included)
   uint64_t answered = 0;    // estimates received
@@ -86,6 +100,15 @@ class Session {
   // Waits until every queued scan has been answered (or coalesced away by the
   // server). DEADLINE_EXCEEDED on timeout.
   Status drain(std::chrono::milliseconds timeout);
+
+  // The robot's map pose at control rate (a 50 Hz controller between 6 Hz
+  // estimates): the last verified pose composed with the odometry of every scan
+  // sent since its scan, and with `since_last_send`, the motion since the last
+  // send() (robot frame, as send() takes it). That is the map->odom correction of
+  // the last verified pose applied to the latest odometry. Unverified, lost and
+  // ambiguous estimates leave the correction as it was (age_s grows). Empty until
+  // a pose has been verified. Thread-safe, never blocks on the network.
+  std::optional<PoseNow> pose_at(const OdometryDelta& since_last_send = {}) const;
 
   SessionState state() const;
   // Why the session is kFailed (OK otherwise).

@@ -1,7 +1,8 @@
 #pragma once
 
-// MapOdomCorrection: the map->odom transform that a ROS localizer publishes, from
-// psoloc's verified poses only. For a scan with verified map pose P and odometry
+// MapOdomCorrection: the map->odom transform, from psoloc's verified poses only:
+// what Session::pose_at() applies to the odometry at control rate, and what the
+// ROS bridge publishes as the map->odom TF. For a scan with verified map pose P and odometry
 // pose O (odom frame, at that scan's stamp) the correction is C = P * O^-1, so
 // C * O(t) is the robot's map pose at any later t, extrapolated by odometry. It is
 // held between verified poses: an unverified, lost or ambiguous estimate leaves it
@@ -14,10 +15,10 @@
 
 #include "psoloc/client/types.h"
 
-namespace psoloc::bridge {
+namespace psoloc::client {
 
 struct Correction {
-  client::Pose2 map_from_odom;    // C
+  Pose2 map_from_odom;            // C
   double verified_stamp_s = 0.0;  // stamp of the scan whose verified pose made it
   uint64_t sequence = 0;          // that scan's sequence
 };
@@ -28,15 +29,15 @@ class MapOdomCorrection {
   explicit MapOdomCorrection(size_t max_pending = 256);
 
   // The odometry pose (odom frame) of the scan sent as `sequence`.
-  void remember(uint64_t sequence, const client::Pose2& odom_at_scan);
+  void remember(uint64_t sequence, const Pose2& odom_at_scan);
 
   // Takes the estimate of a remembered scan: a LOCALIZED one with a pose becomes
   // the correction (returns true); anything else only retires the scan.
-  bool on_estimate(const client::PoseEstimate& estimate);
+  bool on_estimate(const PoseEstimate& estimate);
 
   const std::optional<Correction>& current() const { return current_; }
   // The robot's map pose from the correction and an odometry pose: C * O.
-  std::optional<client::Pose2> map_pose(const client::Pose2& odom_pose) const;
+  std::optional<Pose2> map_pose(const Pose2& odom_pose) const;
 
   // Forget the correction (global_localization: the old pose is not trusted).
   void forget() { current_.reset(); }
@@ -44,11 +45,11 @@ class MapOdomCorrection {
  private:
   struct Pending {
     uint64_t sequence;
-    client::Pose2 odom;
+    Pose2 odom;
   };
   size_t max_pending_;
   std::deque<Pending> pending_;  // increasing sequences
   std::optional<Correction> current_;
 };
 
-}  // namespace psoloc::bridge
+}  // namespace psoloc::client
