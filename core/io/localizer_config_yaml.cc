@@ -346,11 +346,13 @@ Result<LocalizerConfig> parse_localizer_config(const std::string& yaml_text,
         config = paper_preset();
       } else if (name == "default") {
         config = default_preset();
+      } else if (name == "room") {
+        config = room_preset();
       } else if (name == "building") {
         config = building_preset();
       } else {
         return make_error(source_name + ": preset: unknown preset '" + name +
-                          "' (expected paper, default or building)");
+                          "' (expected paper, default, room or building)");
       }
     }
     if (Status s = apply_node(root, "", config); !s.ok()) {

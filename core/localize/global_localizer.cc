@@ -79,6 +79,7 @@ void GlobalLocalizer::reset() {
   hypotheses_.clear();
   track_id_ = 0;
   pending_start_.reset();
+  history_.clear();
   tracker_ = nullptr;
   mcl_tracker_.reset();
   if (alm_tracker_) alm_tracker_->reset();
@@ -107,7 +108,10 @@ void GlobalLocalizer::begin_watch(const Pose2& pose, double fitness_m) {
 
 LocalizationResult GlobalLocalizer::process(const Scan& scan, const Pose2& odometry_delta) {
   const auto start = std::chrono::steady_clock::now();
-  const Pose2 delta = first_scan_ ? Pose2() : odometry_delta;
+  const bool first = first_scan_;
+  // A known start pose (amcl's initial pose) skips acquisition, as in AlmLocalizer.
+  if (first && config_.tracking.start_from_initial_pose) start_tracking(config_.initial_pose);
+  const Pose2 delta = first ? Pose2() : odometry_delta;
   first_scan_ = false;
   LocalizationResult result;
   if (tracking_ && tracker_ == nullptr && pending_start_) {
@@ -135,6 +139,7 @@ LocalizationResult GlobalLocalizer::process(const Scan& scan, const Pose2& odome
     fitness.set_points(select_wall_points(scan, config_.beams));
     attach_scan_covariance(fitness, &result);
   }
+  remember(scan, delta);
   result.compute_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return result;
@@ -155,6 +160,59 @@ GlobalSearchResult GlobalLocalizer::search(const Scan& scan, const ScanFitness& 
   return global_search(search_fitness, fitness, *space_, *swarm_, sized, rng_.derive_seed());
 }
 
+double GlobalLocalizer::past_evidence(const Hypothesis& newcomer, const Pose2& delta,
+                                      int64_t* evaluations) const {
+  const GlobalSearchConfig& global = config_.global;
+  RefinementConfig refinement;
+  refinement.iterations = global.refine_iterations;
+  refinement.initial_step_m = 0.05;
+  refinement.initial_step_rad = 0.02;
+  std::vector<HypothesisSet::PastFit> fits;
+  fits.reserve(history_.size());
+  ScanFitness fitness(*distance_, space_, config_.fitness);
+  // Followed backwards like a tracked hypothesis forwards: moved by the odometry,
+  // refined in its basin (real odometry drifts), ALM-checked.
+  Pose2 later = newcomer.pose;
+  Pose2 step = delta;  // odometry from the scan before to the one `later` is on
+  double evidence = 0.0;
+  for (auto it = history_.rbegin(); it != history_.rend(); ++it) {
+    const Pose2 predicted = later * step.inverse();
+    const Pose2 odometry = step;
+    step = it->delta;
+    if (it->points.size() < kMinWallPoints || !std::isfinite(it->best_fitness_m)) {
+      fits.push_back({0.0, std::numeric_limits<double>::quiet_NaN()});
+      later = predicted;
+      continue;
+    }
+    fitness.set_points(it->points);
+    Hypothesis h{predicted, fitness.evaluate(predicted)};
+    ++*evaluations;
+    h = refine_pose(fitness, h, refinement, evaluations);
+    if (check_motion(h.pose, later, odometry, config_.alm).passed) {
+      later = h.pose;
+    } else {
+      // Where this place could not have come from: that scan is unexplained.
+      h.fitness = std::numeric_limits<double>::infinity();
+      later = predicted;
+    }
+    fits.push_back({h.fitness, it->best_fitness_m});
+    evidence = hypotheses_.past_evidence(fits);
+    // Too far behind to join already: the rest cannot bring it back (<= 0 each).
+    if (evidence < -global.drop_nats) break;
+  }
+  return evidence;
+}
+
+void GlobalLocalizer::remember(const Scan& scan, const Pose2& delta) {
+  const size_t capacity = hypotheses_.history_scans();
+  if (capacity == 0) return;
+  double best = std::numeric_limits<double>::infinity();
+  for (const TrackedHypothesis& h : hypotheses_.hypotheses()) best = std::min(best, h.fitness_m);
+  if (!std::isfinite(best)) best = std::numeric_limits<double>::quiet_NaN();
+  history_.push_back({select_wall_points(scan, config_.beams), delta, best});
+  while (history_.size() > capacity) history_.pop_front();
+}
+
 void GlobalLocalizer::acquire(const Scan& scan, const Pose2& delta, LocalizationResult* result) {
   const GlobalSearchConfig& global = config_.global;
   ScanFitness fitness(*distance_, space_, config_.fitness);
@@ -168,7 +226,9 @@ void GlobalLocalizer::acquire(const Scan& scan, const Pose2& delta, Localization
       const GlobalSearchResult found = search(scan, fitness, global.seed_samples);
       result->evaluations += found.evaluations;
       hypotheses_.count_search();
-      hypotheses_.add(found.hypotheses);
+      hypotheses_.add(found.hypotheses, 0.0, [&](const Hypothesis& h) {
+        return past_evidence(h, delta, &result->evaluations);
+      });
       scans_since_search_ = 0;
     }
   }
@@ -220,7 +280,9 @@ void GlobalLocalizer::watch(const Scan& scan, const Pose2& delta, LocalizationRe
     hypotheses_.count_search();
     // A rival must out-fit a verified track: it joins drop_nats behind, so only a
     // place that explains this scan at least as well joins at all.
-    hypotheses_.add(found.hypotheses, global.drop_nats);
+    hypotheses_.add(found.hypotheses, global.drop_nats, [&](const Hypothesis& h) {
+      return past_evidence(h, delta, &result->evaluations);
+    });
     scans_since_search_ = 0;
   }
   const TrackedHypothesis* dominant = hypotheses_.dominant();

@@ -8,6 +8,10 @@
 //    refined pose passes the ALM check of section 2.3 against the odometry
 //    (Algorithm 4's test, applied to every scan instead of one pair); each gathers
 //    evidence from how well it explains the scans.
+//    A newcomer is also scored on the recent scans it was not followed through
+//    (moved back along the odometry: HypothesisSet::past_evidence()), so a place
+//    that explains only the latest scan cannot join level with one that explained
+//    them all.
 //  - The fix: the best hypothesis becomes verified (kLocalized) only once it is old,
 //    has moved, has outlived several restarts and leads every other by the
 //    dominance margin (GlobalSearchConfig::dominance_nats, 1000:1). With two or more
@@ -22,6 +26,7 @@
 //    hypotheses; once the track no longer dominates, it is downgraded (kAmbiguous)
 //    and acquisition goes on from the set as it stands.
 
+#include <deque>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -72,6 +77,11 @@ class GlobalLocalizer final : public Localizer {
   void update_hypotheses(const ScanFitness& fitness, const Pose2& delta, int64_t* evaluations,
                          uint64_t track_id = 0, const Pose2& track = Pose2());
   GlobalSearchResult search(const Scan& scan, const ScanFitness& fitness, int seed_samples);
+  // A newcomer found on the latest scan (reached by `delta`), scored on the earlier
+  // scans in history_: HypothesisSet::past_evidence().
+  double past_evidence(const Hypothesis& newcomer, const Pose2& delta, int64_t* evaluations) const;
+  // Keeps the latest scan for past_evidence(), with the set's best fit on it.
+  void remember(const Scan& scan, const Pose2& delta);
   const TrackedHypothesis* fix_candidate() const;
   void begin_watch(const Pose2& pose, double fitness_m);
   // Hands a verified pose of `scan` to the tracker.
@@ -95,6 +105,13 @@ class GlobalLocalizer final : public Localizer {
   HypothesisSet hypotheses_;
   uint64_t track_id_ = 0;               // the tracker's hypothesis in hypotheses_ while tracking_
   std::optional<Pose2> pending_start_;  // start_tracking() with the MCL tracker
+  // The latest scans, newest last (at most hypotheses_.history_scans()).
+  struct PastScan {
+    std::vector<Eigen::Vector2f> points;  // robot frame, config.beams
+    Pose2 delta;                          // odometry from the scan before to this one
+    double best_fitness_m = 0.0;          // the set's best fit on it; NaN: none
+  };
+  std::deque<PastScan> history_;
 };
 
 }  // namespace psoloc

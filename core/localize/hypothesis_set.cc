@@ -15,9 +15,37 @@ bool same_basin(const Pose2& a, const Pose2& b, const GlobalSearchConfig& config
 }  // namespace
 
 double HypothesisSet::scan_evidence(double fitness_m, double best_fitness_m) const {
+  // The floor adds to the residual scale instead of clipping it: clipped, every fit
+  // below the floor was equal, so with a good sensor (+-1 %: 0.5 cm fits) a feature
+  // a few beams see (a chamfered corridor end: +2 cm on one scan) was no evidence at
+  // all, while the same feature counted at +-5 % (door corridor: 0 of 254 scans
+  // verified at +-1 %, 41 at +-5 %).
   const double floor = config_.evidence_floor_m;
   return -config_.evidence_beams *
-         std::log(std::max(fitness_m, floor) / std::max(best_fitness_m, floor));
+         std::log((std::max(fitness_m, 0.0) + floor) / (std::max(best_fitness_m, 0.0) + floor));
+}
+
+double HypothesisSet::past_evidence(const std::vector<PastFit>& newest_first) const {
+  const double cap = config_.dominance_nats / config_.evidence_min_scans;
+  const double keep = 1.0 - 1.0 / config_.evidence_window_scans;
+  double weight = 1.0;
+  double sum = 0.0;
+  for (const PastFit& p : newest_first) {
+    weight *= keep;
+    if (!std::isfinite(p.best_fitness_m)) continue;  // nothing was fitted on that scan
+    const double r =
+        std::isfinite(p.fitness_m) ? scan_evidence(p.fitness_m, p.best_fitness_m) : -cap;
+    sum += weight * std::max(std::min(r, 0.0), -cap);
+  }
+  return sum;
+}
+
+size_t HypothesisSet::history_scans() const {
+  // Weights below 5 % change a lead by less than its own per-scan noise.
+  constexpr double kNegligibleWeight = 0.05;
+  const double keep = 1.0 - 1.0 / config_.evidence_window_scans;
+  if (keep <= 0.0) return 0;
+  return static_cast<size_t>(std::ceil(std::log(kNegligibleWeight) / std::log(keep)));
 }
 
 double HypothesisSet::best_fitness() const {
@@ -71,8 +99,8 @@ void HypothesisSet::move(const Pose2& delta) {
   }
 }
 
-std::vector<uint64_t> HypothesisSet::add(const std::vector<Hypothesis>& found,
-                                         double handicap_nats) {
+std::vector<uint64_t> HypothesisSet::add(const std::vector<Hypothesis>& found, double handicap_nats,
+                                         const History& history) {
   std::vector<Hypothesis> sorted;
   for (const Hypothesis& h : found) {
     if (std::isfinite(h.fitness)) sorted.push_back(h);
@@ -94,6 +122,8 @@ std::vector<uint64_t> HypothesisSet::add(const std::vector<Hypothesis>& found,
     t.fitness_m = h.fitness;
     t.handicap_nats = handicap_nats;
     t.evidence = scan_evidence(h.fitness, reference) - handicap_nats;
+    if (t.evidence < -config_.drop_nats) continue;
+    if (history) t.evidence += history(h);
     if (t.evidence < -config_.drop_nats) continue;
     t.id = next_id_++;
     joined.push_back(t.id);

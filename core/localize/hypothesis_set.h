@@ -12,9 +12,14 @@
 //    converged into one basin merge (the better evidence stays), those behind by
 //    more than drop_nats are dropped. Best first.
 //  - add(): newcomers from a global search join, unless their basin is known, with
-//    the evidence of the one scan they were found on (uncapped: it is all there is),
-//    minus an optional handicap that is never forgotten (a verified track's history:
-//    a rival found while tracking must out-fit the track, not merely match it).
+//    the evidence of the scan they were found on (uncapped), plus what they would
+//    have gathered on the earlier scans (the caller moves each back through the
+//    odometry and fits it there: past_evidence()), minus an optional handicap that is
+//    never forgotten (a verified track's history: a rival found while tracking must
+//    out-fit the track, not merely match it). Without the earlier scans a newcomer
+//    that explains the latest scan as well as a long-standing leader would join level
+//    with it: a corridor's next identical door, which the robot could not have been
+//    at three scans ago, would undo every lead the data had built.
 //  - dominant(): the best, when it leads every other by dominance_nats.
 // Cost: O(k^2) per update and add for k hypotheses (k <= max_hypotheses).
 
@@ -59,7 +64,10 @@ class HypothesisSet {
   // Newcomers found on the latest scan (fitness on that scan). Each joins with
   // evidence r(fitness) - handicap_nats unless it is in a known basin or would
   // start past drop_nats. Returns the ids given to the newcomers that joined.
-  std::vector<uint64_t> add(const std::vector<Hypothesis>& found, double handicap_nats = 0.0);
+  // `history`, when given, returns a newcomer's past_evidence() (<= 0).
+  using History = std::function<double(const Hypothesis&)>;
+  std::vector<uint64_t> add(const std::vector<Hypothesis>& found, double handicap_nats = 0.0,
+                            const History& history = nullptr);
   // A global search ran: every hypothesis has survived one more.
   void count_search();
   void clear() { hypotheses_.clear(); }
@@ -77,6 +85,19 @@ class HypothesisSet {
   // The evidence one scan gives a fit f against the scan's best f_best (<= 0),
   // before the per-scan cap.
   double scan_evidence(double fitness_m, double best_fitness_m) const;
+
+  // A newcomer's fit on one earlier scan, and the best fit the set had on it.
+  struct PastFit {
+    double fitness_m = 0.0;
+    double best_fitness_m = 0.0;
+  };
+  // What a newcomer would hold now had it been followed since those scans (newest
+  // first, the scan before the latest at [0]): each scan's evidence, capped like
+  // update()'s and never above the best's (0), forgotten by its age. <= 0.
+  double past_evidence(const std::vector<PastFit>& newest_first) const;
+  // How many earlier scans past_evidence() needs: older ones weigh < 5 % (the
+  // forgetting factor to that power).
+  size_t history_scans() const;
 
  private:
   double best_fitness() const;

@@ -21,7 +21,7 @@ LocalizerConfig paper_preset() {
   return config;
 }
 
-LocalizerConfig default_preset() {
+LocalizerConfig room_preset() {
   LocalizerConfig config;
   // A constricted (Clerc-Kennedy) ring-neighbourhood PSO: no global-best pull, so
   // separate basins survive to the end. On the bundled workspace it ends in the
@@ -60,8 +60,14 @@ LocalizerConfig default_preset() {
   return config;
 }
 
-LocalizerConfig building_preset() {
-  LocalizerConfig config = default_preset();
+LocalizerConfig default_preset() {
+  LocalizerConfig config = room_preset();
+  // One default for a 4 x 3.2 m room and a 600 m^2 building alike (issue 10): an
+  // Algorithm 4 pair is verified when its two scans agree with the odometry, and a
+  // twin place's pair agrees exactly (twin rectangle, Pepper: 498 of 830 verified
+  // poses wrong with room_preset()). A pose is LOCALIZED only when it dominates every
+  // distinct minimum of a whole-map search by the evidence of several scans
+  // (GlobalLocalizer, hypothesis_set.h); else AMBIGUOUS with the candidates.
   config.global.enabled = true;
   // A whole-building Algorithm 5 per scan would redo the global search; the
   // odometry moves < 0.3 m between scans, so search a window around it.
@@ -87,6 +93,12 @@ LocalizerConfig building_preset() {
   config.mcl.initial_std_m = 0.1;
   config.mcl.initial_std_rad = 0.05;
   return config;
+}
+
+LocalizerConfig building_preset() {
+  // The name of the scripts and docs of earlier releases: the default is the
+  // building-scale machinery, on every map.
+  return default_preset();
 }
 
 Result<AlmCheck> parse_alm_check(const std::string& name) {

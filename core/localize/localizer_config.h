@@ -115,10 +115,17 @@ struct LocalizerConfig {
 // 3.5 m usable range, the paper's magnitude check, equidistant wall points, plain
 // Eq. (3), one hypothesis, no refinement, no early stopping.
 LocalizerConfig paper_preset();
-// psoloc's best measured configuration for the bundled workspace.
+// Algorithm 4 as psoloc tunes it for the bundled 4 x 3.2 m room: a verified pair
+// of scans, then Algorithm 5. Fast, and right where the room has no look-alike;
+// on repeated structure the pair can land on the twin and pass the check. For
+// pair experiments (bench paper, LocalizeOnce on a known room); not the default.
+LocalizerConfig room_preset();
+// What psoloc runs without flags, on any map: room_preset()'s swarm and fitness,
+// the global search with multi-hypothesis ALM (GlobalLocalizer: LOCALIZED only for a
+// dominant hypothesis, else AMBIGUOUS), a windowed continuous Algorithm 5 with
+// failure detection, 60 beams.
 LocalizerConfig default_preset();
-// default_preset() for building-scale maps (the public datasets, docs/results/real.md):
-// the global search on, a windowed Algorithm 5 for tracking, 60 beams.
+// default_preset() under its former name (building-scale maps, docs/results/real.md).
 LocalizerConfig building_preset();
 
 Result<AlmCheck> parse_alm_check(const std::string& name);

@@ -384,11 +384,13 @@ Result<LocalizerConfig> from_proto(const v1::SessionConfig& p) {
     c = default_preset();
   } else if (p.preset() == "paper") {
     c = paper_preset();
+  } else if (p.preset() == "room") {
+    c = room_preset();
   } else if (p.preset() == "building") {
     c = building_preset();
   } else {
     return make_error("config.preset is '" + p.preset() +
-                      "', expected 'default', 'paper' or 'building'");
+                      "', expected 'default', 'paper', 'room' or 'building'");
   }
   Overrider o;
   OptimizerConfig& opt = c.optimizer;

@@ -119,7 +119,7 @@ BENCHMARK_CAPTURE(BM_GeoRun, avx2, FitnessKernel::kAvx2)->Unit(benchmark::kMicro
 
 // Algorithm 4: the initial verified pair, from a fresh localizer each iteration.
 void BM_Algorithm4Pair(benchmark::State& state) {
-  const LocalizerConfig config = default_preset();
+  const LocalizerConfig config = room_preset();
   const std::vector<Pose2> path = bundled_m_poses();
   const Scan first = pepper_scan(path[0]);
   const Scan second = pepper_scan(path[1]);
@@ -136,9 +136,9 @@ void BM_Algorithm4Pair(benchmark::State& state) {
 }
 BENCHMARK(BM_Algorithm4Pair)->Unit(benchmark::kMicrosecond);
 
-// Algorithm 5: one verified tracking step, default preset (global search).
+// Algorithm 5: one verified tracking step after an Algorithm 4 pair.
 void BM_Algorithm5Step(benchmark::State& state) {
-  const LocalizerConfig config = default_preset();
+  const LocalizerConfig config = room_preset();
   const std::vector<Pose2> path = bundled_m_poses();
   auto localizer = std::move(make_localizer(bundled_workspace(), config)).value();
   localizer->process(pepper_scan(path[0]), Pose2());

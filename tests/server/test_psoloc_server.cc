@@ -16,6 +16,7 @@
 #include "core/sim/lidar_layout.h"
 #include "core/sim/lidar_simulator.h"
 #include "server/auth/token_auth.h"
+#include "server/convert/config_convert.h"
 #include "server/convert/map_convert.h"
 #include "server/convert/pose_convert.h"
 #include "server/convert/scan_convert.h"
@@ -383,19 +384,27 @@ TEST(PsolocServer, IdleSessionsExpire) {
   }));
 }
 
-TEST(PsolocServer, LocalizeOnceWithTheRealLocalizer) {
-  ServerHarness h;
-  ASSERT_TRUE(h.ok()) << h.error();
-  ASSERT_TRUE(h.put_map(to_proto(Map(bundled_workspace()), "lab")).ok());
+v1::LocalizeOnceRequest bundled_pair_request() {
   const std::vector<Pose2> path = bundled_m_poses();
   const RayWorld world = RayWorld::from_walls(bundled_workspace());
   const LidarLayout layout = single270_lidar_layout();
   v1::LocalizeOnceRequest request;
   request.set_map_name("lab");
-  request.mutable_config()->set_seed(7);
   *request.mutable_first() = to_proto(simulate_scan(world, path[0], layout));
   *request.mutable_second() = to_proto(simulate_scan(world, path[1], layout));
   *request.mutable_odometry() = to_odometry_proto(Pose2::between(path[0], path[1]));
+  return request;
+}
+
+TEST(PsolocServer, LocalizeOnceWithTheRealLocalizer) {
+  // An Algorithm 4 pair (room_preset(): the paper's room has no look-alike).
+  ServerHarness h;
+  ASSERT_TRUE(h.ok()) << h.error();
+  ASSERT_TRUE(h.put_map(to_proto(Map(bundled_workspace()), "lab")).ok());
+  const std::vector<Pose2> path = bundled_m_poses();
+  v1::LocalizeOnceRequest request = bundled_pair_request();
+  *request.mutable_config() = to_proto(room_preset());
+  request.mutable_config()->set_seed(7);
   v1::LocalizeOnceResponse response;
   const grpc::Status status = localize_once_status(h, request, &response);
   ASSERT_TRUE(status.ok()) << status.error_message();
@@ -403,6 +412,28 @@ TEST(PsolocServer, LocalizeOnceWithTheRealLocalizer) {
   const auto pose = [](const v1::Pose2& p) { return Pose2(p.x(), p.y(), p.theta()); };
   EXPECT_THAT(pose(response.first_pose()), testing::PoseNear(path[0], 0.15, 0.26));
   EXPECT_THAT(pose(response.second_pose()), testing::PoseNear(path[1], 0.15, 0.26));
+  EXPECT_GT(response.evaluations(), 0U);
+}
+
+TEST(PsolocServer, LocalizeOnceWithTheDefaultNeverPromisesAWrongPose) {
+  // The default verifies only a hypothesis that dominates over several scans
+  // (GlobalLocalizer): a pair answers with its best guess, and a LOCALIZED one
+  // must be right.
+  ServerHarness h;
+  ASSERT_TRUE(h.ok()) << h.error();
+  ASSERT_TRUE(h.put_map(to_proto(Map(bundled_workspace()), "lab")).ok());
+  const std::vector<Pose2> path = bundled_m_poses();
+  v1::LocalizeOnceRequest request = bundled_pair_request();
+  request.mutable_config()->set_seed(7);
+  v1::LocalizeOnceResponse response;
+  const grpc::Status status = localize_once_status(h, request, &response);
+  ASSERT_TRUE(status.ok()) << status.error_message();
+  EXPECT_NE(response.status(), v1::STATUS_UNSPECIFIED);
+  ASSERT_TRUE(response.has_second_pose());
+  if (response.status() == v1::STATUS_LOCALIZED) {
+    const auto& p = response.second_pose();
+    EXPECT_THAT(Pose2(p.x(), p.y(), p.theta()), testing::PoseNear(path[1], 0.15, 0.26));
+  }
   EXPECT_GT(response.evaluations(), 0U);
 }
 

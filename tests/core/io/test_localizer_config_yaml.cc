@@ -15,7 +15,8 @@ TEST(LocalizerConfigYaml, OverridesOnlyTheGivenKeys) {
   EXPECT_EQ(config->optimizer.pso.population, 50);
   EXPECT_NEAR(config->alm.max_rotation_error_rad, deg_to_rad(10), 1e-12);
   EXPECT_EQ(config->seed, 99u);
-  EXPECT_EQ(config->optimizer.stopping.max_iterations, 100);  // untouched
+  EXPECT_EQ(config->optimizer.stopping.max_iterations,
+            default_preset().optimizer.stopping.max_iterations);  // untouched
 }
 
 TEST(LocalizerConfigYaml, PresetKeyPicksTheBase) {

@@ -33,7 +33,7 @@ Scan scan_at(const Pose2& pose) {
 }
 
 TEST(AlmLocalizer, FirstScanWaitsThenThePairIsVerifiedWithAnAnchor) {
-  auto localizer = localizer_for(default_preset());
+  auto localizer = localizer_for(room_preset());
   const CarmenLog log = simulated_path(3);
   const auto deltas = odometry_deltas(log);
   const LocalizationResult first = localizer->process(log.scans[0].scan, deltas[0]);
@@ -52,7 +52,7 @@ TEST(AlmLocalizer, AnAnchorAfterAFailedFirstPairCarriesItsOwnScansTimestamp) {
   // Regression: when the first pair fails its check and a later pair is verified,
   // the anchor is the later pair's first scan and must carry that scan's timestamp
   // (it was reported with scan 0's, which put scan 1's pose at scan 0's time).
-  LocalizerConfig config = default_preset();
+  LocalizerConfig config = room_preset();
   config.alm.max_repeats = 2;
   auto localizer = localizer_for(config);
   const CarmenLog log = simulated_path(3);
@@ -74,7 +74,7 @@ TEST(AlmLocalizer, AnAnchorAfterAFailedFirstPairCarriesItsOwnScansTimestamp) {
 }
 
 TEST(AlmLocalizer, TracksTheWholePathWithAlgorithm5) {
-  auto localizer = localizer_for(default_preset());
+  auto localizer = localizer_for(room_preset());
   const CarmenLog log = simulated_path(4);
   const auto deltas = odometry_deltas(log);
   for (size_t i = 0; i < log.scans.size(); ++i) {
@@ -86,7 +86,7 @@ TEST(AlmLocalizer, TracksTheWholePathWithAlgorithm5) {
 }
 
 TEST(AlmLocalizer, RejectsAPairThatDisagreesWithTheOdometry) {
-  LocalizerConfig config = default_preset();
+  LocalizerConfig config = room_preset();
   config.alm.max_repeats = 3;
   auto localizer = localizer_for(config);
   const Pose2 a = bundled_m_poses()[0];
@@ -112,7 +112,7 @@ TEST(AlmLocalizer, TheTrapTwinFailsTheCheckAgainstTheTruth) {
 }
 
 TEST(AlmLocalizer, WaitsForEnoughMotionBeforeFormingAPair) {
-  auto localizer = localizer_for(default_preset());
+  auto localizer = localizer_for(room_preset());
   const Pose2 a = bundled_m_poses()[0];
   localizer->process(scan_at(a), Pose2());
   const Pose2 tiny(0.02, 0.0, 0.01);
@@ -122,7 +122,7 @@ TEST(AlmLocalizer, WaitsForEnoughMotionBeforeFormingAPair) {
 }
 
 TEST(AlmLocalizer, KidnappedRobotGoesLostThenRecovers) {
-  LocalizerConfig config = default_preset();
+  LocalizerConfig config = room_preset();
   config.alm.max_repeats = 2;
   config.alm.lost_after_unverified = 2;
   auto localizer = localizer_for(config);
@@ -146,7 +146,7 @@ TEST(AlmLocalizer, SameSeedSameResultDifferentSeedDifferentSearch) {
   const CarmenLog log = simulated_path(5, 5.0);
   const auto deltas = odometry_deltas(log);
   auto run = [&](uint64_t seed) {
-    LocalizerConfig config = default_preset();
+    LocalizerConfig config = room_preset();
     config.seed = seed;
     auto localizer = localizer_for(config);
     std::vector<LocalizationResult> results;
@@ -167,7 +167,7 @@ TEST(AlmLocalizer, SameSeedSameResultDifferentSeedDifferentSearch) {
 }
 
 TEST(AlmLocalizer, WithoutAlmEveryScanGetsOnePlainRun) {
-  LocalizerConfig config = default_preset();
+  LocalizerConfig config = room_preset();
   config.alm.enabled = false;
   config.optimizer.stopping.stall_iterations = 0;  // all Ni iterations, to count them
   auto localizer = localizer_for(config);
@@ -178,7 +178,7 @@ TEST(AlmLocalizer, WithoutAlmEveryScanGetsOnePlainRun) {
 }
 
 TEST(OdometryLocalizer, DeadReckonsFromTheInitialPose) {
-  LocalizerConfig config = default_preset();
+  LocalizerConfig config = room_preset();
   config.optimizer.kind = OptimizerKind::kOdometry;
   config.initial_pose = Pose2(1.0, 1.0, 0.0);
   auto localizer = localizer_for(config);
@@ -189,12 +189,12 @@ TEST(OdometryLocalizer, DeadReckonsFromTheInitialPose) {
 }
 
 TEST(MakeLocalizer, RejectsBadConfigAndBadMapWithTheField) {
-  LocalizerConfig config = default_preset();
+  LocalizerConfig config = room_preset();
   config.optimizer.pso.population = 0;
   auto bad = make_localizer(bundled_workspace(), config);
   ASSERT_FALSE(bad.ok());
   EXPECT_NE(bad.error().find("optimizer.pso.population is 0"), std::string::npos);
-  auto empty = make_localizer(WallMap{}, default_preset());
+  auto empty = make_localizer(WallMap{}, room_preset());
   ASSERT_FALSE(empty.ok());
   EXPECT_EQ(empty.error().rfind("map: ", 0), 0u);
 }

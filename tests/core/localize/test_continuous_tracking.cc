@@ -17,7 +17,7 @@ namespace {
 using testing::PoseNear;
 
 LocalizerConfig tracking_config(const Pose2& start) {
-  LocalizerConfig config = default_preset();
+  LocalizerConfig config = room_preset();
   config.tracking.continuous = true;
   config.tracking.window_m = 0.3;
   config.tracking.window_rad = 0.2;

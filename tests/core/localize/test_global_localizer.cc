@@ -58,6 +58,32 @@ TEST(GlobalLocalizer, BuildingPresetMakesAGlobalLocalizer) {
   EXPECT_NE(dynamic_cast<GlobalLocalizer*>(made->get()), nullptr);
 }
 
+TEST(GlobalLocalizer, TheDefaultIsTheGlobalLocalizer) {
+  // One default on every map (issue 10): the multi-hypothesis machinery, not a pair.
+  Result<std::unique_ptr<Localizer>> made =
+      make_localizer(Map(multi_room_building()), default_preset());
+  ASSERT_TRUE(made.ok()) << made.error();
+  EXPECT_NE(dynamic_cast<GlobalLocalizer*>(made->get()), nullptr);
+}
+
+TEST(GlobalLocalizer, AKnownInitialPoseSkipsAcquisition) {
+  // tracking.start_from_initial_pose (amcl's initial pose) with the default: the
+  // first scan is tracked from the given pose, not searched for.
+  const WallMap map = multi_room_building();
+  const Pose2 start(3.0, 3.0, 0.2);
+  LocalizerConfig config = building_config(3);
+  config.tracking.start_from_initial_pose = true;
+  config.initial_pose = start;
+  Result<std::unique_ptr<Localizer>> made = make_localizer(Map(map), config);
+  ASSERT_TRUE(made.ok()) << made.error();
+  const std::vector<Step> steps = drive(**made, map, start, Pose2(0.1, 0.0, 0.01), 5);
+  for (const Step& s : steps) {
+    ASSERT_TRUE(s.result.has_pose);
+    EXPECT_THAT(s.result.pose, PoseNear(s.truth, 0.05, 0.05));
+  }
+  EXPECT_TRUE(static_cast<GlobalLocalizer*>(made->get())->localized());
+}
+
 TEST(GlobalLocalizer, FindsThePoseInAMultiRoomBuilding) {
   const WallMap map = multi_room_building();
   for (uint64_t seed : {1u, 2u}) {

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <map>
 #include <vector>
 
@@ -106,12 +107,15 @@ TEST(HypothesisSet, DominanceMarginIsTheConfiguredOdds) {
   c.evidence_window_scans = 1000000;
   HypothesisSet set(c);
   set.add({{Pose2(1.0, 1.0, 0.0), 0.03}, {Pose2(5.0, 3.0, kPi), 0.03}});
-  // A fit ratio giving just under the margin, then just over it.
+  // A fit ratio giving just under the margin, then just over it (the floor adds
+  // to both residual scales).
+  const double floor = c.evidence_floor_m;
+  const auto worse = [floor](double ratio) { return (0.03 + floor) * ratio - floor; };
   const double under = std::exp(0.99 * c.dominance_nats / c.evidence_beams);
-  set.update(Pose2(), moved_with(Pose2(), {{1, 0.03}, {2, 0.03 * under}}));
+  set.update(Pose2(), moved_with(Pose2(), {{1, 0.03}, {2, worse(under)}}));
   EXPECT_EQ(set.dominant(), nullptr);
   EXPECT_NEAR(set.hypotheses()[1].evidence, -0.99 * c.dominance_nats, 1e-6);
-  set.update(Pose2(), moved_with(Pose2(), {{1, 0.03}, {2, 0.03 * std::exp(0.02)}}));
+  set.update(Pose2(), moved_with(Pose2(), {{1, 0.03}, {2, worse(std::exp(0.02))}}));
   ASSERT_NE(set.dominant(), nullptr);
   EXPECT_EQ(set.dominant()->id, 1u);
 }
@@ -164,11 +168,60 @@ TEST(HypothesisSet, AHandicappedRivalMustOutFitTheTrack) {
   EXPECT_LE(lost_at, 2 * c.evidence_min_scans);
 }
 
-TEST(HypothesisSet, FitsBelowTheFloorAreEquallyGood) {
-  HypothesisSet set(config());
-  EXPECT_EQ(set.scan_evidence(0.003, 0.001), 0.0);
-  EXPECT_LT(set.scan_evidence(0.06, 0.001), 0.0);
-  EXPECT_NEAR(set.scan_evidence(0.06, 0.03), -config().evidence_beams * std::log(2.0), 1e-12);
+TEST(HypothesisSet, FitsBelowTheFloorDifferLittleButFeaturesStillCount) {
+  // The floor adds to the residual scale (it used to clip it, which made every fit
+  // below it equal: a near-perfect best against a twin that misses a small feature
+  // gave no evidence at +-1 % LIDAR noise).
+  const GlobalSearchConfig c = config();
+  HypothesisSet set(c);
+  const double floor = c.evidence_floor_m;
+  // A near-perfect best (0.001 m) does not make a 0.003 m twin three times worse.
+  EXPECT_GT(set.scan_evidence(0.003, 0.001), -0.5);
+  EXPECT_LT(set.scan_evidence(0.003, 0.001), 0.0);
+  // A feature a few beams miss (+2 cm mean) counts, below the floor as above it.
+  EXPECT_LT(set.scan_evidence(0.025, 0.005), -1.0);
+  EXPECT_NEAR(set.scan_evidence(0.06, 0.03),
+              -c.evidence_beams * std::log((0.06 + floor) / (0.03 + floor)), 1e-12);
+  EXPECT_EQ(set.scan_evidence(0.02, 0.02), 0.0);
+}
+
+TEST(HypothesisSet, ANewcomerJoinsWithWhatItWouldHaveSeenBefore) {
+  // The next identical door of a corridor explains the latest scan as well as the
+  // leader, but not the scans before it: it joins that far behind, or not at all.
+  const GlobalSearchConfig c = config();
+  HypothesisSet set(c);
+  set.add({{Pose2(1.0, 1.0, 0.0), 0.02}});
+  const auto past = [](double nats) { return [nats](const Hypothesis&) { return nats; }; };
+  const std::vector<uint64_t> behind = set.add({{Pose2(4.0, 1.0, 0.0), 0.02}}, 0.0, past(-5.0));
+  ASSERT_EQ(behind.size(), 1u);
+  EXPECT_NEAR(set.find(behind.front())->evidence, -5.0, 1e-12);
+  EXPECT_EQ(set.dominant(), nullptr) << "5 nats behind is within the 1000:1 margin";
+  const std::vector<uint64_t> gone =
+      set.add({{Pose2(7.0, 1.0, 0.0), 0.02}}, 0.0, past(-c.drop_nats - 1.0));
+  EXPECT_TRUE(gone.empty());
+  EXPECT_EQ(set.size(), 2u);
+}
+
+TEST(HypothesisSet, PastEvidenceIsForgottenCappedAndNeverPositive) {
+  const GlobalSearchConfig c = config();
+  HypothesisSet set(c);
+  const double keep = 1.0 - 1.0 / c.evidence_window_scans;
+  const double cap = c.dominance_nats / c.evidence_min_scans;
+  // As good as the best on every earlier scan: level with it.
+  EXPECT_EQ(set.past_evidence({{0.02, 0.02}, {0.01, 0.02}}), 0.0);
+  // One scan before the latest, a worse fit: that scan's evidence, forgotten once.
+  ASSERT_GT(set.scan_evidence(0.03, 0.02), -cap);
+  EXPECT_NEAR(set.past_evidence({{0.03, 0.02}}), keep * set.scan_evidence(0.03, 0.02), 1e-12);
+  // Beyond the cap, the cap (as update() does).
+  EXPECT_NEAR(set.past_evidence({{0.5, 0.02}}), -keep * cap, 1e-12);
+  // An unexplained scan (infinite fit) costs the cap; a scan without a fit nothing.
+  EXPECT_NEAR(set.past_evidence({{std::numeric_limits<double>::infinity(), 0.02},
+                                 {0.02, std::numeric_limits<double>::quiet_NaN()}}),
+              -keep * cap, 1e-12);
+  // Enough history for the forgetting weights to fall below 5 %.
+  const size_t n = set.history_scans();
+  EXPECT_LT(std::pow(keep, static_cast<double>(n)), 0.05);
+  EXPECT_GE(std::pow(keep, static_cast<double>(n - 1)), 0.05);
 }
 
 TEST(HypothesisSet, ReportSharesSumToOneBestFirst) {

@@ -27,7 +27,7 @@ SimulationResult simulate() {
 }
 
 LocalizerConfig mcl_config() {
-  LocalizerConfig config = default_preset();
+  LocalizerConfig config = room_preset();
   config.optimizer.kind = OptimizerKind::kMcl;
   config.seed = 11;
   // The simulated odometry is exact, so the motion noise is set near its true value:

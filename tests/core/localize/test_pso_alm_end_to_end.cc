@@ -46,13 +46,16 @@ PathErrors localize_path(const LocalizerConfig& config, uint64_t seed, double pc
   return out;
 }
 
-// psoloc's PSO-ALM (the default preset). The paper-faithful preset is measured,
+// psoloc's Algorithm 4 PSO-ALM on the paper's room (room_preset(), the default
+// until issue 10: the bundled room has no look-alike, so a verified pair is right
+// there; the default's global machinery is tested on repeated structure in
+// test_default_on_repeated_structure.cc). The paper-faithful preset is measured,
 // not pinned, by `psoloc bench paper` (docs/results/paper.md).
 TEST(PsoAlmEndToEnd, TwentySeedsAtOnePercentHaveZeroTraps) {
   int traps = 0;
   int poses = 0;
   for (uint64_t seed = 1; seed <= 20; ++seed) {
-    const PathErrors path = localize_path(default_preset(), seed, 1.0, 0.0);
+    const PathErrors path = localize_path(room_preset(), seed, 1.0, 0.0);
     const ErrorSummary s = summarize_errors(path.errors, path.repeats);
     traps += s.traps;
     poses += s.count;
@@ -61,12 +64,12 @@ TEST(PsoAlmEndToEnd, TwentySeedsAtOnePercentHaveZeroTraps) {
   EXPECT_EQ(poses, 20 * 7) << "every M-pose gets a verified pose";
 }
 
-TEST(PsoAlmEndToEnd, DefaultPresetMeetsTheAccuracyTarget) {
+TEST(PsoAlmEndToEnd, RoomPresetMeetsTheAccuracyTarget) {
   // Target from the issue: mean <= 2 cm and <= 1 deg at pcL 1 %, pcc 0.
   std::vector<PoseError> all;
   std::vector<int> repeats;
   for (uint64_t seed = 1; seed <= 20; ++seed) {
-    const PathErrors path = localize_path(default_preset(), seed, 1.0, 0.0);
+    const PathErrors path = localize_path(room_preset(), seed, 1.0, 0.0);
     all.insert(all.end(), path.errors.begin(), path.errors.end());
     repeats.insert(repeats.end(), path.repeats.begin(), path.repeats.end());
   }

@@ -37,7 +37,7 @@ bool p1_pair_trapped(const LocalizerConfig& config, uint64_t seed) {
 }
 
 TEST(TwinGate, GaAlmAtP1IsRarelyTrappedWithTheGateAndOftenWithout) {
-  LocalizerConfig gated = default_preset();
+  LocalizerConfig gated = room_preset();
   gated.optimizer.kind = OptimizerKind::kGa;
   ASSERT_GT(gated.alm.pair_fitness_gate_m, 0.0);
   LocalizerConfig ungated = gated;

@@ -208,7 +208,7 @@ TEST(ConfigConvert, ErrorsNameTheField) {
   };
   const std::vector<Case> cases = {
       {[](v1::SessionConfig& c) { c.set_preset("fast"); },
-       "config.preset is 'fast', expected 'default', 'paper' or 'building'"},
+       "config.preset is 'fast', expected 'default', 'paper', 'room' or 'building'"},
       {[](v1::SessionConfig& c) { c.set_pso_inertia(std::nan("")); }, "config.pso_inertia is NaN"},
       {[](v1::SessionConfig& c) { c.set_optimizer(static_cast<v1::OptimizerKind>(42)); },
        "config.optimizer is 42, not a known OptimizerKind"},

@@ -33,6 +33,7 @@ std::string command_line(const BenchIntegrityOptions& o) {
   for (const std::string& l : o.bench.logs) line += " --log " + l;
   if (o.bench.real_starts > 0) line += " --starts " + std::to_string(o.bench.real_starts);
   if (o.bench.real_scans > 0) line += " --scans " + std::to_string(o.bench.real_scans);
+  if (o.bench.preset != "default") line += " --preset " + o.bench.preset;
   line += " --seed " + std::to_string(o.bench.seed) + " --jobs " + std::to_string(o.bench.jobs);
   return line;
 }
@@ -61,7 +62,7 @@ void add_bench_integrity_subcommand(CLI::App& bench) {
       "Wrong verified poses, coverage, AMBIGUOUS share and NEES with the default configuration "
       "(every world x sensor x noise, and global starts on the real logs)");
   command->add_flag("--quick", options->bench.quick,
-                    "2 seeds, 2 starts of 30 scans per log: indicative only (CI)");
+                    "2 seeds, 2 starts of 100 scans per log: indicative only (CI)");
   command->add_option("--data", options->data_dir, "The shared data directory")
       ->capture_default_str();
   command->add_option("--out", options->out_dir, "Output directory (report.md, CSV, SVG)")
@@ -79,6 +80,11 @@ void add_bench_integrity_subcommand(CLI::App& bench) {
                    "Scans fed from each start of a real log (default 150)")
       ->check(CLI::Range(10, 1000000));
   command->add_option("--seed", options->bench.seed, "Master seed (same seed, same numbers)");
+  command
+      ->add_option("--preset", options->bench.preset,
+                   "Configuration measured (default: what psoloc runs without flags)")
+      ->check(CLI::IsMember({"default", "paper", "room", "building"}))
+      ->capture_default_str();
   command->add_option("--jobs", options->bench.jobs, "Runs in parallel")->check(CLI::Range(1, 64));
   command->add_flag("--quiet", options->quiet, "No progress bar");
   command->callback([options] { run_bench_integrity(*options); });

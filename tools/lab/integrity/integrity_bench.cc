@@ -61,9 +61,11 @@ double thread_cpu_ms() {
   return 1e3 * static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_nsec);
 }
 
-// The configuration `psoloc localize` uses without flags, with this run's seed.
-LocalizerConfig default_config(uint64_t seed) {
+// The configuration `psoloc localize --preset PRESET` uses (no flags: "default"),
+// with this run's seed.
+LocalizerConfig preset_config(const std::string& preset, uint64_t seed) {
   ConfigOptions options;
+  options.preset = preset;
   options.seed = seed;
   return resolve_config(options);
 }
@@ -213,7 +215,7 @@ Result<IntegrityBenchSummary> run_integrity_bench(const IntegrityBenchOptions& o
   const int seeds = options.seeds > 0 ? options.seeds : (options.quick ? 2 : 20);
   const int starts = options.real_starts > 0 ? options.real_starts : (options.quick ? 2 : 20);
   const size_t real_scans =
-      options.real_scans > 0 ? options.real_scans : (options.quick ? 30 : 150);
+      options.real_scans > 0 ? options.real_scans : (options.quick ? 100 : 150);
   std::vector<World> worlds;
   for (World& w : all_worlds()) {
     if (options.worlds.empty() ||
@@ -229,9 +231,9 @@ Result<IntegrityBenchSummary> run_integrity_bench(const IntegrityBenchOptions& o
   if (ec) return make_error(options.out_dir.string() + ": cannot create: " + ec.message());
   // Fail on a bad default before any work.
   try {
-    (void)default_config(options.seed);
+    (void)preset_config(options.preset, options.seed);
   } catch (const std::exception& e) {
-    return make_error(std::string("default configuration: ") + e.what());
+    return make_error("--preset " + options.preset + ": " + e.what());
   }
 
   // Simulation: one task per world x sensor x noise x seed.
@@ -328,9 +330,9 @@ Result<IntegrityBenchSummary> run_integrity_bench(const IntegrityBenchOptions& o
       const bool keep = specs[i].seed == specs.front().seed && g.sensor == kSensors.front() &&
                         g.noise == kNoisePercent.front();
       Result<RunOutcome> run = feed(
-          Map(g.world->map), default_config(specs[i].seed), log, deltas, 0, log.scans.size(),
-          [&log](size_t k) { return log.scans[k].true_pose; }, g.unique_from, WrongPoseTolerance{},
-          keep);
+          Map(g.world->map), preset_config(options.preset, specs[i].seed), log, deltas, 0,
+          log.scans.size(), [&log](size_t k) { return log.scans[k].true_pose; }, g.unique_from,
+          WrongPoseTolerance{}, keep);
       if (run.ok()) {
         sim_out[i] = std::move(run).value();
       } else {
@@ -347,8 +349,8 @@ Result<IntegrityBenchSummary> run_integrity_bench(const IntegrityBenchOptions& o
         const RealDataset& data = datasets[d];
         const size_t begin = real_starts[d][k];
         Result<RunOutcome> run = feed(
-            Map(data.map), default_config(options.seed + k), data.log, data.odometry_deltas, begin,
-            begin + real_scans,
+            Map(data.map), preset_config(options.preset, options.seed + k), data.log,
+            data.odometry_deltas, begin, begin + real_scans,
             [&](size_t i) -> std::optional<Pose2> {
               if (!reference_trusted(data, i, real_tolerance)) return std::nullopt;
               return data.reference[i];
@@ -443,7 +445,10 @@ Result<IntegrityBenchSummary> run_integrity_bench(const IntegrityBenchOptions& o
 
   // The report: what was run and how long it took, then the table.
   ReportWriter report(options.out_dir);
-  report.heading(1, "Integrity: is a verified pose ever wrong? (default configuration)");
+  report.heading(1, "Integrity: is a verified pose ever wrong? (" +
+                        (options.preset == "default" ? std::string("default configuration")
+                                                     : "--preset " + options.preset) +
+                        ")");
   if (options.quick) {
     report.paragraph(
         "**--quick: indicative only.** A few seeds, starts and scans; the numbers below are "
@@ -460,7 +465,9 @@ Result<IntegrityBenchSummary> run_integrity_bench(const IntegrityBenchOptions& o
       " seeds per row; each run is the world's whole "
       "path (`psoloc simulate --world NAME --lasers SENSOR --pcl NOISE --seed S`: the map is the "
       "world, no corner perturbation, no odometry noise) through a fresh localizer with the "
-      "configuration `psoloc localize` uses without flags (seeded per run). A verified pose is a "
+      "configuration `psoloc localize --preset " +
+      options.preset +
+      "` uses (`default`: no flags; seeded per run). A verified pose is a "
       "LOCALIZED one; it is wrong beyond 15 cm or 15 deg. Coverage after the first unique "
       "observation counts the scans from the first scan after which no look-alike of the world "
       "(core/sim/world.h) explains the scans; the symmetric rectangle has none.");

@@ -29,8 +29,10 @@ struct IntegrityBenchOptions {
   bool real = true;                 // run the real logs (skipped with a note when absent)
   std::vector<std::string> logs;    // empty: intel and aces
   int real_starts = 0;              // per log; 0 = 20 (quick: 2)
-  size_t real_scans = 0;            // scans fed from each start; 0 = 150 (quick: 30)
+  size_t real_scans = 0;            // scans fed from each start; 0 = 150 (quick: 100: the
+                                    // default needs tens of scans to a fix on Intel)
   uint64_t seed = 1;                // master seed: simulation and localizer seeds
+  std::string preset = "default";   // `psoloc localize --preset`: what is measured
   int jobs = 1;                     // runs in parallel (results do not depend on it)
   std::string command_line;         // written at the top of the report
   std::FILE* progress = stderr;     // null = silent; a bar only on a terminal

@@ -106,8 +106,11 @@ Result<BenchPreset> preset_by_name(const std::string& name) {
                        "psoloc, paper's optimizer + fitness (paper_preset)", paper_preset()};
   }
   if (name == "default") {
-    return BenchPreset{"default", "default_preset", "psoloc best (default_preset)",
-                       default_preset()};
+    // The paper's experiments are Algorithm 4 pairs and per-pose Algorithm 5 runs;
+    // the default verifies only after several scans (GlobalLocalizer), so a pair
+    // experiment measures its Algorithm 4 form: the default's swarm, fitness and
+    // ALM settings as room_preset(). bench integrity measures the default itself.
+    return BenchPreset{"default", "room_preset", "psoloc Algorithm 4 (room_preset)", room_preset()};
   }
   return make_error("--preset: unknown preset '" + name + "' (expected paper or default)");
 }
@@ -151,12 +154,14 @@ Result<PaperBenchSummary> run_paper_bench(const PaperBenchOptions& options) {
       "numbers are read from `" + context.reference.path().filename().string() + "` (" +
       context.reference.source() + ").";
   report.paragraph(header);
-  const LocalizerConfig defaults = default_preset();
+  const LocalizerConfig defaults = room_preset();
   std::string columns =
       "Two psoloc configurations are compared with the paper. `paper_preset()` is Table 1's "
       "gbest PSO, the paper's magnitude ALM check and plain Eq. (3) on equidistant wall points. "
-      "`default_preset()` (what psoloc runs without flags) is a constricted ring PSO, the SE(2) "
-      "ALM check, " +
+      "`room_preset()` is psoloc's Algorithm 4 (the default's swarm and fitness; the default "
+      "itself verifies a pose only after several scans of multi-hypothesis evidence, which a "
+      "pair experiment cannot give, and is measured by `psoloc-lab bench integrity`): a "
+      "constricted ring PSO, the SE(2) ALM check, " +
       std::to_string(defaults.alm.hypotheses) +
       " hypotheses pooled over the repeats with a twin gate (a consistent ALM pair above " +
       fixed(defaults.alm.pair_fitness_gate_m, 2) + " m mean fitness is searched again, at most " +

@@ -8,7 +8,7 @@ namespace psoloc {
 
 void add_config_options(CLI::App& command, ConfigOptions& options) {
   command.add_option("--preset", options.preset, "Base configuration")
-      ->check(CLI::IsMember({"default", "paper", "building"}))
+      ->check(CLI::IsMember({"default", "paper", "room", "building"}))
       ->capture_default_str();
   command.add_option("--config", options.config_path, "Config YAML; overrides the preset")
       ->check(CLI::ExistingFile);
@@ -21,6 +21,7 @@ void add_config_options(CLI::App& command, ConfigOptions& options) {
 
 LocalizerConfig resolve_config(const ConfigOptions& options) {
   LocalizerConfig config = options.preset == "paper"      ? paper_preset()
+                           : options.preset == "room"     ? room_preset()
                            : options.preset == "building" ? building_preset()
                                                           : default_preset();
   if (!options.config_path.empty()) {
