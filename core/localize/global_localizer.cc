@@ -185,16 +185,17 @@ double GlobalLocalizer::past_evidence(const Hypothesis& newcomer, const Pose2& d
       continue;
     }
     fitness.set_points(it->points);
-    Hypothesis h{predicted, fitness.evaluate(predicted)};
+    const Hypothesis at_prediction{predicted, fitness.evaluate(predicted)};
     ++*evaluations;
-    h = refine_pose(fitness, h, refinement, evaluations);
-    if (check_motion(h.pose, later, odometry, config_.alm).passed) {
-      later = h.pose;
-    } else {
-      // Where this place could not have come from: that scan is unexplained.
-      h.fitness = std::numeric_limits<double>::infinity();
-      later = predicted;
-    }
+    const Hypothesis refined = refine_pose(fitness, at_prediction, refinement, evaluations);
+    // A refinement that slides off the odometry (along a featureless corridor) says
+    // nothing against the place: it is judged where the odometry puts it. Scoring
+    // such a scan as unexplained rejected the true place's return after it had
+    // vanished once, and left a lone wrong survivor to be fixed (door corridor,
+    // Pepper +-5 %: 12 wrong verified poses in one of 20 runs).
+    const bool consistent = check_motion(refined.pose, later, odometry, config_.alm).passed;
+    const Hypothesis& h = consistent ? refined : at_prediction;
+    later = h.pose;
     fits.push_back({h.fitness, it->best_fitness_m});
     evidence = hypotheses_.past_evidence(fits);
     // Too far behind to join already: the rest cannot bring it back (<= 0 each).
