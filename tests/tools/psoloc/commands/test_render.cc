@@ -51,7 +51,8 @@ class RenderCommandTest : public ::testing::Test {
                                      ("psoloc_render_cmd_" + std::to_string(::getpid())));
     std::filesystem::create_directories(*dir_);
     run_cli({"simulate", "--out", (*dir_ / "robot.log").string(), "--map-out",
-             (*dir_ / "room.yaml").string(), "--pcl", "1", "--seed", "3"});
+             (*dir_ / "room.yaml").string(), "--pcl", "1", "--seed", "3", "--steps-between",
+             "3"});  // 25 scans: the default verifies after several (7 give none)
     run_cli({"localize", "--map", (*dir_ / "room.yaml").string(), "--log",
              (*dir_ / "robot.log").string(), "--out", (*dir_ / "traj.tum").string(), "--report",
              (*dir_ / "scans.csv").string()});

@@ -59,7 +59,7 @@ class CliProcess : public ::testing::Test {
   void simulate() {
     const Ran sim = run({psoloc_binary(), "simulate", "--out", (dir_ / "robot.log").string(),
                          "--map-out", (dir_ / "room.yaml").string(), "--truth-out",
-                         (dir_ / "truth.tum").string(), "--seed", "3"},
+                         (dir_ / "truth.tum").string(), "--seed", "3", "--steps-between", "3"},
                         dir_ / "simulate.out");
     ASSERT_TRUE(succeeded(sim)) << sim.exit.to_string() << sim.output;
   }
