@@ -84,6 +84,42 @@ TEST(GlobalLocalizer, AKnownInitialPoseSkipsAcquisition) {
   EXPECT_TRUE(static_cast<GlobalLocalizer*>(made->get())->localized());
 }
 
+TEST(GlobalLocalizer, AKidnappedTrackIsDowngradedWithinAFewScansThenFoundAgain) {
+  // Failure detection with the default: tracked in one room, the robot is carried
+  // to another while the odometry goes on as if nothing happened.
+  const WallMap map = multi_room_building();
+  const RayWorld world = RayWorld::from_walls(map);
+  const LidarLayout layout = flaser180_lidar_layout();
+  LocalizerConfig config = default_preset();
+  config.seed = 5;
+  Result<std::unique_ptr<Localizer>> made = make_localizer(Map(map), config);
+  ASSERT_TRUE(made.ok()) << made.error();
+  auto* global = static_cast<GlobalLocalizer*>(made->get());
+  const Pose2 step(0.1, 0.0, 0.01);
+  Pose2 truth(3.0, 3.0, 0.2);
+  global->start_tracking(truth);
+  int wrong_after_kidnap = 0;
+  int right_after_kidnap = 0;
+  for (int i = 1; i <= 80; ++i) {
+    truth = i == 11 ? Pose2(14.0, 4.0, 1.0) : truth * step;  // kidnapped at scan 11
+    const LocalizationResult r =
+        global->process(simulate_scan(world, truth, layout, 0.2 * i), step);
+    if (r.status != LocalizationStatus::kLocalized) continue;
+    const bool right = std::hypot(r.pose.x - truth.x, r.pose.y - truth.y) < 0.15;
+    if (i <= 10) {
+      EXPECT_TRUE(right) << "scan " << i;
+    } else if (right) {
+      ++right_after_kidnap;
+    } else {
+      ++wrong_after_kidnap;
+    }
+  }
+  // The track stops explaining the scans at once; a few scans at most still say
+  // LOCALIZED (the check's tolerance), never an episode of tens of scans.
+  EXPECT_LE(wrong_after_kidnap, config.alm.lost_after_unverified);
+  EXPECT_GT(right_after_kidnap, 0) << "never found again in the other room";
+}
+
 TEST(GlobalLocalizer, FindsThePoseInAMultiRoomBuilding) {
   const WallMap map = multi_room_building();
   for (uint64_t seed : {1u, 2u}) {
