@@ -1,13 +1,14 @@
 #pragma once
 
 // `psoloc-lab bench integrity` (issue 10, item 8): is a verified pose ever wrong,
-// with the configuration a user gets without flags?
+// with the configuration a user gets without flags (or, for a before/after, a
+// named preset: `--preset room` is the former default)?
 //  - Simulation: every world of core/sim/worlds x sensor (Pepper's three lasers,
 //    one 270 deg laser) x range noise (+-1 %, +-5 %, Eq. 5) x seeds.
 //  - Real logs (../shared/data, Intel and ACES): global starts evenly spaced along
 //    each raw log, the log cut at each start, judged against the reference poses
 //    (tools/lab/real) where the reference can be trusted.
-// Writes DIR/integrity.md (the table first), CSVs and one SVG per world of the
+// Writes DIR/report.md (the table first), CSVs and one SVG per world of the
 // hypotheses over time.
 
 #include <cstdint>
@@ -39,7 +40,7 @@ struct IntegrityBenchOptions {
 };
 
 struct IntegrityBenchSummary {
-  std::filesystem::path report_path;  // DIR/integrity.md
+  std::filesystem::path report_path;  // DIR/report.md
   double wall_s = 0.0;
   size_t sim_verified = 0;
   size_t sim_wrong = 0;
