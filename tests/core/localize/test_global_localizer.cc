@@ -58,6 +58,68 @@ TEST(GlobalLocalizer, BuildingPresetMakesAGlobalLocalizer) {
   EXPECT_NE(dynamic_cast<GlobalLocalizer*>(made->get()), nullptr);
 }
 
+TEST(GlobalLocalizer, TheDefaultIsTheGlobalLocalizer) {
+  // One default on every map (issue 10): the multi-hypothesis machinery, not a pair.
+  Result<std::unique_ptr<Localizer>> made =
+      make_localizer(Map(multi_room_building()), default_preset());
+  ASSERT_TRUE(made.ok()) << made.error();
+  EXPECT_NE(dynamic_cast<GlobalLocalizer*>(made->get()), nullptr);
+}
+
+TEST(GlobalLocalizer, AKnownInitialPoseSkipsAcquisition) {
+  // tracking.start_from_initial_pose (amcl's initial pose) with the default: the
+  // first scan is tracked from the given pose, not searched for.
+  const WallMap map = multi_room_building();
+  const Pose2 start(3.0, 3.0, 0.2);
+  LocalizerConfig config = building_config(3);
+  config.tracking.start_from_initial_pose = true;
+  config.initial_pose = start;
+  Result<std::unique_ptr<Localizer>> made = make_localizer(Map(map), config);
+  ASSERT_TRUE(made.ok()) << made.error();
+  const std::vector<Step> steps = drive(**made, map, start, Pose2(0.1, 0.0, 0.01), 5);
+  for (const Step& s : steps) {
+    ASSERT_TRUE(s.result.has_pose);
+    EXPECT_THAT(s.result.pose, PoseNear(s.truth, 0.05, 0.05));
+  }
+  EXPECT_TRUE(static_cast<GlobalLocalizer*>(made->get())->localized());
+}
+
+TEST(GlobalLocalizer, AKidnappedTrackIsDowngradedWithinAFewScansThenFoundAgain) {
+  // Failure detection with the default: tracked in one room, the robot is carried
+  // to another while the odometry goes on as if nothing happened.
+  const WallMap map = multi_room_building();
+  const RayWorld world = RayWorld::from_walls(map);
+  const LidarLayout layout = flaser180_lidar_layout();
+  LocalizerConfig config = default_preset();
+  config.seed = 5;
+  Result<std::unique_ptr<Localizer>> made = make_localizer(Map(map), config);
+  ASSERT_TRUE(made.ok()) << made.error();
+  auto* global = static_cast<GlobalLocalizer*>(made->get());
+  const Pose2 step(0.1, 0.0, 0.01);
+  Pose2 truth(3.0, 3.0, 0.2);
+  global->start_tracking(truth);
+  int wrong_after_kidnap = 0;
+  int right_after_kidnap = 0;
+  for (int i = 1; i <= 80; ++i) {
+    truth = i == 11 ? Pose2(14.0, 4.0, 1.0) : truth * step;  // kidnapped at scan 11
+    const LocalizationResult r =
+        global->process(simulate_scan(world, truth, layout, 0.2 * i), step);
+    if (r.status != LocalizationStatus::kLocalized) continue;
+    const bool right = std::hypot(r.pose.x - truth.x, r.pose.y - truth.y) < 0.15;
+    if (i <= 10) {
+      EXPECT_TRUE(right) << "scan " << i;
+    } else if (right) {
+      ++right_after_kidnap;
+    } else {
+      ++wrong_after_kidnap;
+    }
+  }
+  // The track stops explaining the scans at once; a few scans at most still say
+  // LOCALIZED (the check's tolerance), never an episode of tens of scans.
+  EXPECT_LE(wrong_after_kidnap, config.alm.lost_after_unverified);
+  EXPECT_GT(right_after_kidnap, 0) << "never found again in the other room";
+}
+
 TEST(GlobalLocalizer, FindsThePoseInAMultiRoomBuilding) {
   const WallMap map = multi_room_building();
   for (uint64_t seed : {1u, 2u}) {
