@@ -2,7 +2,7 @@
 # libraries. psoloc::core_io adds the file formats (YAML maps, map_server images,
 # CARMEN logs, configs), which need yaml-cpp, libpng and Boost.Iostreams.
 
-set(PSOLOC_CORE_DIRS common geometry map distance scan fitness optimize localize sim sim/worlds eval mapping)
+set(PSOLOC_CORE_DIRS common config geometry map distance scan fitness optimize localize sim sim/worlds eval mapping)
 set(core_sources "")
 foreach(dir IN LISTS PSOLOC_CORE_DIRS)
   file(GLOB dir_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cc)

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <utility>
 
+#include "remote/client_config.h"
+
 namespace psoloc {
 
 client::Scan to_client(const Scan& scan) {
@@ -80,17 +82,17 @@ LocalizationResult failed_result() {
 }  // namespace
 
 RemoteLocalizer::RemoteLocalizer(client::Client& client, std::string map_name,
-                                 v1::SessionConfig config, RemoteLocalizerOptions options)
+                                 client::SessionConfig config, RemoteLocalizerOptions options)
     : client_(client),
       map_name_(std::move(map_name)),
       config_(std::move(config)),
       options_(std::move(options)) {}
 
 Result<std::unique_ptr<RemoteLocalizer>> RemoteLocalizer::create(
-    client::Client& client, const std::string& map_name, const v1::SessionConfig& config,
+    client::Client& client, const std::string& map_name, const LocalizerConfig& config,
     const RemoteLocalizerOptions& options) {
   std::unique_ptr<RemoteLocalizer> localizer(
-      new RemoteLocalizer(client, map_name, config, options));
+      new RemoteLocalizer(client, map_name, to_client(config), options));
   if (Status s = localizer->open(); !s.ok()) return make_error(s.error());
   return localizer;
 }

@@ -14,8 +14,8 @@
 
 #include "core/common/result.h"
 #include "core/localize/localizer.h"
+#include "core/localize/localizer_config.h"
 #include "psoloc/client/client.h"
-#include "psoloc/v1/session_service.pb.h"
 
 namespace psoloc {
 
@@ -31,10 +31,11 @@ client::Scan to_client(const Scan& scan);
 
 class RemoteLocalizer : public Localizer {
  public:
-  // Creates a session for `map_name` with `config` and attaches its stream. The
+  // Creates a session for `map_name` running `config` (remote/client_config.h) and
+  // attaches its stream. The
   // client must outlive the localizer.
   static Result<std::unique_ptr<RemoteLocalizer>> create(
-      client::Client& client, const std::string& map_name, const v1::SessionConfig& config,
+      client::Client& client, const std::string& map_name, const LocalizerConfig& config,
       const RemoteLocalizerOptions& options = {});
   ~RemoteLocalizer() override;
 
@@ -50,14 +51,14 @@ class RemoteLocalizer : public Localizer {
   client::SessionStats stats() const;
 
  private:
-  RemoteLocalizer(client::Client& client, std::string map_name, v1::SessionConfig config,
+  RemoteLocalizer(client::Client& client, std::string map_name, client::SessionConfig config,
                   RemoteLocalizerOptions options);
   Status open();
   void close();
 
   client::Client& client_;
   const std::string map_name_;
-  const v1::SessionConfig config_;
+  const client::SessionConfig config_;
   const RemoteLocalizerOptions options_;
   std::unique_ptr<client::Session> session_;
   std::string session_id_;

@@ -55,10 +55,10 @@ int main(int argc, char** argv) {
                  "largest request accepted, bytes")
       ->capture_default_str();
   app.add_option("--max-population", options.limits.max_population,
-                 "largest SessionConfig.population accepted")
+                 "largest optimizer.*.population accepted")
       ->capture_default_str();
   app.add_option("--max-iterations", options.limits.max_iterations,
-                 "largest SessionConfig.iterations accepted")
+                 "largest optimizer.iterations accepted")
       ->capture_default_str();
   app.add_option("--max-concurrent-localize-once", options.limits.max_concurrent_localize_once,
                  "LocalizeOnce calls computing or queued at once")

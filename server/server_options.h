@@ -26,8 +26,8 @@ struct ServerLimits {
   uint64_t max_map_segments = 1'000'000;  // walls of a wall map
   size_t max_beams_per_scan = 16'384;     // over all lasers
   int max_message_bytes = 64 << 20;       // bytes, gRPC receive limit
-  uint32_t max_population = 10'000;       // SessionConfig.population and *_population
-  uint32_t max_iterations = 100'000;      // SessionConfig.iterations
+  uint32_t max_population = 10'000;       // optimizer.{pso,ga,geo}.population
+  uint32_t max_iterations = 100'000;      // optimizer.iterations
   // LocalizeOnce calls admitted at once (queued or computing on the pool); more get
   // RESOURCE_EXHAUSTED, so scripts cannot starve the streaming sessions.
   size_t max_concurrent_localize_once = 4;

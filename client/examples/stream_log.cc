@@ -137,7 +137,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "session %s%s%s\n", std::string(pc::to_string(state)).c_str(),
                  why.ok() ? "" : ": ", why.ok() ? "" : why.to_string().c_str());
   };
-  auto session = (*client)->start_session(map, psoloc::v1::SessionConfig(), session_options);
+  auto session = (*client)->start_session(map, psoloc::client::SessionConfig(), session_options);
   if (!session.ok()) {
     std::fprintf(stderr, "%s\n", session.status().to_string().c_str());
     return 1;

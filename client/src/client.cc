@@ -146,6 +146,13 @@ Status Client::delete_map(const std::string& name) {
 }
 
 StatusOr<v1::SessionInfo> Client::create_session(const std::string& map_name,
+                                                 const SessionConfig& config) {
+  v1::SessionConfig wire;
+  to_proto(config, &wire);
+  return create_session(map_name, wire);
+}
+
+StatusOr<v1::SessionInfo> Client::create_session(const std::string& map_name,
                                                  const v1::SessionConfig& config) {
   v1::CreateSessionRequest request;
   request.set_map_name(map_name);
@@ -210,6 +217,14 @@ StatusOr<std::unique_ptr<Session>> Client::attach_session(const std::string& id,
   auto impl = std::make_shared<Session::Impl>(impl_->connection_, id, std::move(options));
   impl->start();
   return std::make_unique<Session>(std::move(impl));
+}
+
+StatusOr<std::unique_ptr<Session>> Client::start_session(const std::string& map_name,
+                                                         const SessionConfig& config,
+                                                         SessionOptions options) {
+  StatusOr<v1::SessionInfo> info = create_session(map_name, config);
+  if (!info.ok()) return info.status();
+  return attach_session(info->id(), std::move(options));
 }
 
 StatusOr<std::unique_ptr<Session>> Client::start_session(const std::string& map_name,

@@ -74,6 +74,30 @@ void to_proto(const OdometryDelta& delta, v1::OdometryDelta* out) {
   out->set_dtheta(delta.dtheta_rad);
 }
 
+void to_proto(const SessionConfig& config, v1::SessionConfig* out) {
+  out->set_preset(config.preset());
+  out->set_optimizer(config.optimizer());
+  if (config.seed()) out->set_seed(*config.seed());
+  if (const std::optional<Pose2>& pose = config.initial_pose()) {
+    out->mutable_initial_pose()->set_x(pose->x);
+    out->mutable_initial_pose()->set_y(pose->y);
+    out->mutable_initial_pose()->set_theta(pose->theta);
+  }
+  for (const SessionConfig::Override& o : config.overrides()) {
+    v1::ConfigOverride* wire = out->add_overrides();
+    wire->set_key(o.key);
+    if (const double* d = std::get_if<double>(&o.value)) {
+      wire->set_number(*d);
+    } else if (const int64_t* i = std::get_if<int64_t>(&o.value)) {
+      wire->set_integer(*i);
+    } else if (const bool* b = std::get_if<bool>(&o.value)) {
+      wire->set_flag(*b);
+    } else {
+      wire->set_choice(std::get<std::string>(o.value));
+    }
+  }
+}
+
 PoseEstimate from_proto(const v1::PoseEstimate& estimate) {
   PoseEstimate out;
   out.sequence = estimate.sequence();

@@ -4,6 +4,7 @@
 
 #include <grpcpp/support/status.h>
 
+#include "psoloc/client/session_config.h"
 #include "psoloc/client/status.h"
 #include "psoloc/client/types.h"
 #include "psoloc/v1/session_service.pb.h"
@@ -11,6 +12,7 @@
 namespace psoloc::client {
 
 void to_proto(const Scan& scan, v1::Scan* out);
+void to_proto(const SessionConfig& config, v1::SessionConfig* out);
 void to_proto(const OdometryDelta& delta, v1::OdometryDelta* out);
 PoseEstimate from_proto(const v1::PoseEstimate& estimate);
 

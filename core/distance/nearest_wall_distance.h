@@ -25,6 +25,8 @@ struct DistanceConfig {
   double point_spacing_m = 0.01;     // kEquidistantPoints: spacing of the wall points
   double field_resolution_m = 0.02;  // kDistanceField: grid node spacing
   double field_margin_m = 1.0;       // kDistanceField: how far the field extends past the walls
+
+  bool operator==(const DistanceConfig&) const = default;
 };
 
 class NearestWallDistance {

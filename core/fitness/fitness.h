@@ -22,6 +22,8 @@ struct FitnessConfig {
   // Added to the fitness of a pose outside the search space, so no optimizer
   // settles outside the building.
   double outside_penalty_m = 1.0;
+
+  bool operator==(const FitnessConfig&) const = default;
 };
 
 class ScanFitness {

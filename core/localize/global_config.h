@@ -87,12 +87,11 @@ struct GlobalSearchConfig {
   // track no longer dominates them all, it is downgraded and acquisition resumes.
   int background_search_every_scans = 10;
   int background_seed_samples = 3000;
+
+  bool operator==(const GlobalSearchConfig&) const = default;
 };
 
 Result<GlobalTracker> parse_global_tracker(const std::string& name);
 std::string to_string(GlobalTracker tracker);
-
-// Range checks; messages name the field, e.g. "global.seeds is 0, must be >= 1".
-Status validate(const GlobalSearchConfig& config);
 
 }  // namespace psoloc

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "core/config/config_validation.h"
 #include "core/localize/alm_check.h"
 #include "core/localize/alm_localizer.h"
 #include "core/localize/local_refinement.h"
@@ -52,8 +53,6 @@ Result<std::unique_ptr<GlobalLocalizer>> GlobalLocalizer::create(
       return make_error(
           "config: global.tracker alm needs an ALM localizer (optimizer pso, ga, geo)");
     }
-  } else if (Status s = validate(config.mcl); !s.ok()) {
-    return make_error("config: " + s.error());
   }
   return std::unique_ptr<GlobalLocalizer>(
       new GlobalLocalizer(std::move(prepared), config, std::move(swarm).value(), std::move(alm)));

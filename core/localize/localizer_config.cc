@@ -1,7 +1,5 @@
 #include "core/localize/localizer_config.h"
 
-#include "core/common/field_rule.h"
-
 #include <cmath>
 #include <string>
 
@@ -96,109 +94,5 @@ Result<AlmCheck> parse_alm_check(const std::string& name) {
 }
 
 std::string to_string(AlmCheck check) { return check == AlmCheck::kSe2 ? "se2" : "magnitude"; }
-
-namespace {
-
-Status require(bool ok, const std::string& field, double value, const std::string& rule) {
-  return require_rule(ok, field, value, rule);
-}
-
-Status check_all(std::initializer_list<Status> checks) {
-  for (const Status& s : checks) {
-    if (!s.ok()) return s;
-  }
-  return Status::Ok();
-}
-
-}  // namespace
-
-Status validate(const LocalizerConfig& c) {
-  const auto finite_pos = [](double v) { return std::isfinite(v) && v > 0.0; };
-  const auto finite_nonneg = [](double v) { return std::isfinite(v) && v >= 0.0; };
-  const OptimizerConfig& o = c.optimizer;
-  if (c.global.enabled) {
-    if (Status s = validate(c.global); !s.ok()) return s;
-  }
-  return check_all({
-      require(o.stopping.max_iterations >= 1, "optimizer.iterations", o.stopping.max_iterations,
-              ">= 1"),
-      require(o.stopping.max_iterations <= 100000, "optimizer.iterations",
-              o.stopping.max_iterations, "<= 100000"),
-      require(o.stopping.stall_iterations >= 0, "optimizer.early_stop_iterations",
-              o.stopping.stall_iterations, ">= 0"),
-      require(o.pso.population >= 2 && o.pso.population <= 100000, "optimizer.pso.population",
-              o.pso.population, "in [2, 100000]"),
-      require(o.ga.population >= 2 && o.ga.population <= 100000, "optimizer.ga.population",
-              o.ga.population, "in [2, 100000]"),
-      require(o.ga.bits_per_gene >= 2 && o.ga.bits_per_gene <= 30, "optimizer.ga.bits_per_gene",
-              o.ga.bits_per_gene, "in [2, 30]"),
-      require(o.ga.elites >= 0 && o.ga.elites < o.ga.population, "optimizer.ga.elites", o.ga.elites,
-              "in [0, population)"),
-      require(o.geo.population >= 2 && o.geo.population <= 100000, "optimizer.geo.population",
-              o.geo.population, "in [2, 100000]"),
-      require(finite_nonneg(o.pso.inertia), "optimizer.pso.inertia", o.pso.inertia, ">= 0"),
-      require(finite_nonneg(o.pso.cognitive), "optimizer.pso.cognitive", o.pso.cognitive, ">= 0"),
-      require(finite_nonneg(o.pso.social), "optimizer.pso.social", o.pso.social, ">= 0"),
-      require(finite_nonneg(o.pso.neighborhood), "optimizer.pso.neighborhood", o.pso.neighborhood,
-              ">= 0"),
-      require(finite_pos(c.alm.max_translation_error_m), "alm.max_translation_error_m",
-              c.alm.max_translation_error_m, "> 0"),
-      require(finite_pos(c.alm.max_rotation_error_rad), "alm.max_rotation_error_rad",
-              c.alm.max_rotation_error_rad, "> 0"),
-      require(c.alm.max_repeats >= 0 && c.alm.max_repeats <= 1000, "alm.max_repeats",
-              c.alm.max_repeats, "in [0, 1000]"),
-      require(c.alm.lost_after_unverified >= 1, "alm.lost_after_unverified",
-              c.alm.lost_after_unverified, ">= 1"),
-      require(c.alm.hypotheses >= 1 && c.alm.hypotheses <= 64, "alm.hypotheses", c.alm.hypotheses,
-              "in [1, 64]"),
-      require(finite_nonneg(c.alm.hypothesis_fitness_margin_m), "alm.hypothesis_fitness_margin_m",
-              c.alm.hypothesis_fitness_margin_m, ">= 0"),
-      require(finite_nonneg(c.alm.pair_fitness_gate_m), "alm.pair_fitness_gate_m",
-              c.alm.pair_fitness_gate_m, ">= 0"),
-      require(c.alm.gate_repeats >= 0 && c.alm.gate_repeats <= 1000, "alm.gate_repeats",
-              c.alm.gate_repeats, "in [0, 1000]"),
-      require(c.alm.pool_capacity >= 1 && c.alm.pool_capacity <= 1024, "alm.pool_capacity",
-              c.alm.pool_capacity, "in [1, 1024]"),
-      require(finite_nonneg(c.alm.min_pair_translation_m), "alm.min_pair_translation_m",
-              c.alm.min_pair_translation_m, ">= 0"),
-      require(finite_nonneg(c.alm.min_pair_rotation_rad), "alm.min_pair_rotation_rad",
-              c.alm.min_pair_rotation_rad, ">= 0"),
-      require(finite_nonneg(c.tracking.window_m), "tracking.window_m", c.tracking.window_m, ">= 0"),
-      require(finite_nonneg(c.tracking.window_rad), "tracking.window_rad", c.tracking.window_rad,
-              ">= 0"),
-      require(c.tracking.lost_after_reanchors >= 0, "tracking.lost_after_reanchors",
-              c.tracking.lost_after_reanchors, ">= 0"),
-      require(finite_nonneg(c.tracking.lost_fitness_m), "tracking.lost_fitness_m",
-              c.tracking.lost_fitness_m, ">= 0"),
-      require(c.tracking.max_repeats >= 0 && c.tracking.max_repeats <= 1000, "tracking.max_repeats",
-              c.tracking.max_repeats, "in [0, 1000]"),
-      require(finite_nonneg(c.tracking.prior_weight_m), "tracking.prior_weight_m",
-              c.tracking.prior_weight_m, ">= 0"),
-      require(finite_pos(c.tracking.prior_sigma_m), "tracking.prior_sigma_m",
-              c.tracking.prior_sigma_m, "> 0"),
-      require(finite_pos(c.tracking.prior_sigma_rad), "tracking.prior_sigma_rad",
-              c.tracking.prior_sigma_rad, "> 0"),
-      require(c.refinement.iterations >= 0 && c.refinement.iterations <= 10000,
-              "refinement.iterations", c.refinement.iterations, "in [0, 10000]"),
-      require(c.beams.central_beams >= 0, "beams.central_beams", c.beams.central_beams, ">= 0"),
-      require(c.beams.max_beams_per_laser >= 0, "beams.max_beams_per_laser",
-              c.beams.max_beams_per_laser, ">= 0"),
-      require(finite_nonneg(c.beams.max_usable_range_m), "beams.max_usable_range_m",
-              c.beams.max_usable_range_m, ">= 0"),
-      require(finite_nonneg(c.fitness.truncate_m), "fitness.truncate_m", c.fitness.truncate_m,
-              ">= 0"),
-      require(finite_nonneg(c.fitness.outside_penalty_m), "fitness.outside_penalty_m",
-              c.fitness.outside_penalty_m, ">= 0"),
-      require(finite_pos(c.distance.point_spacing_m), "distance.point_spacing_m",
-              c.distance.point_spacing_m, "> 0"),
-      require(finite_pos(c.distance.field_resolution_m), "distance.field_resolution_m",
-              c.distance.field_resolution_m, "> 0"),
-      require(finite_nonneg(c.distance.field_margin_m), "distance.field_margin_m",
-              c.distance.field_margin_m, ">= 0"),
-      require(std::isfinite(c.initial_pose.x) && std::isfinite(c.initial_pose.y) &&
-                  std::isfinite(c.initial_pose.theta),
-              "initial_pose", 0.0, "finite"),
-  });
-}
 
 }  // namespace psoloc

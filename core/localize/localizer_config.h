@@ -1,7 +1,8 @@
 #pragma once
 
 // LocalizerConfig: every parameter of a localization session, with Table 1's
-// defaults. The config YAML, the gRPC SessionConfig and the presets all fill this.
+// defaults. Every field is a row of core/config/config_schema.h, which the YAML,
+// the wire form and the validator (core/config/config_validation.h) walk.
 
 #include <cstdint>
 #include <optional>
@@ -58,6 +59,8 @@ struct AlmConfig {
   // scan), so a basin found once is not lost to the next run's randomness.
   bool pool_hypotheses = false;
   int pool_capacity = 16;
+
+  bool operator==(const AlmConfig&) const = default;
 };
 
 struct TrackingConfig {
@@ -84,6 +87,8 @@ struct TrackingConfig {
   // Start from LocalizerConfig::initial_pose as if verified (a known start pose,
   // like amcl's initial pose) instead of global Algorithm 4.
   bool start_from_initial_pose = false;
+
+  bool operator==(const TrackingConfig&) const = default;
 };
 
 struct RefinementConfig {
@@ -91,6 +96,8 @@ struct RefinementConfig {
   int iterations = 0;
   double initial_step_m = 0.02;
   double initial_step_rad = 0.02;
+
+  bool operator==(const RefinementConfig&) const = default;
 };
 
 struct LocalizerConfig {
@@ -109,6 +116,8 @@ struct LocalizerConfig {
   // its odometry at M1.
   Pose2 initial_pose;
   bool record_swarm = false;  // fill LocalizationResult::swarm / convergence
+
+  bool operator==(const LocalizerConfig&) const = default;
 };
 
 // The paper's configuration: Table 1, FOV 44 deg (central 11 of 15 segments),
@@ -123,9 +132,5 @@ LocalizerConfig building_preset();
 
 Result<AlmCheck> parse_alm_check(const std::string& name);
 std::string to_string(AlmCheck check);
-
-// Checks ranges (population >= 2, iterations >= 1, margins > 0, ...). The message
-// names the field, e.g. "optimizer.pso.population is 0, must be >= 2".
-Status validate(const LocalizerConfig& config);
 
 }  // namespace psoloc

@@ -1,5 +1,6 @@
 #include "core/localize/make_localizer.h"
 
+#include "core/config/config_validation.h"
 #include "core/localize/alm_localizer.h"
 #include "core/localize/global_localizer.h"
 #include "core/localize/monte_carlo_localizer.h"
@@ -20,7 +21,6 @@ Result<std::unique_ptr<Localizer>> make_localizer(std::shared_ptr<const Prepared
         std::make_unique<OdometryLocalizer>(config, prepared->distance));
   }
   if (config.optimizer.kind == OptimizerKind::kMcl) {
-    if (Status s = validate(config.mcl); !s.ok()) return make_error("config: " + s.error());
     return std::unique_ptr<Localizer>(
         std::make_unique<MonteCarloLocalizer>(config, prepared->distance, prepared->space));
   }

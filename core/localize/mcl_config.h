@@ -46,9 +46,8 @@ struct MclConfig {
   // the trace of the position covariance, and the circular std of the heading.
   double converged_spread_m = 0.5;
   double converged_spread_rad = 0.3490658503988659;  // 20 deg
-};
 
-// Range checks; messages name the field, e.g. "mcl.min_particles is 0, must be >= 1".
-Status validate(const MclConfig& config);
+  bool operator==(const MclConfig&) const = default;
+};
 
 }  // namespace psoloc

@@ -57,6 +57,8 @@ struct StoppingCriteria {
   // `stall_tolerance` for `stall_iterations` iterations (0 = never).
   int stall_iterations = 0;
   double stall_tolerance = 1e-6;
+
+  bool operator==(const StoppingCriteria&) const = default;
 };
 
 class Optimizer {

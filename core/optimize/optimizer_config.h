@@ -28,6 +28,8 @@ struct PsoConfig {
   int neighborhood_radius = 1;  // ring: particles i-r .. i+r
   // Velocity clamp per dimension, as a fraction of the box width.
   double max_velocity_fraction = 0.2;
+
+  bool operator==(const PsoConfig&) const = default;
 };
 
 struct GaConfig {
@@ -43,6 +45,8 @@ struct GaConfig {
   // values are one bit flip apart (no Hamming cliff at the middle of a dimension),
   // and a periodic dimension's two ends too.
   bool gray_code = false;
+
+  bool operator==(const GaConfig&) const = default;
 };
 
 struct GeoConfig {
@@ -51,6 +55,8 @@ struct GeoConfig {
   double attack_propensity_final = 2.0;
   double cruise_propensity_initial = 0.5;  // pc
   double cruise_propensity_final = 0.5;
+
+  bool operator==(const GeoConfig&) const = default;
 };
 
 struct OptimizerConfig {
@@ -59,6 +65,8 @@ struct OptimizerConfig {
   PsoConfig pso;
   GaConfig ga;
   GeoConfig geo;
+
+  bool operator==(const OptimizerConfig&) const = default;
 };
 
 Result<OptimizerKind> parse_optimizer_kind(const std::string& name);

@@ -18,6 +18,8 @@ struct BeamSelection {
   // Subsample each laser evenly to at most this many beams (0 = no limit), for
   // dense scanners with 180 to 1080 beams.
   int max_beams_per_laser = 0;
+
+  bool operator==(const BeamSelection&) const = default;
 };
 
 // The selected returns of a scan as points in the robot frame (m). No-return

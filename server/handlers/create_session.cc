@@ -14,9 +14,9 @@ grpc::ServerUnaryReactor* handle_create_session(ServiceContext& ctx,
   return run_unary(ctx.pool, call, [&ctx, request, response]() -> grpc::Status {
     const std::string& map_name = request->map_name();
     if (Status s = validate_map_name(map_name); !s.ok()) return invalid_argument(s.error());
-    if (grpc::Status s = check_config_limits(request->config(), ctx.limits); !s.ok()) return s;
     Result<LocalizerConfig> config = from_proto(request->config());
     if (!config.ok()) return invalid_argument(config.error());
+    if (grpc::Status s = check_config_limits(*config, ctx.limits); !s.ok()) return s;
 
     std::shared_ptr<const v1::Map> map;
     {

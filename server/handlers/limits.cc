@@ -40,22 +40,27 @@ grpc::Status check_scan_limits(const v1::Scan& scan, const ServerLimits& limits,
   return grpc::Status::OK;
 }
 
-grpc::Status check_config_limits(const v1::SessionConfig& config, const ServerLimits& limits) {
-  const std::pair<const char*, uint32_t> populations[] = {
-      {"population", config.population()},
-      {"pso_population", config.pso_population()},
-      {"ga_population", config.ga_population()},
-      {"geo_population", config.geo_population()},
+grpc::Status check_config_limits(const LocalizerConfig& config, const ServerLimits& limits) {
+  const OptimizerConfig& o = config.optimizer;
+  const GlobalSearchConfig& g = config.global;
+  const std::pair<const char*, int64_t> populations[] = {
+      {"optimizer.pso.population", o.pso.population},
+      {"optimizer.ga.population", o.ga.population},
+      {"optimizer.geo.population", o.geo.population},
+      // The global search's swarm, when it runs.
+      {"global.seeds * global.copies_per_seed",
+       g.enabled ? int64_t{g.seeds} * int64_t{g.copies_per_seed} : 0},
   };
-  for (const auto& [name, population] : populations) {
-    if (population > limits.max_population) {
-      return exhausted(fmt::format("config.{} is {}, the server allows {}", name, population,
+  for (const auto& [key, population] : populations) {
+    if (population > static_cast<int64_t>(limits.max_population)) {
+      return exhausted(fmt::format("config: {} is {}, the server allows {}", key, population,
                                    limits.max_population));
     }
   }
-  if (config.iterations() > limits.max_iterations) {
-    return exhausted(fmt::format("config.iterations is {}, the server allows {}",
-                                 config.iterations(), limits.max_iterations));
+  if (static_cast<int64_t>(o.stopping.max_iterations) >
+      static_cast<int64_t>(limits.max_iterations)) {
+    return exhausted(fmt::format("config: optimizer.iterations is {}, the server allows {}",
+                                 o.stopping.max_iterations, limits.max_iterations));
   }
   return grpc::Status::OK;
 }

@@ -56,7 +56,6 @@ grpc::ServerUnaryReactor* handle_localize_once(ServiceContext& ctx,
     if (Status s = validate_map_name(request->map_name()); !s.ok()) {
       return invalid_argument(s.error());
     }
-    if (grpc::Status s = check_config_limits(request->config(), ctx.limits); !s.ok()) return s;
     if (grpc::Status s = check_scan_limits(request->first(), ctx.limits, "first"); !s.ok()) {
       return s;
     }
@@ -65,6 +64,7 @@ grpc::ServerUnaryReactor* handle_localize_once(ServiceContext& ctx,
     }
     Result<LocalizerConfig> config = from_proto(request->config());
     if (!config.ok()) return invalid_argument(config.error());
+    if (grpc::Status s = check_config_limits(*config, ctx.limits); !s.ok()) return s;
     Result<Scan> first = from_proto(request->first(), 0.0, "first");
     if (!first.ok()) return invalid_argument(first.error());
     Result<Scan> second = from_proto(request->second(), 1.0, "second");

@@ -62,7 +62,7 @@ class SessionTest : public ::testing::Test {
       states_.reasons.push_back(why);
     };
     StatusOr<std::unique_ptr<Session>> session =
-        client_->start_session("lab", v1::SessionConfig(), std::move(options));
+        client_->start_session("lab", SessionConfig(), std::move(options));
     EXPECT_TRUE(session.ok()) << session.status().to_string();
     return session.ok() ? std::move(*session) : nullptr;
   }

@@ -69,7 +69,7 @@ TEST_F(RemoteLocalizerTest, StreamedLogGivesTheSamePosesAsOffline) {
   const LogRun expected = run_log(**offline, log);
 
   Result<std::unique_ptr<RemoteLocalizer>> remote =
-      RemoteLocalizer::create(*client_, "lab", to_proto(config));
+      RemoteLocalizer::create(*client_, "lab", config);
   ASSERT_TRUE(remote.ok()) << remote.error();
   const LogRun actual = run_log(**remote, log);
   ASSERT_TRUE((*remote)->error().ok()) << (*remote)->error().error();
@@ -111,7 +111,7 @@ TEST_F(RemoteLocalizerTest, StreamedLogGivesTheSamePosesAsOffline) {
 
 TEST_F(RemoteLocalizerTest, UnknownMapIsAnErrorNamingIt) {
   Result<std::unique_ptr<RemoteLocalizer>> remote =
-      RemoteLocalizer::create(*client_, "nowhere", to_proto(test_config()));
+      RemoteLocalizer::create(*client_, "nowhere", test_config());
   ASSERT_FALSE(remote.ok());
   EXPECT_NE(remote.error().find("nowhere"), std::string::npos) << remote.error();
   EXPECT_NE(remote.error().find("NOT_FOUND"), std::string::npos) << remote.error();
@@ -123,7 +123,7 @@ TEST_F(RemoteLocalizerTest, ServerLossSetsErrorAndProcessReturnsAtOnce) {
   options.backoff.max_delay = std::chrono::milliseconds(20);
   options.backoff.max_attempts = 2;
   Result<std::unique_ptr<RemoteLocalizer>> remote =
-      RemoteLocalizer::create(*client_, "lab", to_proto(test_config()), options);
+      RemoteLocalizer::create(*client_, "lab", test_config(), options);
   ASSERT_TRUE(remote.ok()) << remote.error();
   const CarmenLog log = simulated_log();
   ASSERT_FALSE(log.scans.empty());
@@ -143,7 +143,7 @@ TEST_F(RemoteLocalizerTest, ServerLossSetsErrorAndProcessReturnsAtOnce) {
 
 TEST_F(RemoteLocalizerTest, ResetOpensAFreshSession) {
   Result<std::unique_ptr<RemoteLocalizer>> remote =
-      RemoteLocalizer::create(*client_, "lab", to_proto(test_config()));
+      RemoteLocalizer::create(*client_, "lab", test_config());
   ASSERT_TRUE(remote.ok()) << remote.error();
   const std::string before = (*remote)->session_id();
   (*remote)->reset();

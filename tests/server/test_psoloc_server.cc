@@ -158,26 +158,31 @@ TEST(PsolocServer, BadInputsGetPreciseCodesAndTheServerKeepsServing) {
          h.create_session("room", &s, config);
          return s;
        },
-       grpc::StatusCode::INVALID_ARGUMENT, "config.preset is 'fast'"},
+       grpc::StatusCode::INVALID_ARGUMENT, "config.preset: unknown preset 'fast'"},
       {"population over limit",
        [&] {
          grpc::Status s;
          v1::SessionConfig config;
-         config.set_population(100000);
-         h.create_session("room", &s, config);
-         return s;
-       },
-       grpc::StatusCode::RESOURCE_EXHAUSTED, "config.population is 100000, the server allows 500"},
-      {"per-optimizer population over limit",
-       [&] {
-         grpc::Status s;
-         v1::SessionConfig config;
-         config.set_ga_population(100000);
+         v1::ConfigOverride* o = config.add_overrides();
+         o->set_key("optimizer.pso.population");
+         o->set_integer(100000);
          h.create_session("room", &s, config);
          return s;
        },
        grpc::StatusCode::RESOURCE_EXHAUSTED,
-       "config.ga_population is 100000, the server allows 500"},
+       "config: optimizer.pso.population is 100000, the server allows 500"},
+      {"per-optimizer population over limit",
+       [&] {
+         grpc::Status s;
+         v1::SessionConfig config;
+         v1::ConfigOverride* o = config.add_overrides();
+         o->set_key("optimizer.ga.population");
+         o->set_integer(100000);
+         h.create_session("room", &s, config);
+         return s;
+       },
+       grpc::StatusCode::RESOURCE_EXHAUSTED,
+       "config: optimizer.ga.population is 100000, the server allows 500"},
       {"malformed session id",
        [&] {
          grpc::Status s;

@@ -29,6 +29,7 @@ int main(int argc, char** argv) {
   psoloc::add_session_watch_command(app);  // after add_session_command: joins its group
   psoloc::add_eval_command(app);
   psoloc::add_render_command(app);
+  psoloc::add_config_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -82,5 +82,22 @@ TEST(LocalizerConfigYaml, DumpReadsBackToTheSameConfig) {
   EXPECT_EQ(back->distance.mode, DistanceMode::kEquidistantPoints);
 }
 
+TEST(LocalizerConfigYaml, EveryPresetDumpReadsBackExactly) {
+  for (const LocalizerConfig& preset : {default_preset(), paper_preset(), building_preset()}) {
+    const auto back = parse_localizer_config(to_yaml(preset), "dump", paper_preset());
+    ASSERT_TRUE(back.ok()) << back.error();
+    EXPECT_TRUE(*back == preset) << to_yaml(preset);
+  }
+  // Degrees are written as typed: 15 deg, not 15.000000000000002.
+  EXPECT_NE(to_yaml(default_preset()).find("max_rotation_error_deg: 15\n"), std::string::npos)
+      << to_yaml(default_preset());
+}
+
+TEST(LocalizerConfigYaml, UnknownKeyHintNamesTheSchemaCommand) {
+  auto typo = parse_localizer_config("alm:\n  max_repeat: 3\n", "c.yaml", default_preset());
+  ASSERT_FALSE(typo.ok());
+  EXPECT_NE(typo.error().find("psoloc config schema"), std::string::npos) << typo.error();
+}
+
 }  // namespace
 }  // namespace psoloc

@@ -5,6 +5,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "core/config/config_validation.h"
 #include "core/distance/nearest_wall_distance.h"
 #include "core/localize/localizer_config.h"
 #include "core/scan/beam_selection.h"
@@ -89,12 +90,12 @@ TEST(GlobalSearch, AScanWithNoPointsGivesNoHypotheses) {
 }
 
 TEST(GlobalSearchConfig, ValidateNamesTheField) {
-  GlobalSearchConfig config;
+  LocalizerConfig config = building_preset();
   EXPECT_TRUE(validate(config).ok());
-  config.copies_per_seed = 0;
+  config.global.copies_per_seed = 0;
   EXPECT_THAT(validate(config).error(), ::testing::HasSubstr("global.copies_per_seed"));
-  config = GlobalSearchConfig{};
-  config.drop_nats = config.dominance_nats - 1.0;
+  config = building_preset();
+  config.global.drop_nats = config.global.dominance_nats - 1.0;
   EXPECT_THAT(validate(config).error(), ::testing::HasSubstr("global.drop_nats"));
   EXPECT_FALSE(parse_global_tracker("x").ok());
   EXPECT_EQ(to_string(*parse_global_tracker("mcl")), "mcl");

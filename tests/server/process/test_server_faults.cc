@@ -62,7 +62,7 @@ v1::Map grid(const std::string& name, uint32_t width, uint32_t height, char fill
 
 v1::SessionConfig odometry_config() {
   v1::SessionConfig config;
-  config.set_optimizer(v1::OPTIMIZER_ODOMETRY);  // cheap: the tests are about the server
+  config.set_optimizer("odometry");  // cheap: the tests are about the server
   return config;
 }
 
@@ -398,9 +398,14 @@ TEST_F(ServerFault, SigtermWithCallsInFlightExitsZeroWithinTenSeconds) {
   // signal arrives.
   v1::LocalizeOnceRequest once;
   once.set_map_name("room");
-  once.mutable_config()->set_population(10'000);
-  once.mutable_config()->set_iterations(100'000);
-  once.mutable_config()->set_early_stop_iterations(0);  // never stop early
+  const auto set = [&once](const std::string& key, int64_t value) {
+    v1::ConfigOverride* o = once.mutable_config()->add_overrides();
+    o->set_key(key);
+    o->set_integer(value);
+  };
+  set("optimizer.pso.population", 10'000);
+  set("optimizer.iterations", 100'000);
+  set("optimizer.early_stop_iterations", 0);  // never stop early
   *once.mutable_first() = testing::simple_scan();
   *once.mutable_second() = testing::simple_scan();
   auto once_result = std::async(std::launch::async, [&] {

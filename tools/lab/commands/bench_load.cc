@@ -18,7 +18,7 @@
 
 #include "core/io/carmen_log.h"
 #include "core/io/map_file.h"
-#include "server/convert/config_convert.h"
+#include "remote/client_config.h"
 #include "tools/lab/commands/bench_group.h"
 #include "tools/lab/load/bench_flags.h"
 #include "tools/lab/load/load_ramp.h"
@@ -89,7 +89,7 @@ void run(const LoadOptions& options) {
   params.duration_s = options.duration_s;
   params.warmup_s = options.warmup_s;
   params.seed = options.flags.config.seed.value_or(1);
-  params.config = to_proto(resolve_config(options.flags.config));
+  params.config = to_client(resolve_config(options.flags.config));
   const std::vector<size_t> counts =
       options.ramp ? ramp_session_counts(options.ramp_max) : std::vector<size_t>{options.sessions};
   if (counts.empty()) throw CommandError("--ramp-max is 0, must be >= 1");

@@ -11,7 +11,7 @@
 #include <string>
 
 #include "core/io/map_file.h"
-#include "server/convert/config_convert.h"
+#include "remote/client_config.h"
 #include "tools/lab/commands/bench_group.h"
 #include "tools/lab/load/bench_flags.h"
 #include "tools/lab/load/open_sessions.h"
@@ -42,7 +42,7 @@ void run(const SessionsOptions& options) {
   params.sessions = options.sessions;
   params.map_name = target->map_name();
   params.seed = options.flags.config.seed.value_or(1);
-  params.config = to_proto(resolve_config(options.flags.config));
+  params.config = to_client(resolve_config(options.flags.config));
   if (target->in_process() || options.server_pid > 0) {
     const pid_t pid = target->in_process() ? 0 : static_cast<pid_t>(options.server_pid);
     params.read_rss_kib = [pid] { return read_rss_kib(pid); };

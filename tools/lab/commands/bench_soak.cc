@@ -12,7 +12,7 @@
 #include <memory>
 #include <string>
 
-#include "server/convert/config_convert.h"
+#include "remote/client_config.h"
 #include "tools/lab/commands/bench_group.h"
 #include "tools/lab/load/bench_flags.h"
 #include "tools/lab/load/soak_run.h"
@@ -90,7 +90,7 @@ void run(const SoakOptions& options) {
   params.load.hz = options.hz;
   params.load.duration_s = options.duration_s;
   params.load.seed = options.flags.config.seed.value_or(1);
-  params.load.config = to_proto(resolve_config(options.flags.config));
+  params.load.config = to_client(resolve_config(options.flags.config));
   params.load.map_name = target->map_name();
   params.sample_period_s = options.sample_s;
   params.rss_warmup_s =

@@ -7,7 +7,7 @@
 
 #include "core/localize/make_localizer.h"
 #include "core/sim/bundled_workspace.h"
-#include "server/convert/config_convert.h"
+#include "remote/client_config.h"
 #include "tools/lab/load/robot_log.h"
 
 namespace psoloc {
@@ -90,7 +90,7 @@ Result<LatencyBenchReport> run_latency_bench(client::Client& client,
     received_ns.store(to_ns(Clock::now()), std::memory_order_release);
   };
   client::StatusOr<std::unique_ptr<client::Session>> session =
-      client.start_session(params.map_name, to_proto(config), std::move(options));
+      client.start_session(params.map_name, to_client(config), std::move(options));
   if (!session.ok()) {
     return make_error("latency: create session on map '" + params.map_name +
                       "': " + session.status().to_string());

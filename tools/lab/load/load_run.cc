@@ -181,8 +181,8 @@ Result<LoadReport> run_load(client::Client& client, const LoadRunParams& params,
                    why.to_string());
       }
     };
-    v1::SessionConfig config = params.config;
-    config.set_seed(params.seed + i);
+    client::SessionConfig config = params.config;
+    config.seed(params.seed + i);
     client::StatusOr<std::unique_ptr<client::Session>> session =
         client.start_session(params.map_name, config, std::move(options));
     if (!session.ok()) {

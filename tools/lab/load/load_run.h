@@ -35,7 +35,7 @@ struct LoadRunParams {
   // The scans every robot replays, each from its own offset (--log); null: each robot
   // drives its own simulated loop of the bundled workspace.
   std::shared_ptr<const RobotTrack> track;
-  v1::SessionConfig config;        // its seed is replaced per robot
+  client::SessionConfig config;    // its seed is replaced per robot
   double answer_timeout_s = 30.0;  // s to wait for the last answers after the schedule
   double monitor_period_s = 0.0;   // s between monitor calls; 0 = none
 };

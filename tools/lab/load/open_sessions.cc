@@ -42,8 +42,8 @@ Result<OpenSessionsReport> run_open_sessions(client::Client& client,
   };
   std::vector<double> create_ms;
   for (size_t i = 0; i < params.sessions; ++i) {
-    v1::SessionConfig config = params.config;
-    config.set_seed(params.seed + i);
+    client::SessionConfig config = params.config;
+    config.seed(params.seed + i);
     const Clock::time_point start = Clock::now();
     client::StatusOr<v1::SessionInfo> info = client.create_session(params.map_name, config);
     const double elapsed_ms = ms_since(start);

@@ -20,8 +20,8 @@ namespace psoloc {
 
 struct OpenSessionsParams {
   size_t sessions = 100;
-  std::string map_name;      // already on the server
-  v1::SessionConfig config;  // its seed is replaced per session (seed + i)
+  std::string map_name;          // already on the server
+  client::SessionConfig config;  // its seed is replaced per session (seed + i)
   uint64_t seed = 1;
   // The server's RSS in KiB (fails when it cannot be read); empty: not measured.
   std::function<Result<uint64_t>()> read_rss_kib;

@@ -10,6 +10,7 @@
 #include <limits>
 #include <thread>
 
+#include "core/config/config_presets.h"
 #include "tools/lab/paper/bench_context.h"
 #include "tools/lab/report/verdict.h"
 
@@ -100,16 +101,17 @@ std::string now_utc() {
   return buffer;
 }
 
+// The bench's columns: a preset (config_presets.h) with its label in the tables.
 Result<BenchPreset> preset_by_name(const std::string& name) {
-  if (name == "paper") {
-    return BenchPreset{"paper", "paper_preset",
-                       "psoloc, paper's optimizer + fitness (paper_preset)", paper_preset()};
+  if (name != "paper" && name != "default") {
+    return make_error("--preset: unknown preset '" + name + "' (expected paper or default)");
   }
-  if (name == "default") {
-    return BenchPreset{"default", "default_preset", "psoloc best (default_preset)",
-                       default_preset()};
-  }
-  return make_error("--preset: unknown preset '" + name + "' (expected paper or default)");
+  Result<LocalizerConfig> config = preset_config(name);
+  if (!config.ok()) return make_error("--preset: " + config.error());
+  const std::string label = name + "_preset";
+  const std::string title = name == "paper" ? "psoloc, paper's optimizer + fitness (" + label + ")"
+                                            : "psoloc best (" + label + ")";
+  return BenchPreset{name, label, title, *config};
 }
 
 }  // namespace

@@ -24,5 +24,6 @@ void add_session_command(CLI::App& app);  // session create|ls|show|close
 // `session watch` (a live view). Joins the `session` group: call it after add_session_command.
 void add_session_watch_command(CLI::App& app);
 void add_render_command(CLI::App& app);  // map + scan + truth/estimate -> SVG
+void add_config_command(CLI::App& app);  // config schema|dump
 
 }  // namespace psoloc

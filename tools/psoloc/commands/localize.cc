@@ -20,7 +20,6 @@
 #include "core/io/map_file.h"
 #include "core/localize/make_localizer.h"
 #include "remote/remote_localizer.h"
-#include "server/convert/config_convert.h"
 #include "tools/psoloc/commands/commands.h"
 #include "tools/psoloc/run/command_error.h"
 #include "tools/psoloc/run/config_options.h"
@@ -129,7 +128,7 @@ LogRun run_remote(const LocalizeOptions& options, const LocalizerConfig& config,
   RemoteLocalizerOptions remote_options;
   remote_options.close_on_destroy = !options.keep_session;
   Result<std::unique_ptr<RemoteLocalizer>> localizer =
-      RemoteLocalizer::create(*client, options.map, to_proto(config), remote_options);
+      RemoteLocalizer::create(*client, options.map, config, remote_options);
   if (!localizer.ok()) throw CommandError(localizer.error());
   std::fprintf(stderr, "session %s on map '%s'\n", (*localizer)->session_id().c_str(),
                options.map.c_str());

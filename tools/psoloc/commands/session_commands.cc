@@ -6,7 +6,7 @@
 #include <memory>
 #include <string>
 
-#include "server/convert/config_convert.h"
+#include "remote/client_config.h"
 #include "tools/psoloc/commands/commands.h"
 #include "tools/psoloc/run/command_error.h"
 #include "tools/psoloc/run/config_options.h"
@@ -51,7 +51,7 @@ const char* status_name(v1::LocalizationStatus status) {
 }
 
 void run_create(const SessionCommandOptions& options) {
-  const v1::SessionConfig config = to_proto(resolve_config(options.config));
+  const client::SessionConfig config = to_client(resolve_config(options.config));
   std::unique_ptr<client::Client> client = connect_client(options.server);
   client::StatusOr<v1::SessionInfo> info = client->create_session(options.map, config);
   if (!info.ok()) throw_status("create session on map '" + options.map + "'", info.status());

@@ -12,6 +12,7 @@
 
 #include "psoloc/client/backoff.h"
 #include "psoloc/client/session.h"
+#include "psoloc/client/session_config.h"
 #include "psoloc/client/status.h"
 #include "psoloc/v1/map_service.pb.h"
 #include "psoloc/v1/session_service.pb.h"
@@ -50,7 +51,7 @@ class Client {
 
   // SessionService, unary.
   StatusOr<v1::SessionInfo> create_session(const std::string& map_name,
-                                           const v1::SessionConfig& config = {});
+                                           const SessionConfig& config = {});
   StatusOr<v1::SessionInfo> get_session(const std::string& id);
   StatusOr<std::vector<v1::SessionInfo>> list_sessions();
   StatusOr<v1::SessionInfo> close_session(const std::string& id);
@@ -61,6 +62,13 @@ class Client {
   StatusOr<std::unique_ptr<Session>> attach_session(const std::string& id,
                                                     SessionOptions options = {});
   // create_session + attach_session.
+  StatusOr<std::unique_ptr<Session>> start_session(const std::string& map_name,
+                                                   const SessionConfig& config,
+                                                   SessionOptions options = {});
+  // The generated message, for code written before SessionConfig (ros/node/psoloc_link.cc);
+  // new code uses the overloads above. To be removed with the other generated types.
+  StatusOr<v1::SessionInfo> create_session(const std::string& map_name,
+                                           const v1::SessionConfig& config);
   StatusOr<std::unique_ptr<Session>> start_session(const std::string& map_name,
                                                    const v1::SessionConfig& config,
                                                    SessionOptions options = {});

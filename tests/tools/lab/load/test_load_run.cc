@@ -8,7 +8,7 @@
 
 #include "core/localize/localizer_config.h"
 #include "core/sim/bundled_workspace.h"
-#include "server/convert/config_convert.h"
+#include "remote/client_config.h"
 #include "tools/lab/load/bench_target.h"
 
 namespace psoloc {
@@ -31,7 +31,7 @@ class LoadRunTest : public ::testing::Test {
     p.duration_s = duration_s;
     p.warmup_s = 0.0;
     p.map_name = target_->map_name();
-    p.config = to_proto(default_preset());
+    p.config = to_client(default_preset());
     return p;
   }
 

@@ -9,7 +9,7 @@
 
 #include "core/localize/localizer_config.h"
 #include "core/sim/bundled_workspace.h"
-#include "server/convert/config_convert.h"
+#include "remote/client_config.h"
 #include "tools/lab/load/bench_target.h"
 #include "tools/lab/load/process_rss.h"
 
@@ -29,7 +29,7 @@ class OpenSessionsTest : public ::testing::Test {
     OpenSessionsParams p;
     p.sessions = sessions;
     p.map_name = target_->map_name();
-    p.config = to_proto(default_preset());
+    p.config = to_client(default_preset());
     p.read_rss_kib = [] { return read_rss_kib(); };
     return p;
   }

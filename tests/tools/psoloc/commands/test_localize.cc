@@ -92,6 +92,38 @@ TEST_F(LocalizeCommandTest, WithServerWritesTheSameTrajectoryAsOffline) {
   server.shutdown();
 }
 
+// Issue 11: the old wire dropped legal zeros ("0 means unset"), so a config with
+// zeros ran differently on a server. Zeros that change the run, and a degree value.
+TEST_F(LocalizeCommandTest, ConfigWithZerosGivesTheSamePosesOnTheServer) {
+  PsolocServer server;
+  ServerOptions options;
+  options.listen = "127.0.0.1:0";
+  options.threads = 2;
+  ASSERT_TRUE(server.start(options).ok());
+  const std::string address = server.address();
+  {
+    std::ofstream config(path("zeros.yaml"));
+    config << "optimizer:\n  pso:\n    neighborhood: 0\n    inertia: 0\n"
+              "alm:\n  max_repeats: 0\n  pair_fitness_gate_m: 0\n  max_rotation_error_deg: 12\n";
+  }
+  run_cli({"localize", "--map", path("room.yaml"), "--log", path("robot.log"), "--config",
+           path("zeros.yaml"), "--out", path("offline.tum"), "--report", path("offline.csv")});
+  run_cli({"map", "put", "--server", address, "room", path("room.yaml")});
+  run_cli({"localize", "--server", address, "--map", "room", "--log", path("robot.log"), "--config",
+           path("zeros.yaml"), "--out", path("remote.tum"), "--report", path("remote.csv")});
+  // The zeros matter: the default preset's run differs.
+  run_cli({"localize", "--map", path("room.yaml"), "--log", path("robot.log"), "--out",
+           path("default.tum")});
+
+  const std::string offline = read_text(path("offline.tum"));
+  EXPECT_FALSE(offline.empty());
+  EXPECT_EQ(read_text(path("remote.tum")), offline);
+  EXPECT_EQ(without_compute_ms(read_text(path("remote.csv"))),
+            without_compute_ms(read_text(path("offline.csv"))));
+  EXPECT_NE(read_text(path("default.tum")), offline);
+  server.shutdown();
+}
+
 TEST_F(LocalizeCommandTest, ServerOnlyFlagsNeedServer) {
   EXPECT_THROW(run_cli({"localize", "--map", path("room.yaml"), "--log", path("robot.log"),
                         "--rate", "1.0"}),

@@ -10,7 +10,7 @@
 #include <memory>
 
 #include "core/sim/bundled_workspace.h"
-#include "server/convert/config_convert.h"
+#include "remote/client_config.h"
 #include "tests/support/sanitizers.h"
 #include "tools/lab/load/bench_target.h"
 
@@ -26,7 +26,7 @@ TEST(SoakCi, TwentySessionsForSixtySecondsStayFlatAndLoseNothing) {
   params.load.sessions = 20;
   params.load.duration_s = 60.0;
   params.load.map_name = (*target)->map_name();
-  params.load.config = to_proto(default_preset());
+  params.load.config = to_client(default_preset());
   params.sample_period_s = 5.0;
   params.rss_warmup_s = 15.0;
   Result<SoakReport> report = run_soak((*target)->client(), params);

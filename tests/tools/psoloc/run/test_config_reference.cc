@@ -1,0 +1,58 @@
+#include "tools/psoloc/run/config_reference.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "core/config/config_schema.h"
+
+namespace psoloc {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The repository root from this file's path (tests/tools/psoloc/run/ -> ../../../..).
+// Ninja compiles it by a path relative to the build directory, which PSOLOC_BINARY_DIR names.
+fs::path source_dir() {
+  fs::path file(__FILE__);
+  if (file.is_relative()) {
+    const char* binary = std::getenv("PSOLOC_BINARY_DIR");
+    file = fs::path(binary == nullptr ? "." : binary) / file;
+  }
+  return file.lexically_normal()
+      .parent_path()
+      .parent_path()
+      .parent_path()
+      .parent_path()
+      .parent_path();
+}
+
+TEST(ConfigReference, EveryKeyIsListed) {
+  const std::string text = config_reference_text();
+  const std::string markdown = config_reference_markdown();
+  for (const ConfigRow& row : config_schema()) {
+    EXPECT_THAT(text, ::testing::HasSubstr(row.key + "  ")) << row.key;
+    EXPECT_THAT(markdown, ::testing::HasSubstr("| `" + row.key + "` |")) << row.key;
+  }
+  // Degrees in the reference where the YAML uses them.
+  EXPECT_THAT(text, ::testing::HasSubstr(
+                        "alm.max_rotation_error_deg  number  deg  (0, inf)  15 / 15 / 15"));
+}
+
+// docs/config.md is `psoloc config schema --markdown`: regenerate it with
+//   build/tools/psoloc/psoloc config schema --markdown > docs/config.md
+TEST(ConfigReference, DocsConfigMdIsNotStale) {
+  const fs::path doc = source_dir() / "docs" / "config.md";
+  std::ifstream in(doc);
+  ASSERT_TRUE(in) << doc << " is missing";
+  std::stringstream text;
+  text << in.rdbuf();
+  EXPECT_EQ(text.str(), config_reference_markdown())
+      << doc << " is stale: psoloc config schema --markdown > docs/config.md";
+}
+
+}  // namespace
+}  // namespace psoloc
