@@ -597,6 +597,11 @@ std::string config_key_suggestions(std::string_view key) {
 }
 
 std::string format_number(double value) {
+  // Whole numbers as integers ("100000", not the shortest form "1e+05").
+  constexpr double kExactIntegers = 9007199254740992.0;  // 2^53
+  if (value == std::trunc(value) && std::abs(value) < kExactIntegers && value != 0.0) {
+    return std::to_string(static_cast<int64_t>(value));
+  }
   char buffer[64];
   const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, value);
   return ec == std::errc() ? std::string(buffer, end) : std::to_string(value);

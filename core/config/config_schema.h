@@ -75,7 +75,8 @@ double from_display(const ConfigRow& row, double display);
 ConfigValue to_display(const ConfigRow& row, const ConfigValue& si);
 ConfigValue from_display(const ConfigRow& row, const ConfigValue& display);
 
-// Shortest decimal text that reads back as exactly `value` ("0.8", "1e-06").
+// Shortest decimal text that reads back as exactly `value` ("0.8", "1e-06"), whole
+// numbers in full ("100000").
 std::string format_number(double value);
 // A display value as text: numbers as format_number, flags true/false.
 std::string format_value(const ConfigValue& value);

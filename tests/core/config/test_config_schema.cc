@@ -22,7 +22,9 @@ TEST(ConfigSchema, KeysAreUniqueAndFound) {
     const bool deg = row.key.ends_with("_deg");
     EXPECT_EQ(row.display_unit == "deg", deg) << row.key;
     EXPECT_EQ(row.unit == "rad", deg) << row.key;
-    if (row.key.ends_with("_m")) EXPECT_EQ(row.unit, "m") << row.key;
+    if (row.key.ends_with("_m")) {
+      EXPECT_EQ(row.unit, "m") << row.key;
+    }
   }
   EXPECT_EQ(find_config_row("optimizer.pso.populaton"), nullptr);
   EXPECT_THAT(config_key_suggestions("optimizer.pso.populaton"),
@@ -70,8 +72,8 @@ TEST(ConfigSchema, EachRowWritesItsOwnField) {
     EXPECT_FALSE(c == defaults) << row.key;
     EXPECT_EQ(row.get(c), other) << row.key;
     for (const ConfigRow& rest : config_schema()) {
-      if (&rest != &row)
-        EXPECT_EQ(rest.get(c), rest.get(defaults)) << row.key << " -> " << rest.key;
+      if (&rest == &row) continue;
+      EXPECT_EQ(rest.get(c), rest.get(defaults)) << row.key << " -> " << rest.key;
     }
   }
 }

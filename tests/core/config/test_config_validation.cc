@@ -85,8 +85,8 @@ TEST(ConfigValidation, CrossFieldRules) {
 // to be [2, 30] in one validator and [1, 32] in the other).
 TEST(ConfigValidation, OptimizersAcceptEveryValidatedConfig) {
   for (const ConfigRow& row : config_schema()) {
-    if (!row.key.starts_with("optimizer.") ||
-        row.type != ConfigType::kInteger && row.type != ConfigType::kNumber) {
+    const bool numeric = row.type == ConfigType::kInteger || row.type == ConfigType::kNumber;
+    if (!row.key.starts_with("optimizer.") || !numeric) {
       continue;
     }
     for (const double bound : {row.range.min, row.range.max}) {
