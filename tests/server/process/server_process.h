@@ -18,20 +18,15 @@
 #include "psoloc/v1/session_service.grpc.pb.h"
 #include "tests/server/health_check.h"
 #include "tests/support/child_process.h"
+#include "tests/support/source_dir.h"
 
 namespace psoloc::testing {
 
 inline constexpr const char* kReadyLine = "psoloc-server ready on ";
 
-// <build dir>/<relative>: $PSOLOC_BINARY_DIR, else the parent of the folder holding
-// this test executable (<build>/tests/), as ctest does not always pass the variable.
+// <build dir>/<relative> (tests/support/source_dir.h).
 inline std::filesystem::path built_binary(const std::string& relative) {
-  if (const char* dir = std::getenv("PSOLOC_BINARY_DIR"); dir != nullptr && *dir != '\0') {
-    return std::filesystem::path(dir) / relative;
-  }
-  std::error_code ec;
-  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
-  return exe.parent_path().parent_path() / relative;
+  return build_dir() / relative;
 }
 
 inline std::filesystem::path server_binary() { return built_binary("bin/psoloc-server"); }

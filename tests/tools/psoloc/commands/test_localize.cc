@@ -66,20 +66,27 @@ class LocalizeCommandTest : public ::testing::Test {
 
   std::string path(const std::string& name) const { return (dir_ / name).string(); }
 
+  // Starts `server` on a free loopback port with the simulated room uploaded as
+  // "room"; its address, or "" when it did not start.
+  std::string start_with_room(PsolocServer& server) {
+    ServerOptions options;
+    options.listen = "127.0.0.1:0";
+    options.threads = 2;
+    if (!server.start(options).ok()) return "";
+    run_cli({"map", "put", "--server", server.address(), "room", path("room.yaml")});
+    return server.address();
+  }
+
   std::filesystem::path dir_;
 };
 
 TEST_F(LocalizeCommandTest, WithServerWritesTheSameTrajectoryAsOffline) {
   PsolocServer server;
-  ServerOptions options;
-  options.listen = "127.0.0.1:0";
-  options.threads = 2;
-  ASSERT_TRUE(server.start(options).ok());
-  const std::string address = server.address();
+  const std::string address = start_with_room(server);
+  ASSERT_FALSE(address.empty());
 
   run_cli({"localize", "--map", path("room.yaml"), "--log", path("robot.log"), "--seed", "9",
            "--out", path("offline.tum"), "--report", path("offline.csv")});
-  run_cli({"map", "put", "--server", address, "room", path("room.yaml")});
   run_cli({"localize", "--server", address, "--map", "room", "--log", path("robot.log"), "--seed",
            "9", "--out", path("remote.tum"), "--report", path("remote.csv")});
 
@@ -96,19 +103,16 @@ TEST_F(LocalizeCommandTest, WithServerWritesTheSameTrajectoryAsOffline) {
 // zeros ran differently on a server. Zeros that change the run, and a degree value.
 TEST_F(LocalizeCommandTest, ConfigWithZerosGivesTheSamePosesOnTheServer) {
   PsolocServer server;
-  ServerOptions options;
-  options.listen = "127.0.0.1:0";
-  options.threads = 2;
-  ASSERT_TRUE(server.start(options).ok());
-  const std::string address = server.address();
+  const std::string address = start_with_room(server);
+  ASSERT_FALSE(address.empty());
   {
     std::ofstream config(path("zeros.yaml"));
-    config << "optimizer:\n  pso:\n    neighborhood: 0\n    inertia: 0\n"
+    // A gbest swarm without inertia (social takes over from the ring's pull).
+    config << "optimizer:\n  pso:\n    neighborhood: 0\n    inertia: 0\n    social: 1.5\n"
               "alm:\n  max_repeats: 0\n  pair_fitness_gate_m: 0\n  max_rotation_error_deg: 12\n";
   }
   run_cli({"localize", "--map", path("room.yaml"), "--log", path("robot.log"), "--config",
            path("zeros.yaml"), "--out", path("offline.tum"), "--report", path("offline.csv")});
-  run_cli({"map", "put", "--server", address, "room", path("room.yaml")});
   run_cli({"localize", "--server", address, "--map", "room", "--log", path("robot.log"), "--config",
            path("zeros.yaml"), "--out", path("remote.tum"), "--report", path("remote.csv")});
   // The zeros matter: the default preset's run differs.

@@ -20,19 +20,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The repository root from this file's path: ninja compiles it as a path relative to
-// the build directory ("../tests/..."), so a relative one is taken from there.
-fs::path source_dir() {
-  fs::path file(__FILE__);
-  if (file.is_relative()) file = testing::built_binary("") / file;
-  return file.lexically_normal()
-      .parent_path()
-      .parent_path()
-      .parent_path()
-      .parent_path()
-      .parent_path();
-}
-
 std::string read_text(const fs::path& path) {
   std::ifstream in(path);
   std::ostringstream text;
@@ -67,7 +54,7 @@ int free_port() {
 }
 
 TEST(ReadmeExamples, UsingItBlockRunsAsAScript) {
-  std::string block = sh_block_after(read_text(source_dir() / "README.md"), "## Using it");
+  std::string block = sh_block_after(read_text(testing::source_dir() / "README.md"), "## Using it");
   ASSERT_NE(block.find("psoloc-server"), std::string::npos) << "no server example in:\n" << block;
   ASSERT_NE(block.find("&\n"), std::string::npos) << "the server is not started in the background";
   const int port = free_port();

@@ -8,27 +8,10 @@
 #include <sstream>
 
 #include "core/config/config_schema.h"
+#include "tests/support/source_dir.h"
 
 namespace psoloc {
 namespace {
-
-namespace fs = std::filesystem;
-
-// The repository root from this file's path (tests/tools/psoloc/run/ -> ../../../..).
-// Ninja compiles it by a path relative to the build directory, which PSOLOC_BINARY_DIR names.
-fs::path source_dir() {
-  fs::path file(__FILE__);
-  if (file.is_relative()) {
-    const char* binary = std::getenv("PSOLOC_BINARY_DIR");
-    file = fs::path(binary == nullptr ? "." : binary) / file;
-  }
-  return file.lexically_normal()
-      .parent_path()
-      .parent_path()
-      .parent_path()
-      .parent_path()
-      .parent_path();
-}
 
 TEST(ConfigReference, EveryKeyIsListed) {
   const std::string text = config_reference_text();
@@ -45,7 +28,7 @@ TEST(ConfigReference, EveryKeyIsListed) {
 // docs/config.md is `psoloc config schema --markdown`: regenerate it with
 //   build/tools/psoloc/psoloc config schema --markdown > docs/config.md
 TEST(ConfigReference, DocsConfigMdIsNotStale) {
-  const fs::path doc = source_dir() / "docs" / "config.md";
+  const std::filesystem::path doc = testing::source_dir() / "docs" / "config.md";
   std::ifstream in(doc);
   ASSERT_TRUE(in) << doc << " is missing";
   std::stringstream text;
