@@ -155,6 +155,37 @@ TEST(Client, SessionCreateGetListClose) {
   EXPECT_EQ(client->close_session(created->id()).status().code, StatusCode::kNotFound);
 }
 
+// The SDK's SessionConfig travels as preset + overrides; the server validates them.
+TEST(Client, SessionConfigOverridesAreAppliedOrRefusedNamingTheKey) {
+  ServerHarness harness;
+  ASSERT_TRUE(harness.ok()) << harness.error();
+  auto client = make_client(harness.server().address());
+  ASSERT_TRUE(client->put_map(room_map("lab")).ok());
+
+  SessionConfig config("paper");
+  config.integer("optimizer.pso.population", 40)
+      .number("alm.max_rotation_error_deg", 10.0)
+      .integer("alm.max_repeats", 0)
+      .seed(0);
+  StatusOr<v1::SessionInfo> created = client->create_session("lab", config);
+  ASSERT_TRUE(created.ok()) << created.status().to_string();
+  // The session echoes its effective config: the paper preset and the three overrides.
+  EXPECT_EQ(created->config().preset(), "paper");
+  EXPECT_EQ(created->config().overrides_size(), 3);
+  EXPECT_EQ(created->config().seed(), 0U);
+
+  StatusOr<v1::SessionInfo> typo =
+      client->create_session("lab", SessionConfig().integer("optimizer.pso.populaton", 40));
+  EXPECT_EQ(typo.status().code, StatusCode::kInvalidArgument);
+  EXPECT_NE(typo.status().message.find("unknown key 'optimizer.pso.populaton'"), std::string::npos)
+      << typo.status().message;
+  StatusOr<v1::SessionInfo> range =
+      client->create_session("lab", SessionConfig().number("alm.max_translation_error_m", -1.0));
+  EXPECT_EQ(range.status().code, StatusCode::kInvalidArgument);
+  EXPECT_NE(range.status().message.find("alm.max_translation_error_m is -1"), std::string::npos)
+      << range.status().message;
+}
+
 TEST(Client, BearerTokenIsSentOnEveryCall) {
   ServerOptions options;
   options.token = "s3cret-token";
