@@ -10,6 +10,7 @@
 #include <limits>
 #include <thread>
 
+#include "core/config/config_presets.h"
 #include "tools/lab/paper/bench_context.h"
 #include "tools/lab/report/verdict.h"
 
@@ -100,19 +101,23 @@ std::string now_utc() {
   return buffer;
 }
 
+// The bench's columns: a preset (config_presets.h) with its label in the tables.
 Result<BenchPreset> preset_by_name(const std::string& name) {
-  if (name == "paper") {
-    return BenchPreset{"paper", "paper_preset",
-                       "psoloc, paper's optimizer + fitness (paper_preset)", paper_preset()};
+  if (name != "paper" && name != "default") {
+    return make_error("--preset: unknown preset '" + name + "' (expected paper or default)");
   }
-  if (name == "default") {
-    // The paper's experiments are Algorithm 4 pairs and per-pose Algorithm 5 runs;
-    // the default verifies only after several scans (GlobalLocalizer), so a pair
-    // experiment measures its Algorithm 4 form: the default's swarm, fitness and
-    // ALM settings as room_preset(). bench integrity measures the default itself.
-    return BenchPreset{"default", "room_preset", "psoloc Algorithm 4 (room_preset)", room_preset()};
-  }
-  return make_error("--preset: unknown preset '" + name + "' (expected paper or default)");
+  // The paper's experiments are Algorithm 4 pairs and per-pose Algorithm 5 runs; the
+  // default verifies only after several scans (GlobalLocalizer), so a pair experiment
+  // measures the default's Algorithm 4 form: its swarm, fitness and ALM settings as
+  // room_preset(). bench integrity measures the default itself.
+  const std::string config_name = name == "default" ? "room" : name;
+  Result<LocalizerConfig> config = preset_config(config_name);
+  if (!config.ok()) return make_error("--preset: " + config.error());
+  const std::string label = config_name + "_preset";
+  const std::string title = name == "paper"
+                                ? "psoloc, paper's optimizer + fitness (" + label + ")"
+                                : "psoloc Algorithm 4 (" + label + ")";
+  return BenchPreset{name, label, title, *config};
 }
 
 }  // namespace
