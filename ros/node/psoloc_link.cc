@@ -136,9 +136,11 @@ void PsolocLink::close_session() {
   }
   if (!session) return;
   const std::string id = session->id();
+  const bool reachable = session->state() == client::SessionState::kConnected;
   session->close();  // joins the SDK threads: never under the lock their callbacks take
-  // Best effort: a server that restarted has no such session any more.
-  (void)impl_->client->close_session(id);
+  // Best effort, and only while the server answers: a node stopping while its server is
+  // down must not wait out the call deadline (the server expires idle sessions).
+  if (reachable) (void)impl_->client->close_session(id);
 }
 
 }  // namespace psoloc::ros_node

@@ -17,11 +17,12 @@ add_test(NAME ros_node_bag_against_offline_localize_office
                  ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(ros_node_bag_against_offline_localize_office PROPERTIES
   ENVIRONMENT "PSOLOC_ROS_TEST_WORLD=office")
-# RUN_SERIAL: the latency it prints is for an otherwise idle machine, and a loaded one
-# could make the server coalesce scans, which the test refuses (it needs every estimate).
+# Not RUN_SERIAL: the bag plays 5 scans/s and the server computes each in ~2 ms, so a
+# busy machine does not make it coalesce scans (which the test would refuse); the
+# latency it prints is then the loaded machine's.
 set_tests_properties(ros_node_bag_against_offline_localize
                      ros_node_bag_against_offline_localize_office PROPERTIES
-  LABELS system SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE)
+  LABELS system SKIP_RETURN_CODE 77 TIMEOUT 300)
 
 # The node's message conversions (no master needed): C++17 like the node (ROS 1's
 # message headers do not compile as C++20).

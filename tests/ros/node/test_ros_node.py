@@ -65,7 +65,8 @@ try:
     import rosgraph  # noqa: E402
     import rospy  # noqa: E402
     from diagnostic_msgs.msg import DiagnosticStatus  # noqa: E402
-    from geometry_msgs.msg import PoseArray, PoseWithCovarianceStamped, TransformStamped  # noqa
+    from geometry_msgs.msg import (PoseArray, PoseStamped, PoseWithCovarianceStamped,  # noqa
+                                   TransformStamped)
     from nav_msgs.msg import Odometry  # noqa: E402
     from sensor_msgs.msg import LaserScan  # noqa: E402
     from std_srvs.srv import Empty  # noqa: E402
@@ -175,6 +176,12 @@ class Recorder:
             rospy.Subscriber(ns + "/particlecloud", PoseArray,
                              lambda m, ns=ns: self.on_cloud(ns, m), queue_size=100)
         rospy.Subscriber("/tf", TFMessage, self.on_tf, queue_size=1000)
+        self.truth = 0
+        rospy.Subscriber("/psoloc/truth", PoseStamped, self.on_truth, queue_size=100)
+
+    def on_truth(self, m):
+        with self.lock:
+            self.truth += 1
 
     def on_scan(self, m):
         with self.lock:
@@ -279,9 +286,12 @@ def check(procs):
                                 and recorder.last_status(ns).hardware_id), "a session of " + (ns or "/"))
     first_sessions = {ns: recorder.last_status(ns).hardware_id for ns in namespaces}
 
-    # Play: -d gives subscribers time to connect before the first message.
-    run("rosbag", "play", "--clock", "-q", "-d", "2", "-r", str(RATE), bag, timeout=200)
+    # Play once every topic has a subscriber connected (the recorder subscribes them all);
+    # -d then gives the other subscribers time to connect before the first message.
+    play = ["rosbag", "play", "--clock", "-q", "--wait-for-subscribers", "-d", "1"]
+    run(*play, "-r", str(RATE), bag, timeout=200)
     scans = len(offline)
+    wait_for(lambda: recorder.truth == scans, "the bag's %d truth poses" % scans)
     for ns in namespaces:
         wait_for(lambda ns=ns: len(recorder.estimates(ns)) >= scans,
                  "%d estimates from %s" % (scans, ns or "/"))
@@ -406,7 +416,7 @@ def check(procs):
     with recorder.lock:
         counts = {ns: len(recorder.poses[ns]) for ns in namespaces}
     sessions = {ns: recorder.last_status(ns).hardware_id for ns in namespaces}
-    run("rosbag", "play", "--clock", "-q", "-d", "1", "-r", str(2 * RATE), bag, timeout=200)
+    run(*play, "-r", str(2 * RATE), bag, timeout=200)
     for ns in namespaces:
         # Every verified scan again but up to two: the replay's first scan may arrive
         # before the node's clock jumps back (dropped as stale), so the next one is the new
@@ -459,8 +469,10 @@ def check(procs):
             wait_for(lambda ns=ns: recorder.last_status(ns).hardware_id not in ("", before[ns]),
                      "a new session of %s after the restart" % (ns or "/"), timeout_s=60)
         for name in ("node_tf", "node_topic"):
-            assert procs.items[[n for n, _, _ in procs.items].index(name)][1].poll() is None, \
-                name + " exited:\n" + text(name)
+            node = procs.items[[n for n, _, _ in procs.items].index(name)][1]
+            assert node.poll() is None, name + " exited:\n" + text(name)
+            # Before the server goes: a node closes its session on the way out.
+            procs.stop(node)
     finally:
         restarted.terminate()
         restarted.wait(timeout=20)
