@@ -42,10 +42,11 @@ bool BridgeNode::start(ros::NodeHandle& nh, ros::NodeHandle& private_nh) {
   tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_);
   tf_broadcaster_ = std::make_unique<tf2_ros::TransformBroadcaster>();
 
-  // Latched, as AMCL's: a late subscriber gets the last verified pose at once.
-  pose_publisher_ = nh.advertise<geometry_msgs::PoseWithCovarianceStamped>("amcl_pose", 2, true);
-  cloud_publisher_ = nh.advertise<geometry_msgs::PoseArray>("particlecloud", 2, true);
-  status_publisher_ = nh.advertise<diagnostic_msgs::DiagnosticStatus>("psoloc/status", 10, true);
+  // Latched, as AMCL's: a late subscriber gets the last verified pose at once. Queues
+  // hold a burst of estimates (re-sent scans after a reconnect) for a slow subscriber.
+  pose_publisher_ = nh.advertise<geometry_msgs::PoseWithCovarianceStamped>("amcl_pose", 16, true);
+  cloud_publisher_ = nh.advertise<geometry_msgs::PoseArray>("particlecloud", 16, true);
+  status_publisher_ = nh.advertise<diagnostic_msgs::DiagnosticStatus>("psoloc/status", 64, true);
 
   for (size_t i = 0; i < params_.scan_topics.size(); ++i) {
     const boost::function<void(const sensor_msgs::LaserScan::ConstPtr&)> callback =
