@@ -126,6 +126,7 @@ def percentile(values, q):
 class Processes:
     def __init__(self):
         self.items = []
+        self.servers = []  # op.Server objects, stopped last
 
     def start(self, name, command):
         log = open(os.path.join(WORK, name + ".log"), "w")
@@ -147,6 +148,8 @@ class Processes:
         for _, process, log in reversed(self.items):
             self.stop(process)
             log.close()
+        for server in self.servers:
+            server.stop()  # idempotent
 
 
 def text(name):
@@ -268,6 +271,7 @@ def check(procs):
     run("rosparam", "set", "/use_sim_time", "true")
 
     server = op.Server(BUILD)  # psoloc-server on free ports
+    procs.servers.append(server)
     grpc_address = server.grpc
     common = ["_server:=" + grpc_address, "_map_name:=room", "_map_file:=" + room,
               "_scan_topics:=/scan_0 /scan_1 /scan_2", "_seed:=%d" % SEED]
