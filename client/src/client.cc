@@ -147,16 +147,9 @@ Status Client::delete_map(const std::string& name) {
 
 StatusOr<v1::SessionInfo> Client::create_session(const std::string& map_name,
                                                  const SessionConfig& config) {
-  v1::SessionConfig wire;
-  to_proto(config, &wire);
-  return create_session(map_name, wire);
-}
-
-StatusOr<v1::SessionInfo> Client::create_session(const std::string& map_name,
-                                                 const v1::SessionConfig& config) {
   v1::CreateSessionRequest request;
   request.set_map_name(map_name);
-  *request.mutable_config() = config;
+  to_proto(config, request.mutable_config());
   v1::CreateSessionResponse response;
   if (Status s = impl_->call(impl_->sessions_.get(), &v1::SessionService::Stub::CreateSession,
                              request, &response);
@@ -221,14 +214,6 @@ StatusOr<std::unique_ptr<Session>> Client::attach_session(const std::string& id,
 
 StatusOr<std::unique_ptr<Session>> Client::start_session(const std::string& map_name,
                                                          const SessionConfig& config,
-                                                         SessionOptions options) {
-  StatusOr<v1::SessionInfo> info = create_session(map_name, config);
-  if (!info.ok()) return info.status();
-  return attach_session(info->id(), std::move(options));
-}
-
-StatusOr<std::unique_ptr<Session>> Client::start_session(const std::string& map_name,
-                                                         const v1::SessionConfig& config,
                                                          SessionOptions options) {
   StatusOr<v1::SessionInfo> info = create_session(map_name, config);
   if (!info.ok()) return info.status();

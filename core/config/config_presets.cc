@@ -4,13 +4,16 @@ namespace psoloc {
 
 const std::vector<ConfigPreset>& config_presets() {
   static const std::vector<ConfigPreset> presets = {
-      {"default", "psoloc's best measured configuration (what runs without flags)", default_preset},
+      {"default",
+       "what runs without flags, on any map: global search with hypotheses, LOCALIZED only "
+       "when one dominates, windowed tracking",
+       default_preset},
       {"paper", "the paper's Table 1: magnitude check, Eq. (2) points, 44 deg FOV, 3.5 m",
        paper_preset},
       {"room", "the room-scale Algorithm 4 pair (the default before the hypothesis set): "
                "verifies from two scans, unsafe on repeated structure",
        room_preset},
-      {"building", "building-scale maps: global search, continuous windowed tracking",
+      {"building", "the default's former name (it was the building-scale preset)",
        building_preset},
   };
   return presets;

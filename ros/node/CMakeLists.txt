@@ -9,7 +9,7 @@ add_library(psoloc_ros_link psoloc_link.cc)
 target_include_directories(psoloc_ros_link PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(psoloc_ros_link
   PUBLIC psoloc::client
-  PRIVATE psoloc::cli_run psoloc::server psoloc::core_io psoloc::warnings)
+  PRIVATE psoloc::cli_run psoloc::remote psoloc::server psoloc::core_io psoloc::warnings)
 
 add_library(psoloc_ros_node_lib bridge_node.cc node_params.cc ros_convert.cc)
 target_link_libraries(psoloc_ros_node_lib

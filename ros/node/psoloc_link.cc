@@ -1,6 +1,6 @@
-// The node's only use of the SDK's Client/Session API and of generated types
-// (v1::SessionConfig, v1::Map). When the SDK's create_session takes its own config
-// type and maps load from a file SDK-side, only this file changes.
+// The node's only use of the SDK's Client/Session API and of a generated type
+// (v1::Map: maps are loaded with the CLI's rules and sent as the wire message until
+// the SDK loads map files itself; then only this file changes).
 #include "ros/node/psoloc_link.h"
 
 #include <mutex>
@@ -8,7 +8,7 @@
 
 #include "core/io/map_file.h"
 #include "psoloc/client/client.h"
-#include "server/convert/config_convert.h"
+#include "remote/client_config.h"
 #include "server/convert/map_convert.h"
 #include "tools/psoloc/run/command_error.h"
 #include "tools/psoloc/run/config_options.h"
@@ -43,7 +43,7 @@ class PsolocLink::Impl {
   LinkSettings settings;
   LinkCallbacks callbacks;
   std::unique_ptr<client::Client> client;
-  v1::SessionConfig config;
+  client::SessionConfig config;
   std::optional<v1::Map> map;  // from map_file, uploaded on every start_session
 
   mutable std::mutex mutex;  // guards session
@@ -67,7 +67,7 @@ client::StatusOr<std::unique_ptr<PsolocLink>> PsolocLink::create(const LinkSetti
     config.preset = settings.preset;
     config.config_path = settings.config_file;
     config.seed = settings.seed;
-    impl->config = to_proto(resolve_config(config));
+    impl->config = to_client(resolve_config(config));
   } catch (const CommandError& error) {
     return invalid(with_param_names(error.what()));
   }

@@ -8,14 +8,17 @@ namespace psoloc {
 namespace {
 
 TEST(ConfigPresets, NamesPickThePresetFunctions) {
-  EXPECT_EQ(config_preset_names(), (std::vector<std::string>{"default", "paper", "building"}));
+  EXPECT_EQ(config_preset_names(),
+            (std::vector<std::string>{"default", "paper", "room", "building"}));
   EXPECT_TRUE(*preset_config("") == default_preset());
   EXPECT_TRUE(*preset_config("default") == default_preset());
   EXPECT_TRUE(*preset_config("paper") == paper_preset());
+  EXPECT_TRUE(*preset_config("room") == room_preset());
   EXPECT_TRUE(*preset_config("building") == building_preset());
+  EXPECT_TRUE(building_preset() == default_preset()) << "building is the default's former name";
   const Result<LocalizerConfig> fast = preset_config("fast");
   ASSERT_FALSE(fast.ok());
-  EXPECT_EQ(fast.error(), "unknown preset 'fast' (expected default, paper or building)");
+  EXPECT_EQ(fast.error(), "unknown preset 'fast' (expected default, paper, room or building)");
 }
 
 TEST(ConfigPresets, EveryPresetIsValid) {
@@ -26,11 +29,11 @@ TEST(ConfigPresets, EveryPresetIsValid) {
 }
 
 TEST(ConfigPresets, ClosestPresetCarriesOnlyTheDifferences) {
-  LocalizerConfig c = building_preset();
+  LocalizerConfig c = room_preset();
   c.alm.max_repeats = 0;
   c.record_swarm = true;  // does not travel
   const PresetOverrides o = closest_preset_overrides(c);
-  EXPECT_EQ(o.preset, "building");
+  EXPECT_EQ(o.preset, "room");
   ASSERT_EQ(o.values.size(), 1U);
   EXPECT_EQ(o.values[0].first->key, "alm.max_repeats");
   EXPECT_EQ(o.values[0].second, ConfigValue{int64_t{0}});

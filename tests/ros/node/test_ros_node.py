@@ -361,16 +361,17 @@ def check(procs):
                                                                              row["scan"])
         # Not bit-identical: LaserScan carries angles and range limits as float32 (the log
         # has doubles) and PSO amplifies such rounding. So the tolerances come from the
-        # offline run itself: the two runs agree within offline's own worst error against
-        # the truth, and the node is as accurate (mean within one sigma of offline's).
+        # offline run itself: two estimates that are each within offline's worst error of
+        # the truth are within twice that of each other (triangle inequality), and the
+        # node is as accurate (mean within one sigma of offline's).
         off_m = [float(r["err_m"]) for r in offline if r["status"] == "LOCALIZED"
                  and r["from_anchor"] == "0" and r["err_m"]]
         off_rad = [math.radians(abs(float(r["err_theta_deg"]))) for r in offline
                    if r["status"] == "LOCALIZED" and r["from_anchor"] == "0" and r["err_m"]]
-        assert not strict or (worst_m <= max(off_m) and worst_rad <= max(off_rad)), \
-            "%s: poses differ from offline by up to %.4f m / %.4f rad, more than offline's " \
-            "worst error against the truth (%.4f m / %.4f rad)" % (ns, worst_m, worst_rad,
-                                                                 max(off_m), max(off_rad))
+        assert not strict or (worst_m <= 2 * max(off_m) and worst_rad <= 2 * max(off_rad)), \
+            "%s: poses differ from offline by up to %.4f m / %.4f rad, more than twice " \
+            "offline's worst error against the truth (%.4f m / %.4f rad)" % (
+                ns, worst_m, worst_rad, max(off_m), max(off_rad))
         truth_rows = {key(float(r["timestamp"]) + offset): r for r in offline if r["err_m"]}
         node_m, node_rad = [], []
         for stamp, pose in poses.items():

@@ -99,7 +99,13 @@ TEST(ConfigConvert, EveryKeyRoundTripsThroughYamlAndTheWire) {
 TEST(ConfigConvert, PresetsTravelAsTheirNameAlone) {
   for (const ConfigPreset& preset : config_presets()) {
     const v1::SessionConfig wire = to_proto(preset.make());
-    EXPECT_EQ(wire.preset(), preset.name);
+    // Presets with the same values (building, the default's former name) travel as
+    // the first of them.
+    std::string first_equal;
+    for (const ConfigPreset& other : config_presets()) {
+      if (first_equal.empty() && other.make() == preset.make()) first_equal = other.name;
+    }
+    EXPECT_EQ(wire.preset(), first_equal);
     EXPECT_EQ(wire.overrides_size(), 0) << preset.name;
     Result<LocalizerConfig> back = from_proto(wire);
     ASSERT_TRUE(back.ok()) << back.error();

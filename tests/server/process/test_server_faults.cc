@@ -531,7 +531,8 @@ TEST_F(ServerFault, NetworkCutSdkReconnectsAndTheComposedOdometryArrives) {
   std::unique_ptr<client::Client> sdk = testing::make_client((*proxy)->address());
   ASSERT_NE(sdk, nullptr);
   client::StatusOr<std::unique_ptr<client::Session>> started =
-      sdk->start_session("room", odometry_config(), testing::fast_backoff_options());
+      sdk->start_session("room", client::SessionConfig().optimizer("odometry"),
+                         testing::fast_backoff_options());
   ASSERT_TRUE(started.ok()) << started.status().to_string();
   client::Session& session = **started;
 

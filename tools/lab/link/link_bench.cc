@@ -10,7 +10,7 @@
 #include <thread>
 
 #include "psoloc/client/se2.h"
-#include "server/convert/config_convert.h"
+#include "remote/client_config.h"
 #include "tools/lab/load/robot_log.h"
 
 namespace psoloc {
@@ -103,7 +103,7 @@ Result<LinkBenchReport> run_link_bench(const std::string& server_address,
   LocalizerConfig config = params.config;
   config.seed = params.seed;
   client::StatusOr<std::unique_ptr<client::Session>> session =
-      (*client)->start_session(params.map_name, to_proto(config), std::move(options));
+      (*client)->start_session(params.map_name, to_client(config), std::move(options));
   if (!session.ok()) {
     return make_error("link: create session on map '" + params.map_name +
                       "': " + session.status().to_string());

@@ -65,13 +65,6 @@ class Client {
   StatusOr<std::unique_ptr<Session>> start_session(const std::string& map_name,
                                                    const SessionConfig& config,
                                                    SessionOptions options = {});
-  // The generated message, for code written before SessionConfig (ros/node/psoloc_link.cc);
-  // new code uses the overloads above. To be removed with the other generated types.
-  StatusOr<v1::SessionInfo> create_session(const std::string& map_name,
-                                           const v1::SessionConfig& config);
-  StatusOr<std::unique_ptr<Session>> start_session(const std::string& map_name,
-                                                   const v1::SessionConfig& config,
-                                                   SessionOptions options = {});
 
  private:
   class Impl;

@@ -249,7 +249,8 @@ TEST_F(QuickPaperBench, ObstacleBaselineIsTheGridsSameCondition) {
   ASSERT_TRUE(report_summary->ok()) << report_summary->error();
   const auto grid = read_csv(*report_dir / "sim_grid.csv");
   const auto obstacles = read_csv(*report_dir / "obstacles.csv");
-  for (const std::string label : {"paper_preset", "default_preset"}) {
+  // The default column runs the default's Algorithm 4 form, labelled room_preset.
+  for (const std::string label : {"paper_preset", "room_preset"}) {
     std::string grid_qe, obstacle_qe;
     for (size_t c = 0; c < grid[0].size(); ++c) {
       if (grid[0][c] == label + ": Q_e mean") {
