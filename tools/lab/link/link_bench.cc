@@ -111,9 +111,10 @@ Result<LinkBenchReport> run_link_bench(const std::string& server_address,
 
   // The robot's loop: one scan per period, whatever the link does; faults and the
   // delay are switched at their times.
-  std::vector<double> sent_at_s;                 // by send index k
-  std::vector<client::OdometryDelta> deltas;     // by k
-  std::map<uint64_t, size_t> index_of_sequence;  // SDK sequence -> k
+  std::vector<double> sent_at_s;                  // by send index k
+  std::vector<client::OdometryDelta> deltas;      // by k
+  std::map<uint64_t, size_t> index_of_sequence;   // SDK sequence -> k
+  std::vector<std::optional<double>> pose_age_s;  // pose_at()'s age after send k
   start = Clock::now();
   bool delayed = false;
   size_t next_fault = 0;
@@ -142,6 +143,8 @@ Result<LinkBenchReport> run_link_bench(const std::string& server_address,
     index_of_sequence[*sequence] = k;
     sent_at_s.push_back(seconds_since(start, Clock::now()));
     deltas.push_back(delta);
+    const std::optional<client::PoseNow> now = (*session)->pose_at();
+    pose_age_s.push_back(now ? std::optional<double>(now->age_s) : std::nullopt);
   }
   const client::Status drained = (*session)->drain(
       std::chrono::milliseconds(static_cast<int64_t>(params.drain_timeout_s * 1000.0)));
@@ -232,6 +235,16 @@ Result<LinkBenchReport> run_link_bench(const std::string& server_address,
       if (answer.at_s < end_s || answer.at_s >= next_start_s || !answer.estimate.has_pose) continue;
       outcome.resumed_localized = answer.estimate.status == client::LocalizationStatus::kLocalized;
       break;
+    }
+    const double window_end_s = end_s + std::max(outcome.recover_s, 0.0);
+    outcome.pose_at_throughout = true;
+    for (size_t k = 0; k < sent_at_s.size(); ++k) {
+      if (sent_at_s[k] < fault.at_s || sent_at_s[k] > window_end_s) continue;
+      if (!pose_age_s[k]) {
+        outcome.pose_at_throughout = false;
+        continue;
+      }
+      outcome.max_pose_age_s = std::max(outcome.max_pose_age_s, *pose_age_s[k]);
     }
     if (before && after && after->k > before->k) {
       client::Pose2 predicted = before->pose;

@@ -66,6 +66,11 @@ struct FaultOutcome {
   // |first verified pose after the fault - (last verified pose before it composed
   // with every odometry delta sent in between)|: small when no motion was lost.
   double odometry_gap_m = -1.0;  // -1: no verified pose on one side
+  // Session::pose_at() sampled at every scan from the fault's start to the next
+  // estimate after it: it kept extrapolating (a pose at every sample) and how old
+  // its verified pose got.
+  bool pose_at_throughout = false;
+  double max_pose_age_s = -1.0;
 };
 
 struct LinkBenchReport {

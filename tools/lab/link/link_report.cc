@@ -25,15 +25,17 @@ std::string latency_row(const std::string& name, const LatencySummary& s) {
 std::string link_fault_table(const LinkBenchReport& report) {
   std::ostringstream out;
   out << "| fault | at [s] | duration [s] | scans sent during it | time to the next estimate "
-         "after it [s] | resumed LOCALIZED | new global search | odometry gap [m] |\n"
-      << "| --- | --- | --- | --- | --- | --- | --- | --- |\n";
+         "after it [s] | resumed LOCALIZED | new global search | odometry gap [m] | pose_at "
+         "throughout | pose_at max age [s] |\n"
+      << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
   for (const FaultOutcome& f : report.faults) {
     out << "| " << to_string(f.fault.kind) << " | " << fixed(f.fault.at_s, 1) << " | "
         << fixed(f.fault.duration_s, 1) << " | " << f.scans_sent << " | "
         << (f.recover_s < 0.0 ? std::string("none") : fixed(f.recover_s, 2)) << " | "
         << (f.resumed_localized ? "yes" : "no") << " | " << (f.global_search_after ? "yes" : "no")
         << " | " << (f.odometry_gap_m < 0.0 ? std::string("n/a") : fixed(f.odometry_gap_m, 3))
-        << " |\n";
+        << " | " << (f.pose_at_throughout ? "yes" : "no") << " | "
+        << (f.max_pose_age_s < 0.0 ? std::string("n/a") : fixed(f.max_pose_age_s, 2)) << " |\n";
   }
   return out.str();
 }
@@ -77,7 +79,10 @@ Status write_link_report(const std::string& dir, const LinkBenchParams& params,
         "lost the session's state). *Odometry gap*: the distance between the first verified "
         "pose after the fault and the last verified pose before it composed with every "
         "odometry delta the robot sent in between; it stays at the tracking error when no "
-        "motion was lost. Latencies of scans sent from "
+        "motion was lost. *pose_at*: Session::pose_at() sampled after every send from the "
+        "fault's start until the next estimate: a pose at every sample (the last verified "
+        "pose extrapolated by odometry), and the largest age of its verified scan. Latencies of "
+        "scans sent from "
      << fixed(kLinkFaultMarginBeforeS, 0) << " s before a fault to "
      << fixed(kLinkFaultMarginAfterS, 0) << " s after it are counted only in the whole run.\n";
   if (!md) return make_error("--out: writing '" + md_path + "' failed");
@@ -86,11 +91,12 @@ Status write_link_report(const std::string& dir, const LinkBenchParams& params,
   std::ofstream csv(csv_path);
   if (!csv) return make_error("--out: cannot write '" + csv_path + "'");
   csv << "kind,at_s,duration_s,scans_sent,recover_s,resumed_localized,global_search_after,"
-         "odometry_gap_m\n";
+         "odometry_gap_m,pose_at_throughout,max_pose_age_s\n";
   for (const FaultOutcome& f : report.faults) {
     csv << to_string(f.fault.kind) << ',' << f.fault.at_s << ',' << f.fault.duration_s << ','
         << f.scans_sent << ',' << f.recover_s << ',' << (f.resumed_localized ? 1 : 0) << ','
-        << (f.global_search_after ? 1 : 0) << ',' << f.odometry_gap_m << '\n';
+        << (f.global_search_after ? 1 : 0) << ',' << f.odometry_gap_m << ','
+        << (f.pose_at_throughout ? 1 : 0) << ',' << f.max_pose_age_s << '\n';
   }
   if (!csv) return make_error("--out: writing '" + csv_path + "' failed");
   return {};

@@ -44,6 +44,9 @@ TEST(LinkBench, SessionSurvivesAStallAndADropOutWithoutLosingMotion) {
     EXPECT_FALSE(fault.global_search_after) << "the server kept the session";
     ASSERT_GE(fault.odometry_gap_m, 0.0);
     EXPECT_LT(fault.odometry_gap_m, 0.15) << "the outage's motion was composed, not lost";
+    EXPECT_TRUE(fault.pose_at_throughout) << "pose_at extrapolated through the fault";
+    EXPECT_GE(fault.max_pose_age_s, fault.fault.duration_s * 0.5)
+        << "no verified pose arrived during the fault, so its age grew";
   }
   EXPECT_GT(report->clean.count, 0u);
   EXPECT_GT(report->impaired.p50_ms, report->clean.p50_ms) << "the delay is on the link";
