@@ -92,6 +92,8 @@ else()
 
   add_executable(psoloc_stream_log examples/stream_log.cc)
   target_link_libraries(psoloc_stream_log PRIVATE psoloc::client psoloc::warnings)
+  add_executable(psoloc_robot_loop examples/robot_loop.cc)
+  target_link_libraries(psoloc_robot_loop PRIVATE psoloc::client psoloc::warnings)
 
   # The standalone build + install + find_package(psoloc) consumer check. It compiles
   # gRPC/protobuf code from scratch, so it is labelled slow.

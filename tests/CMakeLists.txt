@@ -153,7 +153,7 @@ if(PSOLOC_BUILD_NETWORK)
     EXCLUDE client/examples)
   # The SDK's example programs as a user runs them, against a psoloc-server process.
   psoloc_add_tests(client/examples TIER system LIBS psoloc::server psoloc::test_process
-    DEPENDS psoloc psoloc-server psoloc_stream_log)
+    DEPENDS psoloc psoloc-server psoloc_stream_log psoloc_robot_loop)
   psoloc_add_tests(remote TIER integration LIBS psoloc::remote psoloc::server psoloc::cli_run)
   # The user commands run end to end; their libraries (run/, render/) are units.
   psoloc_add_tests(tools/psoloc/commands TIER integration LIBS psoloc::cli psoloc::server)

@@ -1,6 +1,7 @@
 # ctest script (client_install_package): builds client/ standalone, installs it into a
 # temporary prefix, then configures and builds a consumer that only does
-# find_package(psoloc) and links psoloc::client, and runs it.
+# find_package(psoloc) and links psoloc::client, and runs it; the consumer also
+# compiles the robot_loop example against the package and runs its --write-map.
 # Inputs: PSOLOC_CLIENT_SOURCE, PSOLOC_CONSUMER_SOURCE, PSOLOC_WORK_DIR, PSOLOC_GENERATOR.
 cmake_minimum_required(VERSION 3.20)
 
@@ -28,6 +29,12 @@ foreach(f lib/cmake/psoloc/psolocConfig.cmake include/psoloc/client/client.h
   endif()
 endforeach()
 run_step("configure consumer" ${CMAKE_COMMAND} -S ${PSOLOC_CONSUMER_SOURCE} -B ${consumer}
-         -G ${PSOLOC_GENERATOR} -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release)
+         -G ${PSOLOC_GENERATOR} -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release
+         -DPSOLOC_ROBOT_LOOP_SOURCE=${PSOLOC_CLIENT_SOURCE}/examples/robot_loop.cc)
 run_step("build consumer" ${CMAKE_COMMAND} --build ${consumer} -j2)
 run_step("run consumer" ${consumer}/consumer)
+run_step("run robot_loop --write-map" ${consumer}/robot_loop --write-map
+         ${PSOLOC_WORK_DIR}/room.yaml)
+if(NOT EXISTS ${PSOLOC_WORK_DIR}/room.yaml)
+  message(FATAL_ERROR "robot_loop --write-map wrote no ${PSOLOC_WORK_DIR}/room.yaml")
+endif()
