@@ -223,5 +223,17 @@ TEST_F(RobotLoop, SurvivesAServerRestartWithANewSession) {
   EXPECT_GT(max_age_before_new_session, 1.0);
 }
 
+TEST_F(RobotLoop, RefusesANonPositiveDuration) {
+  ChildOptions child;
+  child.argv = {loop_binary(), "--server", address_, "--map", "room", "--seconds", "0"};
+  child.output_file = dir_ / "refused.out";
+  Result<std::unique_ptr<ChildProcess>> process = ChildProcess::spawn(child);
+  ASSERT_TRUE(process.ok()) << process.error();
+  const auto exit = (*process)->wait_for_exit(std::chrono::seconds(30));
+  ASSERT_TRUE(exit.has_value());
+  EXPECT_TRUE(exit->exited && exit->code == 2) << exit->to_string();
+  EXPECT_NE((*process)->output().find("--seconds"), std::string::npos) << (*process)->output();
+}
+
 }  // namespace
 }  // namespace psoloc
