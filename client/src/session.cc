@@ -252,22 +252,32 @@ Status Session::Impl::stream_once(std::unique_lock<std::mutex>& lock,
     lock.unlock();
     v1::LocalizeRequest request;
     if (!named) request.set_session_id(id_);
-    request.set_sequence(item.sequence);
+    const uint64_t sequence = item.sequence;
+    request.set_sequence(sequence);
     request.set_timestamp(item.timestamp_s);
     *request.mutable_scan() = item.scan;
     to_proto(item.odometry, request.mutable_odometry());
+    lock.lock();
+    // In flight before the write: the estimate can arrive on the reader thread before
+    // Write() returns here, and must find its scan to retire (else drain() waits on an
+    // answered scan forever; psoloc_stream_log hung so once in 7 to 25 runs).
+    in_flight_.push_back(std::move(item));
+    lock.unlock();
     const bool written = stream->Write(request);
     lock.lock();
     if (!written) {
-      // Not on the wire: it goes first on the next stream, odometry intact.
-      queue.push_front(std::move(item));
+      // Not on the wire, so never answered: still the newest in flight. It goes first
+      // on the next stream, odometry intact.
+      if (!in_flight_.empty() && in_flight_.back().sequence == sequence) {
+        queue.push_front(std::move(in_flight_.back()));
+        in_flight_.pop_back();
+      }
       break;
     }
     named = true;
     ++stats_.sent;
     ++expected_received_;
     if (from_resend) ++stats_.resent;
-    in_flight_.push_back(std::move(item));
     set_state_locked(SessionState::kConnected, Status::Ok(), changes);
     lock.unlock();
     notify(changes);
