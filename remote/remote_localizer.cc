@@ -44,7 +44,8 @@ LocalizationStatus to_core(client::LocalizationStatus status) {
 PoseCovariance to_core(const client::PoseCovariance& c) {
   PoseCovariance out;
   for (int row = 0; row < 3; ++row) {
-    for (int col = 0; col < 3; ++col) out(row, col) = c[static_cast<size_t>(row * 3 + col)];
+    for (int col = 0; col < 3; ++col)
+      out(row, col) = c[static_cast<size_t>(row) * 3 + static_cast<size_t>(col)];
   }
   return out;
 }
@@ -86,7 +87,7 @@ RemoteLocalizer::RemoteLocalizer(client::Client& client, std::string map_name,
     : client_(client),
       map_name_(std::move(map_name)),
       config_(std::move(config)),
-      options_(std::move(options)) {}
+      options_(options) {}
 
 Result<std::unique_ptr<RemoteLocalizer>> RemoteLocalizer::create(
     client::Client& client, const std::string& map_name, const LocalizerConfig& config,

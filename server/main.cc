@@ -18,7 +18,9 @@
 #include "server/auth/token_auth.h"
 #include "server/psoloc_server.h"
 
-int main(int argc, char** argv) {
+// Only the command-line setup can throw outside the handlers below, and only on a
+// programming error (a duplicate option name): that should terminate loudly.
+int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape)
   psoloc::ServerOptions options;
   std::string token_file;
   std::string log_level = "info";

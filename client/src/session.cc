@@ -287,7 +287,7 @@ Status Session::Impl::stream_once(std::unique_lock<std::mutex>& lock,
   lock.unlock();
   // A failed write means the call is over, so the reader's Read() returns too.
   reader.join();
-  const Status why = from_grpc(stream->Finish());
+  Status why = from_grpc(stream->Finish());
   lock.lock();
   active_context_ = nullptr;
   // Written but unanswered: prepare_locked() decides which of them the server lacks.

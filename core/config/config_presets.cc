@@ -10,11 +10,11 @@ const std::vector<ConfigPreset>& config_presets() {
        default_preset},
       {"paper", "the paper's Table 1: magnitude check, Eq. (2) points, 44 deg FOV, 3.5 m",
        paper_preset},
-      {"room", "the room-scale Algorithm 4 pair (the default before the hypothesis set): "
-               "verifies from two scans, unsafe on repeated structure",
+      {"room",
+       "the room-scale Algorithm 4 pair (the default before the hypothesis set): "
+       "verifies from two scans, unsafe on repeated structure",
        room_preset},
-      {"building", "the default's former name (it was the building-scale preset)",
-       building_preset},
+      {"building", "the default's former name (it was the building-scale preset)", building_preset},
   };
   return presets;
 }

@@ -37,7 +37,8 @@ ConfigRow make_row(std::string key, ConfigType type, const std::string& unit, Co
 
 // `Ref` is a captureless lambda C& -> T& naming the field.
 template <typename Ref>
-ConfigRow number(std::string key, std::string unit, ConfigRange range, std::string doc, Ref ref) {
+ConfigRow number(std::string key, const std::string& unit, ConfigRange range, std::string doc,
+                 Ref ref) {
   ConfigRow row = make_row(std::move(key), ConfigType::kNumber, unit, range, std::move(doc));
   row.get = [ref](const C& c) -> ConfigValue { return ref(const_cast<C&>(c)); };
   row.set = [ref, key = row.key](C& c, const ConfigValue& v) -> Status {
@@ -62,7 +63,8 @@ ConfigRow degrees(std::string key, ConfigRange range_deg, std::string doc, Ref r
 }
 
 template <typename Ref>
-ConfigRow integer(std::string key, std::string unit, ConfigRange range, std::string doc, Ref ref) {
+ConfigRow integer(std::string key, const std::string& unit, ConfigRange range, std::string doc,
+                  Ref ref) {
   ConfigRow row = make_row(std::move(key), ConfigType::kInteger, unit, range, std::move(doc));
   using T = std::remove_reference_t<decltype(ref(std::declval<C&>()))>;
   row.unsigned64 = std::is_same_v<T, uint64_t>;

@@ -61,7 +61,9 @@ Status unknown_key_error(const std::string& path) {
 Status apply_node(const YAML::Node& node, const std::string& prefix, LocalizerConfig& config) {
   for (const auto& entry : node) {
     const std::string key = entry.first.as<std::string>();
-    const std::string path = prefix.empty() ? key : prefix + "." + key;
+    std::string path = prefix;
+    if (!path.empty()) path += '.';
+    path += key;
     if (path == "preset") continue;
     if (entry.second.IsMap()) {
       if (Status s = apply_node(entry.second, path, config); !s.ok()) return s;

@@ -27,7 +27,7 @@ AlmLocalizer::AlmLocalizer(LocalizerConfig config,
                            std::shared_ptr<const NearestWallDistance> distance,
                            std::shared_ptr<const SearchSpace> space,
                            std::unique_ptr<Optimizer> optimizer)
-    : config_(std::move(config)),
+    : config_(config),
       distance_(std::move(distance)),
       space_(std::move(space)),
       optimizer_(std::move(optimizer)),

@@ -62,7 +62,7 @@ GlobalLocalizer::GlobalLocalizer(std::shared_ptr<const PreparedMap> prepared,
                                  LocalizerConfig config, std::unique_ptr<Optimizer> swarm,
                                  std::unique_ptr<Localizer> alm_tracker)
     : prepared_(std::move(prepared)),
-      config_(std::move(config)),
+      config_(config),
       distance_(prepared_->distance.get()),
       space_(prepared_->space.get()),
       swarm_(std::move(swarm)),

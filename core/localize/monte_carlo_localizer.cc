@@ -16,7 +16,7 @@ namespace psoloc {
 MonteCarloLocalizer::MonteCarloLocalizer(LocalizerConfig config,
                                          std::shared_ptr<const NearestWallDistance> distance,
                                          std::shared_ptr<const SearchSpace> space)
-    : config_(std::move(config)),
+    : config_(config),
       distance_(std::move(distance)),
       space_(std::move(space)),
       rng_(config_.seed),

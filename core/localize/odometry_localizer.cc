@@ -10,7 +10,7 @@ namespace psoloc {
 
 OdometryLocalizer::OdometryLocalizer(LocalizerConfig config,
                                      std::shared_ptr<const NearestWallDistance> distance)
-    : config_(std::move(config)),
+    : config_(config),
       distance_(std::move(distance)),
       noise_{config_.mcl.alpha1, config_.mcl.alpha2, config_.mcl.alpha3, config_.mcl.alpha4},
       pose_(config_.initial_pose) {}

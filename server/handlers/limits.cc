@@ -11,8 +11,8 @@ namespace psoloc {
 
 namespace {
 
-grpc::Status exhausted(std::string message) {
-  return {grpc::StatusCode::RESOURCE_EXHAUSTED, std::move(message)};
+grpc::Status exhausted(const std::string& message) {
+  return {grpc::StatusCode::RESOURCE_EXHAUSTED, message};
 }
 
 }  // namespace

@@ -150,7 +150,7 @@ class FakeLocalizer : public Localizer {
 
 inline LocalizerFactory fake_factory(const std::shared_ptr<FakeLog>& log,
                                      const std::shared_ptr<Gate>& gate = nullptr) {
-  return [log, gate](std::shared_ptr<const PreparedMap>,
+  return [log, gate](const std::shared_ptr<const PreparedMap>& /*map*/,
                      const LocalizerConfig&) -> Result<std::unique_ptr<Localizer>> {
     return std::unique_ptr<Localizer>(new FakeLocalizer(log, gate));
   };

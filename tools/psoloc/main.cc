@@ -13,7 +13,9 @@
 #include "tools/psoloc/commands/commands.h"
 #include "tools/psoloc/run/command_error.h"
 
-int main(int argc, char** argv) {
+// Only the command-line setup can throw outside the handlers below, and only on a
+// programming error (a duplicate option name): that should terminate loudly.
+int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape)
   // Library warnings (a map_server key that is ignored, say) go to stderr as
   // "psoloc: warning: ...", never into a command's output on stdout.
   spdlog::set_default_logger(spdlog::stderr_logger_st("psoloc"));

@@ -17,8 +17,6 @@
 namespace psoloc {
 namespace {
 
-using ::psoloc::testing::PoseNear;
-
 struct Fixture {
   Map map = Map(::psoloc::testing::multi_room_building());
   LocalizerConfig config = building_preset();

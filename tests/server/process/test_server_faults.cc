@@ -530,9 +530,8 @@ TEST_F(ServerFault, NetworkCutSdkReconnectsAndTheComposedOdometryArrives) {
   ASSERT_TRUE(proxy.ok()) << proxy.error();
   std::unique_ptr<client::Client> sdk = testing::make_client((*proxy)->address());
   ASSERT_NE(sdk, nullptr);
-  client::StatusOr<std::unique_ptr<client::Session>> started =
-      sdk->start_session("room", client::SessionConfig().optimizer("odometry"),
-                         testing::fast_backoff_options());
+  client::StatusOr<std::unique_ptr<client::Session>> started = sdk->start_session(
+      "room", client::SessionConfig().optimizer("odometry"), testing::fast_backoff_options());
   ASSERT_TRUE(started.ok()) << started.status().to_string();
   client::Session& session = **started;
 

@@ -114,9 +114,8 @@ Result<BenchPreset> preset_by_name(const std::string& name) {
   Result<LocalizerConfig> config = preset_config(config_name);
   if (!config.ok()) return make_error("--preset: " + config.error());
   const std::string label = config_name + "_preset";
-  const std::string title = name == "paper"
-                                ? "psoloc, paper's optimizer + fitness (" + label + ")"
-                                : "psoloc Algorithm 4 (" + label + ")";
+  const std::string title = name == "paper" ? "psoloc, paper's optimizer + fitness (" + label + ")"
+                                            : "psoloc Algorithm 4 (" + label + ")";
   return BenchPreset{name, label, title, *config};
 }
 

@@ -47,31 +47,30 @@ size_t count(const std::string& text, const std::string& what) {
 class RenderCommandTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = new std::filesystem::path(std::filesystem::temp_directory_path() /
-                                     ("psoloc_render_cmd_" + std::to_string(::getpid())));
-    std::filesystem::create_directories(*dir_);
-    run_cli({"simulate", "--out", (*dir_ / "robot.log").string(), "--map-out",
-             (*dir_ / "room.yaml").string(), "--pcl", "1", "--seed", "3", "--steps-between",
+    dir = new std::filesystem::path(std::filesystem::temp_directory_path() /
+                                    ("psoloc_render_cmd_" + std::to_string(::getpid())));
+    std::filesystem::create_directories(*dir);
+    run_cli({"simulate", "--out", (*dir / "robot.log").string(), "--map-out",
+             (*dir / "room.yaml").string(), "--pcl", "1", "--seed", "3", "--steps-between",
              "3"});  // 25 scans: the default verifies after several (7 give none)
-    run_cli({"localize", "--map", (*dir_ / "room.yaml").string(), "--log",
-             (*dir_ / "robot.log").string(), "--out", (*dir_ / "traj.tum").string(), "--report",
-             (*dir_ / "scans.csv").string()});
+    run_cli({"localize", "--map", (*dir / "room.yaml").string(), "--log",
+             (*dir / "robot.log").string(), "--out", (*dir / "traj.tum").string(), "--report",
+             (*dir / "scans.csv").string()});
   }
   static void TearDownTestSuite() {
     std::error_code ec;
-    std::filesystem::remove_all(*dir_, ec);
-    delete dir_;
+    std::filesystem::remove_all(*dir, ec);
+    delete dir;
   }
-  static std::filesystem::path* dir_;
+  static std::filesystem::path* dir;
 };
 
-std::filesystem::path* RenderCommandTest::dir_ = nullptr;
+std::filesystem::path* RenderCommandTest::dir = nullptr;
 
 TEST_F(RenderCommandTest, ReportRunShowsPathsPosesFootprintsAndLegend) {
-  const std::string out = (*dir_ / "run.svg").string();
-  run_cli({"render", "--map", (*dir_ / "room.yaml").string(), "--log",
-           (*dir_ / "robot.log").string(), "--report", (*dir_ / "scans.csv").string(), "--scans",
-           "0,3", "--out", out});
+  const std::string out = (*dir / "run.svg").string();
+  run_cli({"render", "--map", (*dir / "room.yaml").string(), "--log", (*dir / "robot.log").string(),
+           "--report", (*dir / "scans.csv").string(), "--scans", "0,3", "--out", out});
   const std::string svg = read_text(out);
   ASSERT_FALSE(svg.empty());
   for (const char* legend : {">true path (TRUEPOS)</text>", ">estimated path</text>",
@@ -90,10 +89,10 @@ TEST_F(RenderCommandTest, ReportRunShowsPathsPosesFootprintsAndLegend) {
 }
 
 TEST_F(RenderCommandTest, TrajectoryAndStrideWork) {
-  const std::string out = (*dir_ / "traj.svg").string();
-  run_cli({"render", "--map", (*dir_ / "room.yaml").string(), "--log",
-           (*dir_ / "robot.log").string(), "--traj", (*dir_ / "traj.tum").string(), "--stride", "2",
-           "--robot-radius", "0.3", "--out", out});
+  const std::string out = (*dir / "traj.svg").string();
+  run_cli({"render", "--map", (*dir / "room.yaml").string(), "--log", (*dir / "robot.log").string(),
+           "--traj", (*dir / "traj.tum").string(), "--stride", "2", "--robot-radius", "0.3",
+           "--out", out});
   const std::string svg = read_text(out);
   EXPECT_NE(svg.find(">estimated path</text>"), std::string::npos);
   EXPECT_NE(svg.find("footprint radius 0.30 m"), std::string::npos);
@@ -103,10 +102,10 @@ TEST_F(RenderCommandTest, TrajectoryAndStrideWork) {
 }
 
 TEST_F(RenderCommandTest, RefusesAScanBeyondTheLog) {
-  EXPECT_THROW(run_cli({"render", "--map", (*dir_ / "room.yaml").string(), "--log",
-                        (*dir_ / "robot.log").string(), "--scans", "99", "--out",
-                        (*dir_ / "x.svg").string()}),
-               CommandError);
+  EXPECT_THROW(
+      run_cli({"render", "--map", (*dir / "room.yaml").string(), "--log",
+               (*dir / "robot.log").string(), "--scans", "99", "--out", (*dir / "x.svg").string()}),
+      CommandError);
 }
 
 }  // namespace

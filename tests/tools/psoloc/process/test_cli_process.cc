@@ -140,7 +140,7 @@ TEST_F(CliProcess, TlsFilesWithoutPemAreOneLineNamingTheFile) {
 TEST_F(CliProcess, EmptyOrNonCarmenLogIsAnErrorNamingTheFile) {
   simulate();
   const fs::path empty = dir_ / "empty.log";
-  std::ofstream{empty};
+  std::ofstream(empty).close();  // an empty file
   const Ran ran = run({psoloc_binary(), "localize", "--map", (dir_ / "room.yaml").string(), "--log",
                        empty.string()},
                       dir_ / "empty.out");
