@@ -27,8 +27,11 @@ Status check_row(const ConfigRow& row, const LocalizerConfig& config) {
   double v = 0.0;
   if (const double* d = std::get_if<double>(&value)) {
     v = *d;
-    if (!std::isfinite(v))
-      return make_error(row.key + " is " + format_number(v) + ", must be finite");
+    // Finite in the display unit too: a value that overflows on the way to degrees
+    // would be written as inf to YAML and the wire and refused when read back.
+    const double shown = to_display(row, v);
+    if (!std::isfinite(v) || !std::isfinite(shown))
+      return make_error(row.key + " is " + format_number(shown) + ", must be finite");
   } else if (const int64_t* i = std::get_if<int64_t>(&value)) {
     v = static_cast<double>(*i);
   } else if (const uint64_t* u = std::get_if<uint64_t>(&value)) {

@@ -57,6 +57,14 @@ TEST(ConfigValidation, MessagesUseTheDisplayUnit) {
   EXPECT_EQ(validate(c).error(), "optimizer.pso.population is 1, must be in [2, 100000]");
 }
 
+// Found by fuzz_proto_session_config: 1e307 rad is finite, but in degrees it is
+// inf, which YAML and the wire would carry and then refuse when read back.
+TEST(ConfigValidation, AValueThatOverflowsInItsDisplayUnitIsRefused) {
+  LocalizerConfig c = default_preset();
+  c.initial_pose.theta = 1e307;
+  EXPECT_EQ(validate(c).error(), "initial_pose.theta_deg is inf, must be finite");
+}
+
 TEST(ConfigValidation, CrossFieldRules) {
   const auto error = [](auto mutate) {
     LocalizerConfig c = default_preset();
