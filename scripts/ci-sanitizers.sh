@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # CI sanitizer stages (clang):
 #   asan  ASan + UBSan (+ LeakSanitizer): builds everything and runs the whole ctest
-#         suite but client_install_package: that test configures and builds the
+#         suite but the soak (its verdict is RSS staying flat, which ASan's quarantine
+#         distorts; LeakSanitizer checks every other test, and the Release suite runs
+#         the soak) and client_install_package: that test configures and builds the
 #         client standalone in Release (no sanitizer reaches it) and took 400 s of
 #         the 485 s Release suite on 2 cores; the Release suite runs it. The same
 #         build directory also gets the libFuzzer targets (PSOLOC_BUILD_FUZZERS=ON),
@@ -40,7 +42,8 @@ run_asan() {
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1 \
   LSAN_OPTIONS="suppressions=$root/tests/lsan.supp:print_suppressions=0" \
   UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-    ctest --test-dir "$build" --output-on-failure -j"$jobs" --timeout 900 -E '^client_install_package$'
+    ctest --test-dir "$build" --output-on-failure -j"$jobs" --timeout 900 -E '^client_install_package$' \
+      -LE soak
 }
 
 # The server's concurrency tests whose threads and synchronization are psoloc's:
