@@ -180,4 +180,17 @@ std::optional<uint64_t> ChildProcess::rss_kib() const {
   return std::nullopt;
 }
 
+Ran run_to_exit(const std::vector<std::string>& argv, const std::filesystem::path& output_file,
+                std::chrono::milliseconds timeout) {
+  ChildOptions child;
+  child.argv = argv;
+  child.output_file = output_file;
+  Result<std::unique_ptr<ChildProcess>> process = ChildProcess::spawn(child);
+  if (!process.ok()) return {{}, process.error()};
+  std::optional<ExitStatus> exit = (*process)->wait_for_exit(timeout);
+  Ran ran{exit.value_or(ExitStatus{}), (*process)->output()};
+  if (!exit) ran.output += "\n[still running at the timeout]";
+  return ran;
+}
+
 }  // namespace psoloc::testing

@@ -83,4 +83,16 @@ class ChildProcess {
 // The first line of `text` containing `needle`, without its newline.
 std::optional<std::string> find_line(const std::string& text, const std::string& needle);
 
+// A program run to its end: how it exited and what it wrote.
+struct Ran {
+  ExitStatus exit;
+  std::string output;  // stdout and stderr
+};
+
+// Runs argv to its end (at most `timeout`), writing its output to `output_file`.
+Ran run_to_exit(const std::vector<std::string>& argv, const std::filesystem::path& output_file,
+                std::chrono::milliseconds timeout = std::chrono::seconds(120));
+
+inline bool succeeded(const Ran& ran) { return ran.exit.exited && ran.exit.code == 0; }
+
 }  // namespace psoloc::testing

@@ -20,24 +20,12 @@ namespace psoloc {
 namespace {
 
 namespace fs = std::filesystem;
-using testing::ChildOptions;
-using testing::ChildProcess;
+using testing::Ran;
 using testing::ServerProcess;
-
-struct Ran {
-  bool succeeded = false;
-  std::string output;
-};
+using testing::succeeded;
 
 Ran run(const std::vector<std::string>& argv, const fs::path& output) {
-  ChildOptions child;
-  child.argv = argv;
-  child.output_file = output;
-  Result<std::unique_ptr<ChildProcess>> process = ChildProcess::spawn(child);
-  if (!process.ok()) return {false, process.error()};
-  const std::optional<testing::ExitStatus> exit =
-      (*process)->wait_for_exit(std::chrono::seconds(180));
-  return {exit && exit->exited && exit->code == 0, (*process)->output()};
+  return testing::run_to_exit(argv, output, std::chrono::seconds(180));
 }
 
 struct LogShape {
@@ -72,14 +60,14 @@ class StreamLog : public ::testing::Test {
                          (dir_ / "robot.log").string(), "--map-out", (dir_ / "room.yaml").string(),
                          "--lasers", "pepper", "--seed", "5"},
                         dir_ / "simulate.out");
-    ASSERT_TRUE(sim.succeeded) << sim.output;
+    ASSERT_TRUE(succeeded(sim)) << sim.output;
     Result<std::unique_ptr<ServerProcess>> server = ServerProcess::start({}, dir_ / "server.log");
     ASSERT_TRUE(server.ok()) << server.error();
     server_ = std::move(server).value();
     const Ran put = run({testing::built_binary("bin/psoloc").string(), "map", "put", "--server",
                          server_->address(), "room", (dir_ / "room.yaml").string()},
                         dir_ / "put.out");
-    ASSERT_TRUE(put.succeeded) << put.output;
+    ASSERT_TRUE(succeeded(put)) << put.output;
   }
   void TearDown() override { fs::remove_all(dir_); }
 
@@ -99,7 +87,7 @@ TEST_F(StreamLog, SendsOneScanPerTimestampWithAllItsLasers) {
   ASSERT_GT(shape.scan_timestamps.size(), 2u);
   ASSERT_EQ(shape.laser_lines, 3 * shape.scan_timestamps.size()) << "Pepper has three lasers";
   const Ran ran = stream("0");
-  ASSERT_TRUE(ran.succeeded) << ran.output;
+  ASSERT_TRUE(succeeded(ran)) << ran.output;
   EXPECT_NE(ran.output.find("read " + std::to_string(shape.scan_timestamps.size()) + " scans"),
             std::string::npos)
       << ran.output;
@@ -135,14 +123,14 @@ TEST_F(StreamLog, PacesAtTheLogsRate) {
   const Ran ran = stream("4");
   const double elapsed =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  ASSERT_TRUE(ran.succeeded) << ran.output;
+  ASSERT_TRUE(succeeded(ran)) << ran.output;
   // A lower bound only: sleeping until each scan's time can be late, never early.
   EXPECT_GE(elapsed, log_seconds / rate) << "log " << log_seconds << " s at x" << rate;
 }
 
 TEST_F(StreamLog, RefusesANegativeRate) {
   const Ran ran = stream("-1");
-  EXPECT_FALSE(ran.succeeded);
+  EXPECT_FALSE(succeeded(ran));
   EXPECT_NE(ran.output.find("--rate"), std::string::npos) << ran.output;
 }
 

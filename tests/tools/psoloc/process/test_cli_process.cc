@@ -29,26 +29,13 @@ using testing::ServerProcess;
 
 std::string psoloc_binary() { return testing::built_binary("bin/psoloc").string(); }
 
-struct Ran {
-  ExitStatus exit;
-  std::string output;  // stdout and stderr
-};
+using testing::Ran;
+using testing::succeeded;
 
-// Runs argv to its end (at most `timeout`).
 Ran run(const std::vector<std::string>& argv, const fs::path& output,
         std::chrono::seconds timeout = std::chrono::seconds(120)) {
-  ChildOptions child;
-  child.argv = argv;
-  child.output_file = output;
-  Result<std::unique_ptr<ChildProcess>> process = ChildProcess::spawn(child);
-  if (!process.ok()) return {{}, process.error()};
-  std::optional<ExitStatus> exit = (*process)->wait_for_exit(timeout);
-  Ran ran{exit.value_or(ExitStatus{}), (*process)->output()};
-  if (!exit) ran.output += "\n[still running at the timeout]";
-  return ran;
+  return testing::run_to_exit(argv, output, timeout);
 }
-
-bool succeeded(const Ran& ran) { return ran.exit.exited && ran.exit.code == 0; }
 
 class CliProcess : public ::testing::Test {
  protected:
