@@ -7,11 +7,12 @@
 #   PSOLOC_BUILD_DIR=DIR build somewhere else than ./build
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-if [[ "${PSOLOC_SKIP_DEPS:-0}" != "1" ]]; then "$root/scripts/install-deps.sh"; fi
-# Only the two programs the demo runs: the tests and benchmarks (most of the build)
-# are scripts/test.sh's job. The configuration is unchanged, so a later
-# scripts/test.sh in the same build directory builds the rest.
-PSOLOC_BUILD_TARGETS="psoloc psoloc-server" "$root/scripts/build.sh"
+# Only the packages and the two programs the demo runs: the tests, benchmarks and
+# the ROS bridge (most of the install and the build) are scripts/test.sh's job. A
+# later scripts/test.sh in the same build directory installs and builds the rest.
+if [[ "${PSOLOC_SKIP_DEPS:-0}" != "1" ]]; then "$root/scripts/install-deps.sh" --demo; fi
+PSOLOC_BUILD_TARGETS="psoloc psoloc-server" "$root/scripts/build.sh" \
+  -DPSOLOC_BUILD_TESTS=OFF -DPSOLOC_BUILD_BENCHMARKS=OFF
 build=${PSOLOC_BUILD_DIR:-$root/build}
 psoloc="$build/bin/psoloc"
 server_bin="$build/bin/psoloc-server"

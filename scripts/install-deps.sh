@@ -1,9 +1,13 @@
 #!/usr/bin/env bash
-# Installs every Debian package psoloc needs to build, test, fuzz and benchmark.
-# Used by the README, .ci/run and docker/Dockerfile; keep the three in step.
+# Installs the Debian packages psoloc needs. Used by the README, .ci/run and
+# docker/Dockerfile; keep the three in step.
+#   (no argument)  everything: build, test, fuzz, benchmark, the ROS bridge
+#   --demo         only what scripts/demo.sh builds and runs (psoloc, psoloc-server)
+#   --print [--demo]  list the packages instead of installing them
 set -euo pipefail
 
-packages=(
+# What psoloc and psoloc-server need to build and run.
+demo_packages=(
   # toolchain
   build-essential cmake ninja-build pkg-config git xz-utils ca-certificates
   # core: linear algebra and logging
@@ -16,6 +20,9 @@ packages=(
   libgrpc++-dev libprotobuf-dev protobuf-compiler protobuf-compiler-grpc
   # the HTTP port's TLS (Boost.Asio ssl over OpenSSL)
   libssl-dev
+)
+# The rest of the development set: tests, benchmarks, the ROS bridge, the checks.
+dev_packages=(
   # tests and benchmarks; the HTTP port's tests: a WebSocket client, the Prometheus
   # text parser, and a real browser (headless)
   libgtest-dev libgmock-dev libbenchmark-dev openssl
@@ -33,7 +40,16 @@ packages=(
   clang libclang-rt-14-dev clang-format clang-tidy
 )
 
-if [[ "${1:-}" == "--print" ]]; then
+print=0
+packages=("${demo_packages[@]}" "${dev_packages[@]}")
+for arg in "$@"; do
+  case "$arg" in
+    --print) print=1 ;;
+    --demo) packages=("${demo_packages[@]}") ;;
+    *) echo "install-deps.sh: unknown argument '$arg' (expected --demo or --print)" >&2; exit 2 ;;
+  esac
+done
+if ((print)); then
   printf '%s\n' "${packages[@]}"
   exit 0
 fi
