@@ -47,6 +47,15 @@ echo "== upload the map and localize the robot through a session"
 "$psoloc" localize --server "$address" --map workspace --log "$work/robot.log" \
   --out "$work/trajectory.tum" --report "$work/report.csv" --per-scan
 
+# The demo's verdict, from the report's own columns: the robot must be localized,
+# and no LOCALIZED pose may be off (the integrity bench's simulation limits).
+awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) col[$i] = i; next }
+  { scans++ }
+  $col["status"] == "LOCALIZED" { verified++
+    if ($col["err_m"] > 0.15 || ($col["err_theta_deg"] > 15 || $col["err_theta_deg"] < -15)) wrong++ }
+  END { printf "demo: %d of %d scans LOCALIZED, %d of them wrong (> 15 cm or > 15 deg)\n", verified, scans, wrong
+        exit (verified > 0 && wrong == 0) ? 0 : 1 }' "$work/report.csv"
+
 echo "== stop the server"
 kill -TERM "$server_pid"
 wait "$server_pid"

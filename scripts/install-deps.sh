@@ -14,8 +14,8 @@ demo_packages=(
   libeigen3-dev libspdlog-dev libfmt-dev
   # core io: YAML maps and configs, PNG grids, compressed (.gz/.xz) logs
   libyaml-cpp-dev libpng-dev libboost-dev libboost-iostreams-dev zlib1g-dev liblzma-dev
-  # command line tool; librsvg + cairo rasterize its SVG figures (psoloc render --png)
-  libcli11-dev librsvg2-dev libcairo2-dev
+  # command line tool
+  libcli11-dev
   # network: gRPC + Protobuf (server, client SDK)
   libgrpc++-dev libprotobuf-dev protobuf-compiler protobuf-compiler-grpc
   # the HTTP port's TLS (Boost.Asio ssl over OpenSSL)
@@ -23,6 +23,9 @@ demo_packages=(
 )
 # The rest of the development set: tests, benchmarks, the ROS bridge, the checks.
 dev_packages=(
+  # librsvg + cairo rasterize the SVG figures (psoloc render --png; about 100 packages,
+  # so not in the demo's set: CMake finds them when a later configure runs)
+  librsvg2-dev libcairo2-dev
   # tests and benchmarks; the HTTP port's tests: a WebSocket client, the Prometheus
   # text parser, and a real browser (headless)
   libgtest-dev libgmock-dev libbenchmark-dev openssl
