@@ -185,7 +185,9 @@ void add_localize_command(CLI::App& app) {
       ->required()
       ->check(CLI::ExistingFile);
   command->add_option("--out", options->out_path, "Write the trajectory as TUM");
-  command->add_option("--report", options->report_path, "Write one CSV row per scan");
+  command->add_option(
+      "--report", options->report_path,
+      "Write one CSV row per scan, and its hypotheses beside it (R.csv -> R.hypotheses.csv)");
   command->add_flag("--all", options->all, "Also write UNVERIFIED poses to --out");
   command->add_flag("--per-scan", options->per_scan, "Print one line per scan");
   command->add_option("--max-scans", options->max_scans, "Only the first N scans")

@@ -1,7 +1,8 @@
 // `psoloc render`: a run on its map as an SVG figure (tools/psoloc/render/scene.h):
 // the true path when the log has TRUEPOS, the estimated path from --report (verified
 // poses solid, unverified hollow) or --traj, footprints of the robot's radius at
-// --scans or every --stride scans, those scans' endpoints and covariance ellipses,
+// --scans or every --stride scans, those scans' endpoints, covariance ellipses and
+// hypotheses (from the report's companion R.hypotheses.csv, hollow, sized by share),
 // metric axes, a scale bar and a legend. With --swarm, a fresh run's final
 // particles on one scan. --png rasterizes the same SVG (librsvg + cairo).
 
@@ -19,6 +20,7 @@
 #include "core/eval/localization_metrics.h"
 #include "core/eval/trajectory_eval.h"
 #include "core/io/carmen_log.h"
+#include "core/io/hypotheses_csv.h"
 #include "core/io/map_file.h"
 #include "core/localize/make_localizer.h"
 #include "core/scan/beam_selection.h"
@@ -60,6 +62,21 @@ struct Estimate {
   std::string status = "LOCALIZED";
   int hypotheses = 0;
   std::optional<Eigen::Vector3d> sigma{};
+  double cov_xy = 0.0;  // m^2
+};
+
+// Hypothesis markers in three bins of evidence share: size and colour both say
+// how much of the evidence a candidate holds.
+struct ShareBin {
+  double min_share;
+  double size_px;
+  const char* color;
+  const char* legend;
+};
+const ShareBin kShareBins[] = {
+    {0.5, 15.0, kHypothesisColor, "hypothesis, share >= 50 %"},
+    {0.1, 11.0, kHypothesisColor, "hypothesis, share 10-50 %"},
+    {0.0, 8.0, "#888888", "hypothesis, share < 10 %"},
 };
 
 // Where a path is broken: a step much longer than the run's typical one is a
@@ -101,13 +118,20 @@ void run_render(const RenderOptions& options) {
   // Estimates by scan index: a report carries status and covariance; a TUM file
   // holds verified poses only, matched to the log's scans by timestamp.
   std::map<size_t, Estimate> estimates;
+  std::map<size_t, std::vector<HypothesisRow>> hypotheses;  // by scan, from the report's companion
   if (!options.report_path.empty()) {
     Result<std::vector<ReportRow>> rows = read_report_rows(options.report_path);
     if (!rows.ok()) throw CommandError(rows.error());
     for (const ReportRow& row : *rows) {
       if (!row.has_pose) continue;
-      estimates[row.scan] = {row.pose, row.status == "LOCALIZED", row.status, row.hypotheses,
-                             row.sigma};
+      estimates[row.scan] = {
+          row.pose, row.status == "LOCALIZED", row.status, row.hypotheses, row.sigma, row.cov_xy};
+    }
+    const std::filesystem::path hypotheses_path = hypotheses_csv_path(options.report_path);
+    if (std::filesystem::exists(hypotheses_path)) {
+      Result<std::vector<HypothesisRow>> read = read_hypotheses_csv(hypotheses_path);
+      if (!read.ok()) throw CommandError(read.error());
+      for (HypothesisRow& h : *read) hypotheses[h.scan].push_back(h);
     }
   } else if (!options.traj_path.empty()) {
     Result<Trajectory> trajectory = read_tum_trajectory(options.traj_path);
@@ -189,6 +213,13 @@ void run_render(const RenderOptions& options) {
   if (estimate_path.points.size() >= 2) scene.paths.push_back(estimate_path);
   scene.markers = {verified, unverified};
 
+  // The hypotheses of the chosen scans: hollow, with a heading tick, sized by share.
+  std::vector<SceneMarkers> hypothesis_markers;
+  for (const ShareBin& bin : kShareBins) {
+    SceneMarkers m{{}, MarkerShape::kCircle, bin.size_px, bin.color, false, 0.0, bin.legend};
+    m.css_class = "hypotheses";
+    hypothesis_markers.push_back(m);
+  }
   const LocalizerConfig config = resolve_config(options.config);
   for (const size_t s : chosen) {
     const LogScan* scan = log && s < log->scans.size() ? &log->scans[s] : nullptr;
@@ -203,12 +234,35 @@ void run_render(const RenderOptions& options) {
       scene.robots.push_back(
           {e->second.pose, kEstimateColor, label, "estimated footprint", kEstimateDash});
       if (const std::optional<Eigen::Vector3d>& sigma = e->second.sigma) {
-        scene.ellipses.push_back({e->second.pose.translation(), kEllipse95 * sigma->x(),
-                                  kEllipse95 * sigma->y(), 0.0, kHypothesisColor,
-                                  "95 % position ellipse (sigma_x, sigma_y)"});
+        Eigen::Matrix2d covariance;
+        covariance << sigma->x() * sigma->x(), e->second.cov_xy, e->second.cov_xy,
+            sigma->y() * sigma->y();
+        SceneEllipse ellipse =
+            position_ellipse(e->second.pose.translation(), covariance, kEllipse95);
+        ellipse.color = kEstimateColor;
+        ellipse.legend = "95 % position ellipse of the estimate";
+        scene.ellipses.push_back(ellipse);
       }
     } else if (scan && scan->true_pose) {
       scene.robots.back().label = "scan " + std::to_string(s);
+    }
+    if (const auto h = hypotheses.find(s); h != hypotheses.end()) {
+      for (const HypothesisRow& row : h->second) {
+        if (row.covariance) {
+          SceneEllipse ellipse = position_ellipse(
+              row.pose.translation(), row.covariance->topLeftCorner<2, 2>(), kEllipse95);
+          ellipse.color = kHypothesisColor;
+          ellipse.dash = "4 2";
+          ellipse.legend = "95 % position ellipse of a hypothesis";
+          scene.ellipses.push_back(ellipse);
+        }
+        for (size_t b = 0; b < std::size(kShareBins); ++b) {
+          if (row.share < kShareBins[b].min_share && b + 1 < std::size(kShareBins)) continue;
+          hypothesis_markers[b].points.push_back(row.pose.translation());
+          hypothesis_markers[b].headings_rad.push_back(row.pose.theta);
+          break;
+        }
+      }
     }
     if (scan && with_points.count(s) > 0) {
       const std::optional<Pose2> placed =
@@ -222,6 +276,8 @@ void run_render(const RenderOptions& options) {
       }
     }
   }
+
+  scene.markers.insert(scene.markers.end(), hypothesis_markers.begin(), hypothesis_markers.end());
 
   if (options.swarm) {
     const size_t s = chosen.empty() ? 0 : *chosen.begin();
@@ -283,7 +339,8 @@ void add_render_command(CLI::App& app) {
       ->check(CLI::ExistingFile);
   command
       ->add_option("--report", options->report_path,
-                   "Estimated path from a run report CSV (status, covariance)")
+                   "Estimated path from a run report CSV (status, covariance); the "
+                   "hypotheses of the chosen scans from R.hypotheses.csv beside it")
       ->check(CLI::ExistingFile);
   command
       ->add_option("--scans", options->scans,

@@ -110,6 +110,7 @@ Result<std::vector<ReportRow>> read_report_rows(const std::filesystem::path& pat
   const int c_sx = column("sigma_x");
   const int c_sy = column("sigma_y");
   const int c_st = column("sigma_theta");
+  const int c_cxy = column("cov_xy");
   if (c_scan < 0 || c_status < 0 || c_has < 0 || c_x < 0 || c_y < 0 || c_theta < 0) {
     return make_error(path.string() +
                       ": header needs scan, status, has_pose, x, y and theta columns "
@@ -142,6 +143,9 @@ Result<std::vector<ReportRow>> read_report_rows(const std::filesystem::path& pat
           !cell(c_sy).empty() && !cell(c_st).empty()) {
         row.sigma =
             Eigen::Vector3d(std::stod(cell(c_sx)), std::stod(cell(c_sy)), std::stod(cell(c_st)));
+        if (c_cxy >= 0 && c_cxy < static_cast<int>(f.size()) && !cell(c_cxy).empty()) {
+          row.cov_xy = std::stod(cell(c_cxy));
+        }
       }
       rows.push_back(std::move(row));
     } catch (const std::exception&) {

@@ -10,6 +10,8 @@
 #include <iterator>
 #include <optional>
 
+#include <Eigen/Eigenvalues>
+
 #include "core/io/png_image.h"
 #include "tools/psoloc/render/axes.h"
 #include "tools/psoloc/render/svg_canvas.h"
@@ -91,13 +93,23 @@ void draw_path(SvgCanvas& canvas, const ScenePath& path) {
 }
 
 void draw_markers(SvgCanvas& canvas, const SceneMarkers& markers) {
+  const bool with_headings = markers.headings_rad.size() == markers.points.size();
+  if (!markers.css_class.empty()) canvas.group_begin(markers.css_class);
   std::optional<Eigen::Vector2d> last;
-  for (const Eigen::Vector2d& p : markers.points) {
+  for (size_t i = 0; i < markers.points.size(); ++i) {
+    const Eigen::Vector2d& p = markers.points[i];
     const Eigen::Vector2d at = canvas.to_px(p);
     if (last && (at - *last).norm() < markers.min_spacing_px) continue;
     canvas.marker(p, markers.shape, markers.size_px, markers.color, markers.filled);
+    if (with_headings) {
+      const double heading = markers.headings_rad[i];
+      const Eigen::Vector2d tip = p + markers.size_px / canvas.pixels_per_m() *
+                                          Eigen::Vector2d(std::cos(heading), std::sin(heading));
+      canvas.line(p, tip, markers.color, std::max(1.0, markers.size_px / 5.0));
+    }
     last = at;
   }
+  if (!markers.css_class.empty()) canvas.group_end();
 }
 
 }  // namespace
@@ -142,7 +154,7 @@ Result<std::string> render_scene_svg(const Scene& scene) {
     if (!r.legend.empty()) legend.push_back({r.legend, LegendSymbol::kFootprint, r.color, r.dash});
   }
   for (const SceneEllipse& e : scene.ellipses) {
-    if (!e.legend.empty()) legend.push_back({e.legend, LegendSymbol::kEllipse, e.color});
+    if (!e.legend.empty()) legend.push_back({e.legend, LegendSymbol::kEllipse, e.color, e.dash});
   }
   if (!scene.scan_points.empty()) {
     legend.push_back(
@@ -188,7 +200,7 @@ Result<std::string> render_scene_svg(const Scene& scene) {
   }
   for (const ScenePath& p : scene.paths) draw_path(canvas, p);
   for (const SceneEllipse& e : scene.ellipses) {
-    canvas.ellipse(e.center, e.a_m, e.b_m, e.angle_rad, e.color, 1.2);
+    canvas.ellipse(e.center, e.a_m, e.b_m, e.angle_rad, e.color, 1.2, e.dash);
   }
   for (const RobotMarker& robot : scene.robots) draw_robot(canvas, robot, scene.robot_radius_m);
   for (const SceneMarkers& m : scene.markers) draw_markers(canvas, m);
@@ -211,6 +223,19 @@ Result<std::string> render_scene_svg(const Scene& scene) {
     canvas.text_px(side_x, side_y, note, kLegendFontPx, kOkabeBlack);
   }
   return canvas.str();
+}
+
+SceneEllipse position_ellipse(const Eigen::Vector2d& center, const Eigen::Matrix2d& covariance,
+                              double sigmas) {
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> solver(covariance);
+  const Eigen::Vector2d values = solver.eigenvalues().cwiseMax(0.0);  // ascending
+  const Eigen::Vector2d major = solver.eigenvectors().col(1);
+  SceneEllipse e;
+  e.center = center;
+  e.a_m = sigmas * std::sqrt(values(1));
+  e.b_m = sigmas * std::sqrt(values(0));
+  e.angle_rad = std::atan2(major.y(), major.x());
+  return e;
 }
 
 Result<std::vector<uint8_t>> occupancy_grid_png(const OccupancyGrid& grid, int cell_px) {

@@ -50,6 +50,10 @@ struct SceneMarkers {
   bool filled = true;
   double min_spacing_px = 0.0;
   std::string legend{};
+  std::string css_class{};  // when set, the markers are a <g class="..."> (tests find them)
+  // When as long as points: a heading tick of size_px from each marker (a
+  // hypothesis' theta).
+  std::vector<double> headings_rad{};
 };
 
 // An ellipse with semi-axes a_m (along angle_rad) and b_m.
@@ -60,7 +64,13 @@ struct SceneEllipse {
   double angle_rad = 0.0;
   std::string color = kEstimateColor;
   std::string legend{};
+  std::string dash{};
 };
+
+// The ellipse of `sigmas` standard deviations of a 2-D position covariance (m^2):
+// semi-axes along its eigenvectors.
+SceneEllipse position_ellipse(const Eigen::Vector2d& center, const Eigen::Matrix2d& covariance,
+                              double sigmas);
 
 struct Scene {
   Map map = WallMap{};

@@ -7,6 +7,7 @@
 
 #include "core/eval/localization_metrics.h"
 #include "core/eval/trajectory_eval.h"
+#include "core/io/hypotheses_csv.h"
 
 namespace psoloc {
 
@@ -102,7 +103,7 @@ Status write_run_outputs(const LogRun& run, const RunOutputs& outputs) {
                     [](const ScanOutcome& o) { return o.true_pose.has_value(); });
     std::fprintf(f,
                  "scan,timestamp,status,has_pose,x,y,theta,fitness,repeats,evaluations,"
-                 "compute_ms,from_anchor,hypotheses,sigma_x,sigma_y,sigma_theta");
+                 "compute_ms,from_anchor,hypotheses,sigma_x,sigma_y,sigma_theta,cov_xy");
     if (with_truth) std::fprintf(f, ",true_x,true_y,true_theta,err_x,err_y,err_theta_deg,err_m");
     std::fprintf(f, "\n");
     for (const ScanOutcome& o : run.outcomes) {
@@ -113,9 +114,10 @@ Status write_run_outputs(const LogRun& run, const RunOutputs& outputs) {
                    static_cast<long long>(r.evaluations), r.compute_ms, o.pose_from_anchor ? 1 : 0);
       std::fprintf(f, ",%zu", r.hypotheses.size());
       if (const std::optional<Eigen::Vector3d> sigma = sigmas(r)) {
-        std::fprintf(f, ",%.6f,%.6f,%.6f", sigma->x(), sigma->y(), sigma->z());
+        std::fprintf(f, ",%.6f,%.6f,%.6f,%.9g", sigma->x(), sigma->y(), sigma->z(),
+                     (*r.covariance)(0, 1));
       } else {
-        std::fprintf(f, ",,,");
+        std::fprintf(f, ",,,,");
       }
       if (with_truth) {
         if (o.true_pose) {
@@ -135,6 +137,15 @@ Status write_run_outputs(const LogRun& run, const RunOutputs& outputs) {
       std::fprintf(f, "\n");
     }
     if (std::fclose(f) != 0) return make_error(outputs.report_path->string() + ": write failed");
+    // The hypotheses beside it, so a figure can draw every candidate (render --report).
+    const std::filesystem::path hypotheses_path = hypotheses_csv_path(*outputs.report_path);
+    std::FILE* h = std::fopen(hypotheses_path.c_str(), "w");
+    if (h == nullptr) return make_error(hypotheses_path.string() + ": cannot write");
+    write_hypotheses_header(h);
+    for (const ScanOutcome& o : run.outcomes) {
+      write_hypotheses_rows(h, o.scan_index, o.result.hypotheses);
+    }
+    if (std::fclose(h) != 0) return make_error(hypotheses_path.string() + ": write failed");
   }
   return Status::Ok();
 }

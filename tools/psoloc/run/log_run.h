@@ -53,12 +53,14 @@ struct RunOptions {
 LogRun run_log(Localizer& localizer, const CarmenLog& log, const RunOptions& options = {});
 
 struct RunOutputs {
-  std::optional<std::filesystem::path> tum_path;     // --out
-  std::optional<std::filesystem::path> report_path;  // --report
-  bool include_unverified = false;                   // --all
+  std::optional<std::filesystem::path> tum_path;  // --out
+  // --report; its hypotheses go beside it (hypotheses_csv_path, core/io/hypotheses_csv.h).
+  std::optional<std::filesystem::path> report_path;
+  bool include_unverified = false;  // --all
 };
 
-// Writes the TUM trajectory and CSV report of a run (see the README for columns).
+// Writes the TUM trajectory, the CSV report of a run and, with the report, its
+// hypotheses CSV (see the README for columns).
 Status write_run_outputs(const LogRun& run, const RunOutputs& outputs);
 
 // The --per-scan table: its header, and one line per outcome (scan, time, status,

@@ -8,12 +8,15 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "core/io/hypotheses_csv.h"
 #include "tools/psoloc/commands/commands.h"
 #include "tools/psoloc/render/text_box.h"
 #include "tools/psoloc/run/command_error.h"
@@ -83,6 +86,51 @@ TEST_F(RenderCommandTest, ReportRunShowsPathsPosesFootprintsAndLegend) {
   // Two paths (true, estimated), markers for the verified poses.
   EXPECT_GE(count(svg, "<polyline"), 2u);
   EXPECT_GE(count(svg, "class=\"marker\""), 5u);
+  const auto overlap = first_overlap(svg_text_boxes(svg));
+  EXPECT_FALSE(overlap.has_value())
+      << "'" << overlap->first.text << "' overlaps '" << overlap->second.text << "'";
+}
+
+TEST_F(RenderCommandTest, ReportDrawsTheHypothesesOfTheChosenScansWithTheirEllipses) {
+  // localize --report wrote the hypotheses beside the report.
+  const Result<std::vector<HypothesisRow>> rows =
+      read_hypotheses_csv(hypotheses_csv_path(*dir / "scans.csv"));
+  ASSERT_TRUE(rows.ok()) << rows.error();
+  // The scan with the most hypotheses (the default starts AMBIGUOUS in this room).
+  std::map<size_t, size_t> per_scan;
+  std::map<size_t, size_t> with_covariance;
+  for (const HypothesisRow& r : *rows) {
+    ++per_scan[r.scan];
+    if (r.covariance) ++with_covariance[r.scan];
+  }
+  ASSERT_FALSE(per_scan.empty());
+  const auto most =
+      std::max_element(per_scan.begin(), per_scan.end(),
+                       [](const auto& a, const auto& b) { return a.second < b.second; });
+  ASSERT_GE(most->second, 2u) << "no scan of the run has two hypotheses to draw";
+  const std::string out = (*dir / "hypotheses.svg").string();
+  run_cli({"render", "--map", (*dir / "room.yaml").string(), "--log", (*dir / "robot.log").string(),
+           "--report", (*dir / "scans.csv").string(), "--scans", std::to_string(most->first),
+           "--out", out});
+  const std::string svg = read_text(out);
+  // Every hypothesis of that scan is a hollow marker in the hypotheses groups.
+  size_t markers = 0;
+  for (size_t at = svg.find("<g class=\"hypotheses\">"); at != std::string::npos;
+       at = svg.find("<g class=\"hypotheses\">", at + 1)) {
+    const std::string group = svg.substr(at, svg.find("</g>", at) - at);
+    markers += count(group, "class=\"marker\"");
+    EXPECT_EQ(group.find("class=\"marker\"") == std::string::npos ||
+                  group.find("fill=\"white\"") != std::string::npos,
+              true)
+        << "hypothesis markers are hollow";
+  }
+  EXPECT_EQ(markers, most->second);
+  EXPECT_NE(svg.find(">hypothesis, share"), std::string::npos);
+  // One ellipse per hypothesis with a covariance, plus the estimate's when it has one.
+  EXPECT_GE(count(svg, "<ellipse"), with_covariance[most->first]);
+  if (with_covariance[most->first] > 0) {
+    EXPECT_NE(svg.find(">95 % position ellipse of a hypothesis</text>"), std::string::npos);
+  }
   const auto overlap = first_overlap(svg_text_boxes(svg));
   EXPECT_FALSE(overlap.has_value())
       << "'" << overlap->first.text << "' overlaps '" << overlap->second.text << "'";
