@@ -21,11 +21,11 @@
 #include "core/sim/lidar_layout.h"
 #include "core/sim/simulation.h"
 #include "core/sim/worlds/worlds.h"
+#include "tools/lab/integrity/hypotheses_figure.h"
 #include "tools/lab/integrity/integrity_score.h"
 #include "tools/lab/real/real_dataset.h"
 #include "tools/lab/report/machine_load.h"
 #include "tools/lab/report/report_writer.h"
-#include "tools/psoloc/render/line_plot.h"
 #include "tools/psoloc/run/config_options.h"
 #include "tools/psoloc/run/progress.h"
 
@@ -36,8 +36,6 @@ namespace {
 const std::vector<std::string> kSensors = {"pepper", "single270"};
 // Range noise, Eq. (5), percent.
 const std::vector<double> kNoisePercent = {1.0, 5.0};
-// How many hypotheses of the figure's run are drawn, best first.
-constexpr size_t kFigureHypotheses = 4;
 
 // One run: a world x sensor x noise x seed, or a log x start.
 struct RunSpec {
@@ -171,42 +169,6 @@ const std::vector<std::string> kRowHeaders = {"world / log",
                                               "mean NEES (all verified)",
                                               "mean hypotheses",
                                               "CPU per scan [ms]"};
-
-// The figure's run: each of the best hypotheses' distance to the truth per scan, and
-// the verified pose's.
-std::string hypotheses_figure(const std::string& title, const std::vector<JudgedScan>& scans) {
-  LinePlot plot;
-  plot.title = title;
-  plot.x_label = "scan";
-  plot.y_label = "distance to the true pose [m] (log)";
-  plot.log_y = true;
-  const char* colors[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#9467bd"};
-  const double nan = std::nan("");
-  for (size_t k = 0; k < kFigureHypotheses; ++k) {
-    PlotSeries series{"hypothesis " + std::to_string(k + 1), colors[k], {}};
-    for (const JudgedScan& s : scans) {
-      const auto& h = s.result.hypotheses;
-      series.values.push_back(k < h.size() ? std::max(1e-3, std::hypot(h[k].pose.x - s.truth.x,
-                                                                       h[k].pose.y - s.truth.y))
-                                           : nan);
-    }
-    plot.series.push_back(std::move(series));
-  }
-  PlotSeries verified{"LOCALIZED pose", "#d62728", {}};
-  PlotSeries ambiguous{"AMBIGUOUS (at 1 mm)", "#7f7f7f", {}};
-  for (const JudgedScan& s : scans) {
-    const LocalizationResult& r = s.result;
-    verified.values.push_back(
-        r.status == LocalizationStatus::kLocalized && r.has_pose
-            ? std::max(1e-3, std::hypot(r.pose.x - s.truth.x, r.pose.y - s.truth.y))
-            : nan);
-    ambiguous.values.push_back(r.status == LocalizationStatus::kAmbiguous ? 1e-3 : nan);
-  }
-  plot.series.push_back(std::move(verified));
-  plot.series.push_back(std::move(ambiguous));
-  plot.width_px = 900.0;
-  return render_line_plot_svg(plot);
-}
 
 }  // namespace
 
@@ -495,9 +457,10 @@ Result<IntegrityBenchSummary> run_integrity_bench(const IntegrityBenchOptions& o
                               std::to_string(specs[i].seed);
     report.figure("hypotheses_" + specs[i].source + ".svg",
                   "Hypotheses over time: " + title +
-                      " (each of the first four hypotheses' distance to the truth; the "
-                      "LOCALIZED pose's; AMBIGUOUS scans at the bottom)",
-                  hypotheses_figure(title, sim_out[i].scans));
+                      " (each of the best four hypotheses' distance to the truth and the "
+                      "LOCALIZED pose's; the status of every scan; the number of hypotheses and "
+                      "the best one's share of the evidence)",
+                  hypotheses_figure_svg(title, sim_out[i].scans));
   }
   report.heading(2, "Every run");
   report.table(runs_table);

@@ -63,6 +63,9 @@ void draw_legend(SvgCanvas& canvas, double x, double y, const std::vector<Legend
         canvas.marker_px(sx + kSymbolPx / 2.0, cy, MarkerShape::kCircle, 0.9 * font_px, e.color,
                          false);
         break;
+      case LegendSymbol::kSwatch:  // a filled cell, as a status band draws it
+        canvas.rect_px(sx, cy - 0.4 * font_px, kSymbolPx, 0.8 * font_px, e.color, "#555555", 0.5);
+        break;
     }
     canvas.text_px(sx + kSymbolPx + kPadPx, cy + 0.35 * font_px, e.label, font_px, kOkabeBlack);
   }

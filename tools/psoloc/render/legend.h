@@ -11,7 +11,7 @@
 
 namespace psoloc {
 
-enum class LegendSymbol { kLine, kMarker, kFootprint, kEllipse };
+enum class LegendSymbol { kLine, kMarker, kFootprint, kEllipse, kSwatch };
 
 struct LegendEntry {
   std::string label{};

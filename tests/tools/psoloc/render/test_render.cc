@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -198,6 +199,63 @@ TEST(RenderLinePlot, OnePolylinePerSeriesPieceWithAxisTitlesAndRoundLogTicks) {
   EXPECT_NE(svg.find("class=\"legend\""), std::string::npos);
   const auto overlap = first_overlap(svg_text_boxes(svg));
   EXPECT_FALSE(overlap.has_value()) << overlap->first.text << " / " << overlap->second.text;
+}
+
+TEST(RenderLinePlot, TimeAxisMarkersBandAndLowerPanelShareOneXAxis) {
+  LinePlot plot;
+  plot.title = "error over time";
+  plot.x_label = "time [s]";
+  plot.y_label = "error [m]";
+  PlotSeries dots{"error", "", {0.1, 0.2, std::nan(""), 0.4}};
+  dots.x = {10.0, 20.0, 30.0, 47.0};
+  dots.draw = SeriesDraw::kMarkers;
+  plot.series = {dots};
+  PlotBand band;
+  band.label = "status";
+  band.categories = {{"LOCALIZED", kOkabeGreen}, {"AMBIGUOUS", kOkabeOrange}};
+  band.category = {1, 1, 0, 0};
+  band.x = dots.x;
+  plot.bands = {band};
+  PlotPanel panel;
+  panel.y_label = "hypotheses [count]";
+  PlotSeries steps{"count", "", {2.0, 2.0, 1.0, 1.0}};
+  steps.x = dots.x;
+  steps.draw = SeriesDraw::kSteps;
+  panel.series = {steps};
+  plot.panels = {panel};
+  const std::string svg = render_line_plot_svg(plot);
+  EXPECT_TRUE(tags_balanced(svg));
+  // Three markers (the NaN is a gap), in the legend as a marker.
+  EXPECT_EQ(count(svg, "class=\"marker\""), 3u + 1u);
+  // x runs over round seconds from 10 to 50, not over indices.
+  EXPECT_NE(svg.find(">50</text>"), std::string::npos);
+  EXPECT_NE(svg.find(">10</text>"), std::string::npos);
+  // The band: one rectangle per run of a status, plus its frame; swatches in the legend.
+  const size_t band_at = svg.find("<g class=\"band\">");
+  ASSERT_NE(band_at, std::string::npos);
+  EXPECT_EQ(count(svg.substr(band_at, svg.find("</g>", band_at) - band_at), "<rect"), 3u);
+  EXPECT_NE(svg.find(">AMBIGUOUS</text>"), std::string::npos);
+  EXPECT_NE(svg.find(">status</text>"), std::string::npos);
+  // The lower panel's title and its step line.
+  EXPECT_NE(svg.find(">hypotheses [count]</text>"), std::string::npos);
+  EXPECT_EQ(count(svg, "<polyline"), 1u);
+  const auto overlap = first_overlap(svg_text_boxes(svg));
+  EXPECT_FALSE(overlap.has_value()) << overlap->first.text << " / " << overlap->second.text;
+}
+
+TEST(RenderScene, PositionEllipseFollowsTheCovariance) {
+  Eigen::Matrix2d covariance;
+  covariance << 4.0, 0.0, 0.0, 1.0;  // sigma 2 m along x, 1 m along y
+  SceneEllipse e = position_ellipse({1.0, 2.0}, covariance, 2.0);
+  EXPECT_NEAR(e.a_m, 4.0, 1e-9);
+  EXPECT_NEAR(e.b_m, 2.0, 1e-9);
+  EXPECT_NEAR(std::abs(std::sin(e.angle_rad)), 0.0, 1e-9);
+  // Correlated x and y: the major axis on the diagonal.
+  covariance << 1.0, 0.9, 0.9, 1.0;
+  e = position_ellipse({0.0, 0.0}, covariance, 1.0);
+  EXPECT_NEAR(e.a_m, std::sqrt(1.9), 1e-9);
+  EXPECT_NEAR(e.b_m, std::sqrt(0.1), 1e-9);
+  EXPECT_NEAR(std::abs(std::tan(e.angle_rad)), 1.0, 1e-9);
 }
 
 TEST(SvgCanvas, FlipsYAndEncodesBase64) {
