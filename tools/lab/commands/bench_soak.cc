@@ -17,6 +17,7 @@
 #include "tools/lab/load/bench_flags.h"
 #include "tools/lab/load/soak_run.h"
 #include "tools/psoloc/render/line_plot.h"
+#include "tools/psoloc/render/plot_style.h"
 #include "tools/psoloc/run/command_error.h"
 
 namespace psoloc {
@@ -47,27 +48,27 @@ void write_csv(const SoakReport& report, const std::string& path) {
 
 // The RSS curve as a small SVG line chart (the render/ helpers).
 void write_plot(const SoakReport& report, const SoakOptions& options, const std::string& path) {
-  const double sample_s = options.sample_s;
   LinePlot plot;
   plot.title = "Soak: RSS, " + std::to_string(report.load.sessions) + " sessions";
-  char x_label[64];
-  std::snprintf(x_label, sizeof(x_label), "sample (every %.0f s)", sample_s);
-  plot.x_label = x_label;
-  plot.y_label = "RSS, MiB";
-  PlotSeries rss{"VmRSS", "#1f77b4", {}};
+  plot.x_label = "time since the start [s]";
+  plot.y_label = "RSS [MiB]";
+  PlotSeries rss{"VmRSS", kOkabeBlue, {}};
   for (const RssSample& s : report.samples) {
+    rss.x.push_back(s.elapsed_s);
     rss.values.push_back(static_cast<double>(s.rss_kib) / 1024.0);
   }
-  plot.series.push_back(std::move(rss));
+  PlotSeries band{"", kOkabeVermillion, {}};
   if (report.rss.baseline_kib > 0) {
     const double base = static_cast<double>(report.rss.baseline_kib) / 1024.0;
     char label[64];
     std::snprintf(label, sizeof(label), "post-warm-up value + %.0f %%",
                   options.rss_tolerance_percent);
-    PlotSeries band{label, "#d62728", {}};
+    band.label = label;
+    band.x = rss.x;
     band.values.assign(report.samples.size(), base * (1.0 + options.rss_tolerance_percent / 100.0));
-    plot.series.push_back(std::move(band));
   }
+  plot.series.push_back(std::move(rss));
+  if (!band.values.empty()) plot.series.push_back(std::move(band));
   plot.width_px = 560.0;
   plot.height_px = 300.0;
   std::ofstream out(path);

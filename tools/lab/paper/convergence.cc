@@ -85,7 +85,7 @@ void run_convergence(BenchContext& context, ReportWriter& report) {
     progress.tick();
     LinePlot plot;
     plot.title = "Best fitness per iteration at P1, " + preset.name + " preset (ALM off)";
-    plot.x_label = "iteration";
+    plot.x_label = "iteration [index]";
     plot.y_label = "best fitness [m] (log scale)";
     plot.log_y = true;
     plot.width_px = 760.0;

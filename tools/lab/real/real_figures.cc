@@ -1,9 +1,11 @@
 #include "tools/lab/real/real_figures.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
 #include "core/eval/localization_metrics.h"
+#include "tools/lab/report/report_writer.h"
 #include "tools/psoloc/render/line_plot.h"
 #include "tools/psoloc/render/plot_style.h"
 #include "tools/psoloc/render/scene.h"
@@ -11,17 +13,30 @@
 namespace psoloc {
 namespace {
 
-// One palette slot per method, so a method looks the same in every figure.
+// One style per method, so a method looks the same in every figure; the colours
+// differ in lightness too (vermillion, sky blue, green), so they stay apart in
+// greyscale and for colour-blind readers, and from the dark blue reference.
 SeriesStyle run_style(RealMethod method) {
   switch (method) {
     case RealMethod::kPsoAlm:
       return {kEstimateColor, kEstimateDash, MarkerShape::kCircle};
     case RealMethod::kMcl:
-      return series_style(1);
+      return {kOkabeSkyBlue, "2 2", MarkerShape::kSquare};
     case RealMethod::kHybrid:
-      return series_style(3);
+      return {kOkabeGreen, "8 3 2 3", MarkerShape::kTriangle};
   }
   return series_style(6);
+}
+
+// The median of the finite values; NaN when there is none.
+double median(std::vector<double> values) {
+  values.erase(
+      std::remove_if(values.begin(), values.end(), [](double v) { return !std::isfinite(v); }),
+      values.end());
+  if (values.empty()) return std::nan("");
+  const auto mid = values.begin() + static_cast<long>(values.size() / 2);
+  std::nth_element(values.begin(), mid, values.end());
+  return *mid;
 }
 
 // A path as pieces, broken where a point is missing (no verified pose).
@@ -66,23 +81,33 @@ Result<std::string> trajectory_figure_svg(const RealDataset& data,
 
 std::string error_figure_svg(const RealDataset& data, const std::vector<TrackingRun>& runs) {
   LinePlot plot;
-  plot.title = data.name + ": translational error at the referenced scans";
-  plot.x_label = "referenced scan (in log order)";
+  plot.title = data.name + ": translational error of the verified poses at the referenced scans";
+  plot.x_label = "time since the log's first scan [s]";
   plot.y_label = "|p - p_ref| [m] (log scale)";
   plot.log_y = true;
-  plot.width_px = 900.0;
+  plot.width_px = 1000.0;
+  const double t0 = data.log.scans.empty() ? 0.0 : data.log.scans.front().timestamp_s;
   for (const TrackingRun& run : runs) {
+    const SeriesStyle style = run_style(run.method);
     PlotSeries series;
-    series.label = to_string(run.method);
-    series.color = run_style(run.method).color;
-    series.dash = run_style(run.method).dash;
-    for (size_t i = 0; i < run.scans.size(); ++i) {
+    series.color = style.color;
+    series.dash = style.dash;
+    // One dot per scan: hundreds of noisy samples stay readable, a line would not.
+    series.draw = SeriesDraw::kMarkers;
+    series.marker_px = 3.5;
+    for (size_t i = 0; i < run.scans.size() && i < data.log.scans.size(); ++i) {
       if (!data.referenced[i]) continue;
       const ScanRecord& s = run.scans[i];
+      series.x.push_back(data.log.scans[i].timestamp_s - t0);
       series.values.push_back(s.status == LocalizationStatus::kLocalized && s.has_pose
                                   ? pose_error(s.pose, data.reference[i]).translation_m()
                                   : std::numeric_limits<double>::quiet_NaN());
     }
+    const size_t verified = static_cast<size_t>(std::count_if(
+        series.values.begin(), series.values.end(), [](double v) { return std::isfinite(v); }));
+    series.label = to_string(run.method) + " (median " + fixed(100.0 * median(series.values), 1) +
+                   " cm, " + std::to_string(verified) + " of " +
+                   std::to_string(series.values.size()) + " verified)";
     plot.series.push_back(std::move(series));
   }
   return render_line_plot_svg(plot);
