@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "tests/support/figure_check.h"
 #include "tools/lab/paper/paper_bench.h"
 #include "tools/lab/paper/paper_reference.h"
 #include "tools/lab/report/report_writer.h"
@@ -291,11 +292,11 @@ TEST_F(QuickPaperBench, FiguresHaveAxisTitlesLegendAndNoOverlappingText) {
     EXPECT_NE(svg.find("class=\"axes\""), std::string::npos) << entry.path();
     EXPECT_NE(svg.find("class=\"legend\""), std::string::npos) << entry.path();
     const std::vector<TextBox> boxes = svg_text_boxes(svg);
-    // The axes' titles are the two texts after the tick labels in the axes group.
+    // Axis titles with units and a legend (tests/support/figure_check.h); map
+    // figures also carry a scale bar.
+    EXPECT_EQ(testing::figure_defects(svg), "") << entry.path();
     const bool metric = svg.find(">x [m]</text>") != std::string::npos &&
                         svg.find(">y [m]</text>") != std::string::npos;
-    const bool chart = svg.find(">iteration</text>") != std::string::npos;
-    EXPECT_TRUE(metric || chart) << entry.path() << ": no axis titles";
     if (metric) {
       EXPECT_NE(svg.find("class=\"scale-bar\""), std::string::npos) << entry.path();
     }

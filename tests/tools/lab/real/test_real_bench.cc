@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "tests/support/figure_check.h"
 #include "tests/support/shared_data.h"
 #include "tools/psoloc/render/text_box.h"
 
@@ -134,6 +135,7 @@ TEST(RealBench, QuickRunWritesAParsableReport) {
     // The figure style of issue 14: axes, a legend, no text on top of other text.
     EXPECT_THAT(svg, ::testing::HasSubstr("class=\"axes\"")) << figure;
     EXPECT_THAT(svg, ::testing::HasSubstr("class=\"legend\"")) << figure;
+    EXPECT_EQ(testing::figure_defects(svg), "") << figure;
     EXPECT_FALSE(first_overlap(svg_text_boxes(svg)).has_value()) << figure;
   }
   std::filesystem::remove_all(out);
