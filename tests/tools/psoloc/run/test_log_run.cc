@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "core/eval/trajectory_eval.h"
+#include "core/io/hypotheses_csv.h"
 #include "core/sim/simulation.h"
 
 namespace psoloc {
@@ -133,6 +134,24 @@ TEST_F(LogRunOutputs, CsvHasStatusHypothesesAndSigmas) {
   EXPECT_NEAR(std::stod(rows[1][st]), 0.02, 1e-9);
   EXPECT_EQ(rows[0][sx], "");  // no covariance, no sigma
   EXPECT_EQ(rows[3][st], "");
+}
+
+TEST_F(LogRunOutputs, ReportHasTheHypothesesBesideIt) {
+  RunOutputs outputs;
+  outputs.report_path = dir_ / "scans.csv";
+  ASSERT_TRUE(write_run_outputs(run(), outputs).ok());
+  const Result<std::vector<HypothesisRow>> rows =
+      read_hypotheses_csv(dir_ / "scans.hypotheses.csv");
+  ASSERT_TRUE(rows.ok()) << rows.error();
+  // Scan 1 has one hypothesis, scan 2 two; the others none.
+  ASSERT_EQ(rows->size(), 3u);
+  EXPECT_EQ((*rows)[0].scan, log_.scans[1].index);
+  EXPECT_EQ((*rows)[1].scan, log_.scans[2].index);
+  EXPECT_EQ((*rows)[2].rank, 2u);
+  EXPECT_NEAR((*rows)[2].pose.x, 3.0, 1e-6);
+  EXPECT_NEAR((*rows)[2].share, 0.5, 1e-9);
+  ASSERT_TRUE((*rows)[2].covariance.has_value());
+  EXPECT_NEAR((*(*rows)[2].covariance)(1, 1), 0.09, 1e-9);
 }
 
 TEST_F(LogRunOutputs, PerScanPrintsTheHypothesisCount) {
