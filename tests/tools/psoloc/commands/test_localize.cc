@@ -96,6 +96,10 @@ TEST_F(LocalizeCommandTest, WithServerWritesTheSameTrajectoryAsOffline) {
   // Every report column but compute_ms (measured on each side) is equal too.
   EXPECT_EQ(without_compute_ms(read_text(path("remote.csv"))),
             without_compute_ms(read_text(path("offline.csv"))));
+  // And the hypotheses beside the reports: poses, shares, evidence and covariances.
+  const std::string hypotheses = read_text(path("offline.hypotheses.csv"));
+  EXPECT_NE(hypotheses.find('\n'), std::string::npos);
+  EXPECT_EQ(read_text(path("remote.hypotheses.csv")), hypotheses);
   server.shutdown();
 }
 

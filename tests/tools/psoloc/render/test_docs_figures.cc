@@ -39,7 +39,8 @@ TEST(DocsFigures, EveryResultsFigureHasUnitAxesALegendAndNoOverlappingText) {
     }
     if (path.extension() != ".svg") continue;
     const std::string svg = read_text(path);
-    EXPECT_EQ(testing::figure_defects(svg), "") << path;
+    EXPECT_EQ(testing::figure_defects(svg), "")
+        << path << " (stale? regenerate it with the command its report names)";
     const auto overlap = first_overlap(svg_text_boxes(svg));
     EXPECT_FALSE(overlap.has_value())
         << path << ": '" << overlap->first.text << "' overlaps '" << overlap->second.text << "'";
