@@ -36,7 +36,8 @@ Result<std::vector<uint8_t>> grid_png(const OccupancyGrid& grid, int cell_px) {
       uint8_t shade = 205;
       if (v >= 0) shade = grid.is_occupied(col, row) ? 0 : (grid.is_free(col, row) ? 255 : 160);
       for (int dy = 0; dy < k; ++dy) {
-        const size_t out_row = static_cast<size_t>((grid.height - 1 - row) * k + dy);
+        const size_t out_row = static_cast<size_t>(grid.height - 1 - row) * static_cast<size_t>(k) +
+                               static_cast<size_t>(dy);
         for (int dx = 0; dx < k; ++dx) {
           image.pixels[out_row * static_cast<size_t>(image.width) +
                        static_cast<size_t>(col * k + dx)] = shade;
