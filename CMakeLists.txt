@@ -34,12 +34,14 @@ find_package(Threads REQUIRED)
 # The programs a user runs (psoloc, psoloc-lab, psoloc-server) land in build/bin.
 set(PSOLOC_BIN_DIR ${PROJECT_BINARY_DIR}/bin)
 
+add_subdirectory(rules)
 add_subdirectory(core)
 
 if(PSOLOC_BUILD_NETWORK)
   find_package(Protobuf REQUIRED)
   find_package(gRPC CONFIG REQUIRED)
   add_subdirectory(proto)
+  add_subdirectory(wire)
   add_subdirectory(server)
   add_subdirectory(client)
   add_subdirectory(remote)

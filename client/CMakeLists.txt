@@ -62,7 +62,8 @@ add_library(psoloc::client ALIAS psoloc_client)
 set_target_properties(psoloc_client PROPERTIES EXPORT_NAME client POSITION_INDEPENDENT_CODE ON)
 target_include_directories(psoloc_client
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
-  # Internal headers are included as "client/src/...", rooted at the repo.
+  # Internal headers are included as "client/src/...", rooted at the repo; so is the
+  # one header the SDK shares with the server, rules/scan_rules.h (standard library only).
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(psoloc_client PUBLIC gRPC::grpc++ protobuf::libprotobuf Threads::Threads)
 
@@ -88,7 +89,7 @@ if(psoloc_client_standalone)
                 ${CMAKE_CURRENT_BINARY_DIR}/psolocConfigVersion.cmake
           DESTINATION ${config_dir})
 else()
-  target_link_libraries(psoloc_client PUBLIC psoloc::proto PRIVATE psoloc::warnings)
+  target_link_libraries(psoloc_client PUBLIC psoloc::proto PRIVATE psoloc::scan_rules psoloc::warnings)
 
   add_executable(psoloc_stream_log examples/stream_log.cc)
   target_link_libraries(psoloc_stream_log PRIVATE psoloc::client psoloc::warnings)

@@ -12,7 +12,8 @@ endforeach()
 add_library(psoloc_core ${core_sources})
 add_library(psoloc::core ALIAS psoloc_core)
 target_include_directories(psoloc_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(psoloc_core PUBLIC Eigen3::Eigen spdlog::spdlog PRIVATE psoloc::warnings)
+target_link_libraries(psoloc_core PUBLIC Eigen3::Eigen spdlog::spdlog psoloc::scan_rules
+                      PRIVATE psoloc::warnings)
 set_target_properties(psoloc_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # The math functions never set errno here; without it GCC cannot vectorize the
 # sqrt in DistanceField::transformed_sum (the fitness hot loop). Results are

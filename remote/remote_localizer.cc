@@ -36,6 +36,8 @@ LocalizationStatus to_core(client::LocalizationStatus status) {
       return LocalizationStatus::kLost;
     case client::LocalizationStatus::kAmbiguous:
       return LocalizationStatus::kAmbiguous;
+    case client::LocalizationStatus::kRejected:
+      return LocalizationStatus::kRejected;
     default:
       return LocalizationStatus::kNeedMoreData;
   }
@@ -59,6 +61,7 @@ LocalizationResult to_core(const client::PoseEstimate& estimate) {
   result.repeats = static_cast<int>(estimate.repeats);
   result.evaluations = static_cast<int64_t>(estimate.evaluations);
   result.compute_ms = estimate.compute_ms;  // server-side compute time
+  result.rejection = estimate.rejection;
   if (estimate.anchor) {
     result.anchor = AnchorEstimate{
         estimate.anchor->timestamp_s,
@@ -126,6 +129,15 @@ LocalizationResult RemoteLocalizer::process(const Scan& scan, const Pose2& odome
       to_client(scan),
       client::OdometryDelta{odometry_delta.x, odometry_delta.y, odometry_delta.theta});
   if (!sequence.ok()) {
+    // The SDK refused this scan with the server's own rules: one rejected scan, as the
+    // server would have answered it; the session goes on (and keeps its odometry).
+    if (sequence.status().code == client::StatusCode::kInvalidArgument &&
+        session_->state() != client::SessionState::kFailed) {
+      LocalizationResult rejected;
+      rejected.status = LocalizationStatus::kRejected;
+      rejected.rejection = sequence.status().message;
+      return rejected;
+    }
     error_ = make_error("session " + session_id_ + ": " + sequence.status().to_string());
     return failed_result();
   }

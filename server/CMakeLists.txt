@@ -21,7 +21,7 @@ add_library(psoloc_server ${server_sources} ${page_source})
 add_library(psoloc::server ALIAS psoloc_server)
 target_include_directories(psoloc_server PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(psoloc_server
-  PUBLIC psoloc::core psoloc::proto gRPC::grpc++ gRPC::grpc++_reflection Boost::headers
+  PUBLIC psoloc::core psoloc::proto psoloc::wire gRPC::grpc++ gRPC::grpc++_reflection Boost::headers
          spdlog::spdlog Threads::Threads
   PRIVATE psoloc::core_io psoloc::build_info ZLIB::ZLIB OpenSSL::SSL OpenSSL::Crypto
           psoloc::warnings)

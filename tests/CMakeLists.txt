@@ -107,6 +107,7 @@ psoloc_test_tier(integration
   core/localize/test_default_on_repeated_structure.cc  # the default on every repeated world
   client/test_client.cc                       # the SDK against an in-process server
   client/test_session.cc
+  client/test_scan_rules_agreement.cc         # the SDK's check against an in-process server
   tools/lab/load/test_latency_bench.cc        # through an in-process server
   tools/lab/load/test_load_run.cc
   tools/lab/load/test_open_sessions.cc
@@ -118,12 +119,8 @@ psoloc_test_one_process(
   tools/lab/paper/test_bench_paper.cc         # 11 checks of one quick paper bench run
 )
 psoloc_test_tier(unit
-  server/convert/test_config_convert.cc       # converters, storage and the session
-  server/convert/test_estimate_convert.cc     # layer on fake localizers: no gRPC server
-  server/convert/test_map_convert.cc
-  server/convert/test_scan_convert.cc
-  server/storage/test_map_name.cc
-  server/storage/test_map_store.cc
+  server/storage/test_map_name.cc             # storage and the session layer on fake
+  server/storage/test_map_store.cc            # localizers: no gRPC server
   server/storage/test_prepared_map_cache.cc
   server/session/test_session.cc
   server/session/test_session_manager.cc
@@ -139,7 +136,10 @@ psoloc_test_tier(unit
 
 psoloc_add_tests(core TIER unit LIBS psoloc::core psoloc::core_io)
 if(PSOLOC_BUILD_NETWORK)
-  psoloc_add_tests(server TIER integration LIBS psoloc::server psoloc::client psoloc::core_io
+  # The core <-> proto converters, one process each: units.
+  psoloc_add_tests(wire TIER unit LIBS psoloc::wire psoloc::core_io)
+  psoloc_add_tests(server TIER integration
+    LIBS psoloc::server psoloc::wire psoloc::client psoloc::core_io
     EXCLUDE server/process)
   # The process-level fault tests launch the real psoloc-server binary (and a tiny
   # SDK streaming client they can SIGKILL): ctest -L fault.
@@ -154,10 +154,11 @@ if(PSOLOC_BUILD_NETWORK)
   # The SDK's example programs as a user runs them, against a psoloc-server process.
   psoloc_add_tests(client/examples TIER system LIBS psoloc::server psoloc::test_process
     DEPENDS psoloc psoloc-server psoloc_stream_log psoloc_robot_loop)
-  psoloc_add_tests(remote TIER integration LIBS psoloc::remote psoloc::server psoloc::cli_run)
+  psoloc_add_tests(remote TIER integration
+    LIBS psoloc::remote psoloc::server psoloc::wire psoloc::cli_run)
   # The user commands run end to end; their libraries (run/, render/) are units.
   psoloc_add_tests(tools/psoloc/commands TIER integration LIBS psoloc::cli psoloc::server)
-  psoloc_add_tests(tools/psoloc TIER unit LIBS psoloc::cli psoloc::server
+  psoloc_add_tests(tools/psoloc TIER unit LIBS psoloc::cli
     EXCLUDE tools/psoloc/commands tools/psoloc/process)
   # The CLI as a user runs it: psoloc and psoloc-server as processes, in scripts.
   psoloc_add_tests(tools/psoloc/process TIER system

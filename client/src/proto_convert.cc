@@ -1,11 +1,11 @@
 #include "client/src/proto_convert.h"
 
-#include <cmath>
-#include <limits>
 #include <optional>
 #include <string>
 
 #include <google/protobuf/repeated_field.h>
+
+#include "rules/scan_rules.h"
 
 namespace psoloc::client {
 namespace {
@@ -38,6 +38,8 @@ LocalizationStatus from_proto(v1::LocalizationStatus status) {
       return LocalizationStatus::kLost;
     case v1::STATUS_AMBIGUOUS:
       return LocalizationStatus::kAmbiguous;
+    case v1::STATUS_REJECTED:
+      return LocalizationStatus::kRejected;
     default:
       return LocalizationStatus::kUnspecified;
   }
@@ -58,13 +60,8 @@ void to_proto(const Scan& scan, v1::Scan* out) {
     l->set_angle_increment(laser.angle_increment_rad);
     l->set_range_min(laser.range_min_m);
     l->set_range_max(laser.range_max_m);
-    // NaN and inf both mean no return; the server rejects NaN on the wire (REP 117
-    // uses +inf), so NaN travels as +inf.
-    auto* ranges = l->mutable_ranges();
-    ranges->Reserve(static_cast<int>(laser.ranges_m.size()));
-    for (const float r : laser.ranges_m) {
-      ranges->AddAlreadyReserved(std::isnan(r) ? std::numeric_limits<float>::infinity() : r);
-    }
+    // NaN and +-inf travel as they are: all mean no return (rules/scan_rules.h).
+    l->mutable_ranges()->Add(laser.ranges_m.begin(), laser.ranges_m.end());
   }
 }
 
@@ -110,6 +107,7 @@ PoseEstimate from_proto(const v1::PoseEstimate& estimate) {
   out.evaluations = estimate.evaluations();
   out.compute_ms = estimate.compute_ms();
   out.dropped = estimate.dropped();
+  out.rejection = estimate.rejection();
   if (estimate.has_anchor()) {
     out.anchor = AnchorPose{estimate.anchor_timestamp(), from_proto(estimate.anchor_pose())};
   }
@@ -129,37 +127,17 @@ Status from_grpc(const grpc::Status& status) {
 }
 
 Status validate(const Scan& scan) {
-  if (!std::isfinite(scan.timestamp_s)) return invalid("scan.timestamp_s is not finite");
-  if (scan.lasers.empty()) return invalid("scan.lasers is empty, need at least one laser");
-  for (size_t i = 0; i < scan.lasers.size(); ++i) {
-    const Laser& laser = scan.lasers[i];
-    const std::string name = "scan.lasers[" + std::to_string(i) + "].";
-    if (!std::isfinite(laser.mount.x) || !std::isfinite(laser.mount.y) ||
-        !std::isfinite(laser.mount.theta)) {
-      return invalid(name + "mount is not finite");
-    }
-    if (laser.ranges_m.empty()) return invalid(name + "ranges_m is empty");
-    if (!std::isfinite(laser.angle_min_rad)) return invalid(name + "angle_min_rad is not finite");
-    if (!(laser.angle_increment_rad > 0.0) || !std::isfinite(laser.angle_increment_rad)) {
-      return invalid(name + "angle_increment_rad is " + std::to_string(laser.angle_increment_rad) +
-                     ", must be > 0");
-    }
-    if (!(laser.range_min_m >= 0.0) || !std::isfinite(laser.range_min_m)) {
-      return invalid(name + "range_min_m is " + std::to_string(laser.range_min_m) +
-                     ", must be >= 0");
-    }
-    if (!(laser.range_max_m > laser.range_min_m) || !std::isfinite(laser.range_max_m)) {
-      return invalid(name + "range_max_m is " + std::to_string(laser.range_max_m) +
-                     ", must be finite and > range_min_m");
-    }
+  if (scan_rules::Refusal r = scan_rules::check_timestamp(scan.timestamp_s)) {
+    return invalid(std::move(*r));
   }
+  if (scan_rules::Refusal r = scan_rules::check_scan(scan)) return invalid(std::move(*r));
   return Status::Ok();
 }
 
 Status validate(const OdometryDelta& delta) {
-  if (!std::isfinite(delta.dx_m) || !std::isfinite(delta.dy_m) ||
-      !std::isfinite(delta.dtheta_rad)) {
-    return invalid("odometry is not finite");
+  if (scan_rules::Refusal r =
+          scan_rules::check_odometry(delta.dx_m, delta.dy_m, delta.dtheta_rad)) {
+    return invalid(std::move(*r));
   }
   return Status::Ok();
 }

@@ -18,9 +18,10 @@ PoseEstimate from_proto(const v1::PoseEstimate& estimate);
 
 Status from_grpc(const grpc::Status& status);
 
-// Client-side check of a scan before it is queued: at least one laser with at least
-// one beam, finite mount, angle_increment > 0, 0 <= range_min < range_max. The
-// message names the field, e.g. "scan.lasers[1].angle_increment_rad is 0, must be > 0".
+// Client-side check of a scan (and its timestamp) and of the odometry before they are
+// queued, with the server's own rules (rules/scan_rules.h), so a scan send() accepts is
+// one the server accepts. Messages name the wire's fields, as the server's
+// rejections do: "scan.lasers[1].angle_increment is 0, must be > 0 and <= ...".
 Status validate(const Scan& scan);
 Status validate(const OdometryDelta& delta);
 

@@ -59,13 +59,25 @@ void Session::Impl::start() {
 }
 
 StatusOr<uint64_t> Session::Impl::send(const Scan& scan, const OdometryDelta& odometry) {
-  if (Status s = validate(scan); !s.ok()) return s;
-  if (Status s = validate(odometry); !s.ok()) return s;
+  // The server's rules and order (rules/scan_rules.h): the scan, then the odometry.
+  const Status odometry_valid = validate(odometry);
+  if (Status s = validate(scan); !s.ok()) {
+    // Not sent, but the robot did move: the next scan carries this motion, as the
+    // server carries a rejected scan's.
+    if (odometry_valid.ok()) {
+      std::lock_guard lock(mu_);
+      unsent_odometry_ = compose(unsent_odometry_, odometry);
+      odometry_pose_ = compose(odometry_pose_, to_pose(odometry));
+    }
+    return s;
+  }
+  if (!odometry_valid.ok()) return odometry_valid;
   Outbound item;
   item.timestamp_s = scan.timestamp_s;
-  item.odometry = odometry;
   to_proto(scan, &item.scan);  // converted here, off the network thread's critical path
   std::lock_guard lock(mu_);
+  item.odometry = compose(unsent_odometry_, odometry);
+  unsent_odometry_ = {};
   if (state_ == SessionState::kFailed) return failure_;
   if (closing_)
     return make_status(StatusCode::kFailedPrecondition, "session " + id_ + " is closed");

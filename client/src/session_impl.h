@@ -83,6 +83,7 @@ class Session::Impl {
   // pose_at(): the odometry of the sent scans composed from the first (the SDK's
   // own odom frame) and the map->odom correction of the last verified one.
   Pose2 odometry_pose_;
+  OdometryDelta unsent_odometry_;  // motion of refused send()s, carried by the next scan
   double last_timestamp_s_ = 0.0;
   MapOdomCorrection correction_;
   bool closing_ = false;

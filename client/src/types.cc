@@ -17,6 +17,8 @@ std::string_view to_string(LocalizationStatus status) {
       return "lost";
     case LocalizationStatus::kAmbiguous:
       return "ambiguous";
+    case LocalizationStatus::kRejected:
+      return "rejected";
   }
   return "unspecified";
 }

@@ -14,6 +14,8 @@ std::string to_string(LocalizationStatus status) {
       return "LOST";
     case LocalizationStatus::kAmbiguous:
       return "AMBIGUOUS";
+    case LocalizationStatus::kRejected:
+      return "REJECTED";
   }
   return "UNKNOWN";
 }

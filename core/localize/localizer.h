@@ -23,10 +23,13 @@ enum class LocalizationStatus {
   // The data fit several distinct places about equally well (a symmetric room, twin
   // alcoves): no pose is promised; `hypotheses` lists the candidates.
   kAmbiguous,
+  // The scan was refused before localization (`rejection` names the field): made at
+  // the edges that check input (the server, a remote localizer), never by process().
+  kRejected,
 };
 
 // The number of LocalizationStatus values, for per-status tables.
-inline constexpr int kLocalizationStatusCount = 5;
+inline constexpr int kLocalizationStatusCount = 6;
 
 std::string to_string(LocalizationStatus status);
 
@@ -63,6 +66,8 @@ struct LocalizationResult {
   // The surviving hypotheses, best first: always filled when kAmbiguous; may hold
   // the single dominant one otherwise. Empty when the localizer keeps none.
   std::vector<PoseHypothesis> hypotheses;
+  // Why the scan was refused, naming the field; set only with kRejected.
+  std::string rejection;
   // Candidate poses and best fitness per iteration of the last optimizer run, for
   // rendering the swarm and convergence plots (filled when record_swarm is set).
   std::vector<Pose2> swarm;

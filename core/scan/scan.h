@@ -8,12 +8,12 @@
 
 #include "core/common/result.h"
 #include "core/geometry/pose2.h"
+#include "rules/scan_rules.h"
 
 namespace psoloc {
 
-// The largest range_max a laser may have: far beyond any 2D LIDAR, and it keeps
-// every wall point in float range.
-inline constexpr double kMaxLaserRangeM = 1.0e5;
+// The largest range_max a laser may have (rules/scan_rules.h).
+inline constexpr double kMaxLaserRangeM = scan_rules::kMaxRangeM;
 
 struct Laser {
   Pose2 mount;                       // laser frame in the robot frame (m, m, rad)
@@ -35,10 +35,11 @@ struct Scan {
   std::vector<Laser> lasers;
 };
 
-// Checks every field: at least one laser with at least one beam, finite mount,
-// angle_increment > 0, 0 <= range_min < range_max <= kMaxLaserRangeM. NaN and inf *readings* are
-// legal (they mean no return). The message names the field, e.g. "scan.lasers[1].angle_increment is
-// 0, must be > 0".
+// Checks every field with the scan rules the SDK and the wire use too
+// (rules/scan_rules.h): at least one laser with at least one beam, a finite mount
+// within kMaxMountOffsetM, bounded angles, 0 <= range_min < range_max <= kMaxLaserRangeM,
+// no negative reading (NaN and +-inf readings are legal: no return). The message names
+// the field, e.g. "scan.lasers[1].angle_increment is 0, must be > 0 and <= 6.28... rad".
 Status validate(const Scan& scan);
 
 }  // namespace psoloc

@@ -42,6 +42,7 @@ DiagnosticLevel diagnostic_level(client::LocalizationStatus status) {
     case S::kNeedMoreData:
     case S::kUnverified:
     case S::kAmbiguous:
+    case S::kRejected:  // one bad scan; the node reports it and goes on
       return DiagnosticLevel::kWarn;
     case S::kLost:
     case S::kUnspecified:
@@ -58,6 +59,9 @@ EstimatePublication plan_publication(const client::PoseEstimate& estimate,
   out.message = std::string(client::to_string(estimate.status));
   std::transform(out.message.begin(), out.message.end(), out.message.begin(),
                  [](unsigned char c) { return static_cast<char>(std::toupper(c)); });
+  if (estimate.status == client::LocalizationStatus::kRejected && !estimate.rejection.empty()) {
+    out.message += ": " + estimate.rejection;  // the diagnostic names the bad field
+  }
   out.publish_pose = estimate.status == client::LocalizationStatus::kLocalized && estimate.has_pose;
   out.pose = estimate.pose;
   if (estimate.covariance) {

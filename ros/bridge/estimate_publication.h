@@ -42,7 +42,7 @@ struct EstimatePublication {
   bool covariance_is_fallback = false;
   std::vector<client::Pose2> cloud;  // may be empty (no pose, no hypotheses)
   DiagnosticLevel level = DiagnosticLevel::kError;
-  std::string message;                                      // status name, e.g. "LOCALIZED"
+  std::string message;  // status name, e.g. "LOCALIZED"; "REJECTED: <reason>" for a refused scan
   std::vector<std::pair<std::string, std::string>> values;  // for psoloc/status
 };
 

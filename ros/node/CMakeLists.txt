@@ -1,6 +1,6 @@
 # psoloc_ros_node: the ROS 1 node. psoloc_link.cc is its only SDK user; it reuses
-# the CLI's connection and config rules (psoloc::cli_run) and the server's
-# converters for the generated types the SDK still takes.
+# the CLI's connection and config rules (psoloc::cli_run) and the core <-> proto
+# converters (psoloc::wire) for the generated types the SDK still takes.
 #
 # ROS 1's generated message headers use std::allocator<void>::rebind, which C++20
 # removed: the files that include ROS headers are C++17. psoloc_link.cc includes no
@@ -9,7 +9,7 @@ add_library(psoloc_ros_link psoloc_link.cc)
 target_include_directories(psoloc_ros_link PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(psoloc_ros_link
   PUBLIC psoloc::client
-  PRIVATE psoloc::cli_run psoloc::remote psoloc::server psoloc::core_io psoloc::warnings)
+  PRIVATE psoloc::cli_run psoloc::remote psoloc::wire psoloc::core_io psoloc::warnings)
 
 add_library(psoloc_ros_node_lib bridge_node.cc node_params.cc ros_convert.cc)
 target_link_libraries(psoloc_ros_node_lib

@@ -9,10 +9,10 @@
 #include "core/io/map_file.h"
 #include "psoloc/client/client.h"
 #include "remote/client_config.h"
-#include "server/convert/map_convert.h"
 #include "tools/psoloc/run/command_error.h"
 #include "tools/psoloc/run/config_options.h"
 #include "tools/psoloc/run/server_options.h"
+#include "wire/map_convert.h"
 
 namespace psoloc::ros_node {
 

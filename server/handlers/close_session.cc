@@ -1,5 +1,5 @@
-#include "server/convert/session_convert.h"
 #include "server/handlers/handlers.h"
+#include "server/handlers/session_convert.h"
 #include "server/handlers/unary.h"
 #include "server/session/session_id.h"
 

@@ -1,9 +1,9 @@
-#include "server/convert/config_convert.h"
-#include "server/convert/session_convert.h"
 #include "server/handlers/handlers.h"
 #include "server/handlers/limits.h"
+#include "server/handlers/session_convert.h"
 #include "server/handlers/unary.h"
 #include "server/storage/map_name.h"
+#include "wire/config_convert.h"
 
 namespace psoloc {
 

@@ -4,8 +4,8 @@
 
 #include <utility>
 
-#include "server/convert/map_convert.h"
-#include "server/convert/scan_convert.h"
+#include "wire/map_convert.h"
+#include "wire/scan_convert.h"
 
 namespace psoloc {
 

@@ -6,14 +6,14 @@
 
 #include <spdlog/spdlog.h>
 
-#include "server/convert/config_convert.h"
-#include "server/convert/estimate_convert.h"
-#include "server/convert/pose_convert.h"
-#include "server/convert/scan_convert.h"
 #include "server/handlers/handlers.h"
 #include "server/handlers/limits.h"
 #include "server/handlers/unary.h"
 #include "server/storage/map_name.h"
+#include "wire/config_convert.h"
+#include "wire/estimate_convert.h"
+#include "wire/pose_convert.h"
+#include "wire/scan_convert.h"
 
 namespace psoloc {
 

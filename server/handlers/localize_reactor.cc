@@ -4,21 +4,23 @@
 // must name the session; a session takes one stream at a time, so a second
 // concurrent attach fails with FAILED_PRECONDITION and the first keeps running. (We
 // refuse rather than replace so a stray client cannot steal a robot's session; a
-// dead stream is detected by gRPC keepalive and then detaches by itself.) A write
-// that fails means the client is gone. No gRPC op is started while a mutex is held.
+// dead stream is detected by gRPC keepalive and then detaches by itself.) Only such
+// protocol misuse ends a stream: a bad scan is answered with STATUS_REJECTED and the
+// stream goes on (convert()). A write that fails means the client is gone. No gRPC op
+// is started while a mutex is held.
 
-#include <cmath>
 #include <mutex>
 #include <optional>
 
 #include <spdlog/spdlog.h>
 
-#include "server/convert/estimate_convert.h"
-#include "server/convert/pose_convert.h"
-#include "server/convert/scan_convert.h"
+#include "rules/scan_rules.h"
 #include "server/handlers/handlers.h"
 #include "server/handlers/limits.h"
 #include "server/session/session_id.h"
+#include "wire/estimate_convert.h"
+#include "wire/pose_convert.h"
+#include "wire/scan_convert.h"
 
 namespace psoloc {
 
@@ -136,20 +138,33 @@ class LocalizeReactor final : public LocalizeStreamReactor,
       return {grpc::StatusCode::INVALID_ARGUMENT,
               "session_id changed within the stream (attached to " + session_id_ + ")"};
     }
-    if (!std::isfinite(request.timestamp())) {
-      return {grpc::StatusCode::INVALID_ARGUMENT,
-              "timestamp is " + std::to_string(request.timestamp()) + ", must be finite"};
-    }
-    if (grpc::Status s = check_scan_limits(request.scan(), ctx_.limits, "scan"); !s.ok()) return s;
-    Result<Scan> scan = from_proto(request.scan(), request.timestamp());
-    if (!scan.ok()) return {grpc::StatusCode::INVALID_ARGUMENT, scan.error()};
-    Result<Pose2> delta = from_proto(request.odometry(), "odometry");
-    if (!delta.ok()) return {grpc::StatusCode::INVALID_ARGUMENT, delta.error()};
     ++scans_;
     spdlog::debug("session={} event=scan seq={}", session_id_, request.sequence());
-    attached_session()->submit(
-        ScanRequest{request.sequence(), request.timestamp(), std::move(scan).value(), *delta, {}});
+    attached_session()->submit(convert(request));
     return grpc::Status::OK;
+  }
+
+  // A scan that breaks the scan rules (rules/scan_rules.h, in the order the SDK checks
+  // them) or the server's size limits is refused on its own: the session answers it
+  // with kRejected and the stream goes on. Its odometry, when valid, still counts.
+  ScanRequest convert(const v1::LocalizeRequest& request) const {
+    ScanRequest out;
+    out.sequence = request.sequence();
+    out.timestamp_s = request.timestamp();
+    Result<Pose2> delta = from_proto(request.odometry(), "odometry");
+    if (delta.ok()) out.odometry_delta = *delta;
+    if (scan_rules::Refusal r = scan_rules::check_timestamp(request.timestamp())) {
+      out.rejection = std::move(*r);
+    } else if (grpc::Status s = check_scan_limits(request.scan(), ctx_.limits, "scan"); !s.ok()) {
+      out.rejection = s.error_message();
+    } else if (Result<Scan> scan = from_proto(request.scan(), request.timestamp()); !scan.ok()) {
+      out.rejection = scan.error();
+    } else if (!delta.ok()) {
+      out.rejection = delta.error();
+    } else {
+      out.scan = std::move(scan).value();
+    }
+    return out;
   }
 
   ServiceContext& ctx_;

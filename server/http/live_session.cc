@@ -37,6 +37,12 @@ void LiveSession::scan_received() {
   while (!receipts_.empty() && now - receipts_.front() > kRateWindow) receipts_.pop_front();
 }
 
+// Counted with the estimates by status (psoloc_estimates_total{status="REJECTED"}); the
+// view keeps showing the last localized estimate.
+void LiveSession::scan_rejected() {
+  if (metrics_ != nullptr) metrics_->count_estimate(LocalizationStatus::kRejected);
+}
+
 void LiveSession::scan_dropped() {
   if (metrics_ != nullptr) metrics_->scans_dropped.inc();
   std::lock_guard<std::mutex> lock(mutex_);

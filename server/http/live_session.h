@@ -68,6 +68,7 @@ class LiveSession final : public SessionTap {
 
   // SessionTap (the localization path).
   void scan_received() override;
+  void scan_rejected() override;
   void scan_dropped() override;
   void estimate_answered() override;
   void estimate_ready(std::shared_ptr<const ObservedEstimate> estimate) override;

@@ -5,7 +5,6 @@
 
 #include <spdlog/spdlog.h>
 
-#include "server/convert/map_convert.h"
 #include "server/http/metrics_writer.h"
 #include "server/http/request_target.h"
 #include "server/http/server_metrics.h"
@@ -15,6 +14,7 @@
 #include "server/session/session_manager.h"
 #include "server/storage/map_name.h"
 #include "server/storage/map_store.h"
+#include "wire/map_convert.h"
 
 namespace psoloc {
 

@@ -85,6 +85,13 @@ void Session::run_current() {
     dropped = current_dropped_ + carried_dropped_;
     carried_dropped_ = 0;
   }
+  if (!request.rejection.empty()) {
+    answer_rejected(std::move(request), dropped);
+    return;
+  }
+  // Rejected scans' motion first: the delta runs from the last localized scan.
+  request.odometry_delta = unapplied_delta_ * request.odometry_delta;
+  unapplied_delta_ = Pose2();
   const auto start = Clock::now();
   LocalizationResult result = localizer_->process(request.scan, request.odometry_delta);
   const auto end = Clock::now();
@@ -122,6 +129,40 @@ void Session::run_current() {
         std::chrono::duration<double, std::milli>(end - request.received_at).count();
     tap_->estimate_ready(std::move(observed));
   }
+  if (!sent) delivered(false);
+}
+
+void Session::answer_rejected(ScanRequest request, uint32_t dropped) {
+  unapplied_delta_ = unapplied_delta_ * request.odometry_delta;
+  Estimate estimate{request.sequence, request.timestamp_s, {}, dropped};
+  estimate.result.status = LocalizationStatus::kRejected;
+  estimate.result.rejection = std::move(request.rejection);
+  std::shared_ptr<EstimateSink> sink;
+  uint64_t suppressed = 0;
+  bool log = false;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    ++counters_.rejected;
+    sink = sink_;
+    inflight_dropped_ = dropped;
+    // A robot with a broken driver sends every scan bad: one line per interval, with
+    // the count of the others, keeps the log readable.
+    const Clock::time_point now = Clock::now();
+    if (now - last_rejection_log_ >= kRejectionLogInterval) {
+      log = true;
+      suppressed = unlogged_rejections_;
+      unlogged_rejections_ = 0;
+      last_rejection_log_ = now;
+    } else {
+      ++unlogged_rejections_;
+    }
+  }
+  if (log) {
+    spdlog::warn("session={} event=scan_rejected seq={} reason=\"{}\" rejected_since_last_line={}",
+                 id_, estimate.sequence, estimate.result.rejection, suppressed);
+  }
+  if (tap_ != nullptr) tap_->scan_rejected();
+  const bool sent = sink != nullptr && sink->deliver(estimate);
   if (!sent) delivered(false);
 }
 

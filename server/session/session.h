@@ -40,11 +40,17 @@ struct ScanRequest {
   Scan scan;
   Pose2 odometry_delta;  // since the previous scan sent to this session, robot frame
   std::chrono::steady_clock::time_point received_at;  // set by Session::submit
+  // Non-empty: the edge refused this scan (the reason names the field). It is answered
+  // with kRejected in its turn, never localized, and its odometry (identity when that
+  // was what was refused) is carried to the next scan that is.
+  std::string rejection;
 };
 
 class Session : public std::enable_shared_from_this<Session> {
  public:
   using Clock = std::chrono::steady_clock;
+  // At most one log line per session per interval for rejected scans.
+  static constexpr std::chrono::seconds kRejectionLogInterval{10};
 
   // `tap` (may be null) watches the session for the operator's view and the metrics.
   Session(std::string id, std::string map_name, const LocalizerConfig& config,
@@ -59,7 +65,8 @@ class Session : public std::enable_shared_from_this<Session> {
   grpc::Status attach(std::shared_ptr<EstimateSink> sink);
   void detach(const EstimateSink* sink);
 
-  // Queues a validated scan (any thread; never blocks on compute).
+  // Queues a validated scan, or a refused one to answer with kRejected (any thread;
+  // never blocks on compute).
   void submit(ScanRequest request);
   // The sink finished sending the last estimate (ok = false: the client is gone).
   void delivered(bool ok);
@@ -82,13 +89,16 @@ class Session : public std::enable_shared_from_this<Session> {
   std::string summary() const;
 
  private:
-  void run_current();  // on the strand
+  void run_current();                                           // on the strand
+  void answer_rejected(ScanRequest request, uint32_t dropped);  // on the strand
   void advance_locked(std::vector<std::function<void()>>* idle_callbacks);
 
   const std::string id_;
   const std::string map_name_;
   const LocalizerConfig config_;
   std::unique_ptr<Localizer> localizer_;  // touched only on the strand
+  // Motion of rejected scans not yet given to the localizer (strand only).
+  Pose2 unapplied_delta_;
   boost::asio::strand<boost::asio::any_io_executor> strand_;
   const std::shared_ptr<SessionTap> tap_;
   const std::string preset_;  // as the client asked for it, for the summary
@@ -110,7 +120,10 @@ class Session : public std::enable_shared_from_this<Session> {
   std::optional<Pose2> last_pose_;
   std::optional<Clock::time_point> first_scan_at_;
   Clock::time_point last_scan_at_;
-  uint64_t estimates_ = 0;  // computed, delivered or not
+  uint64_t estimates_ = 0;  // computed, delivered or not (rejections are not)
+  // Rejections logged at most once per kRejectionLogInterval; the rest are summed.
+  Clock::time_point last_rejection_log_{};
+  uint64_t unlogged_rejections_ = 0;
   LatencyHistogram latency_;
 };
 

@@ -2,7 +2,7 @@
 
 // SessionSnapshot: what a session reports about itself (GetSession, ListSessions,
 // the operator's view), in plain core types. The session layer keeps these; the
-// wire form (v1::SessionInfo) is made at the edge (server/convert/session_convert.h).
+// wire form (v1::SessionInfo) is made at the edge (server/handlers/session_convert.h).
 
 #include <cstdint>
 #include <optional>
@@ -22,6 +22,7 @@ struct SessionCounters {
   uint64_t unverified = 0;  // estimates with status kUnverified
   uint64_t localized = 0;   // estimates with status kLocalized
   double compute_ms = 0.0;  // total compute time, ms
+  uint64_t rejected = 0;    // scans answered with kRejected
 };
 
 struct SessionSnapshot {

@@ -28,7 +28,10 @@ struct ObservedEstimate {
 class SessionTap {
  public:
   virtual ~SessionTap() = default;
-  virtual void scan_received() = 0;  // a valid scan was queued
+  virtual void scan_received() = 0;  // a scan was queued (a refused one too)
+  // A scan was answered with kRejected (its fields broke the scan rules); it is not
+  // localized, so no estimate_ready() follows for it.
+  virtual void scan_rejected() = 0;
   // A scan coalesced away, or an estimate no stream received (the counters' `dropped`).
   virtual void scan_dropped() = 0;
   virtual void estimate_answered() = 0;  // the stream took an estimate

@@ -12,9 +12,9 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
-#include "server/convert/map_convert.h"
 #include "server/storage/map_file.h"
 #include "server/storage/map_name.h"
+#include "wire/map_convert.h"
 
 namespace psoloc {
 

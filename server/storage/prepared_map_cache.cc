@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <utility>
 
-#include "server/convert/map_convert.h"
+#include "wire/map_convert.h"
 
 namespace psoloc {
 namespace {

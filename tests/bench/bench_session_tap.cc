@@ -129,7 +129,7 @@ void BM_SessionScanThroughTap(benchmark::State& state) {
   const Scan scan = scan_360();
   uint64_t n = 0;
   for (auto _ : state) {
-    session->submit(ScanRequest{++n, static_cast<double>(n), scan, Pose2(0.01, 0, 0.001), {}});
+    session->submit(ScanRequest{++n, static_cast<double>(n), scan, Pose2(0.01, 0, 0.001), {}, {}});
     sink->wait_for(n);
   }
   session->close(grpc::Status::OK);

@@ -154,15 +154,21 @@ TEST_F(SessionTest, BadScanIsRejectedWithoutHurtingTheSession) {
   EXPECT_EQ(s.code, StatusCode::kInvalidArgument);
   Scan bad = sdk_scan(1.0);
   bad.lasers[0].angle_increment_rad = -0.1;
-  s = session->send(bad, OdometryDelta{}).status();
+  s = session->send(bad, OdometryDelta{0.5, 0.0, 0.0}).status();
   EXPECT_EQ(s.code, StatusCode::kInvalidArgument);
-  EXPECT_NE(s.message.find("angle_increment_rad"), std::string::npos) << s.message;
+  // The server's words (rules/scan_rules.h): the wire's field name.
+  EXPECT_NE(s.message.find("scan.lasers[0].angle_increment is -0.1"), std::string::npos)
+      << s.message;
   EXPECT_EQ(session->send(sdk_scan(1.0), OdometryDelta{1.0, std::nan(""), 0.0}).status().code,
             StatusCode::kInvalidArgument);
-  StatusOr<uint64_t> ok = session->send(sdk_scan(2.0), OdometryDelta{});
+  StatusOr<uint64_t> ok = session->send(sdk_scan(2.0), OdometryDelta{0.25, 0.0, 0.0});
   ASSERT_TRUE(ok.ok());
   EXPECT_EQ(*ok, 1U);  // rejected scans take no sequence number
   EXPECT_TRUE(session->next_pose(seconds(30)).ok());
+  // The refused scan's valid motion travelled with the next scan; the NaN one is lost.
+  std::lock_guard lock(fake_log_->mutex);
+  ASSERT_EQ(fake_log_->deltas.size(), 1U);
+  EXPECT_NEAR(fake_log_->deltas[0].x, 0.75, 1e-12);
 }
 
 TEST_F(SessionTest, UnknownSessionFailsWithNotFound) {

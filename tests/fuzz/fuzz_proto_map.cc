@@ -10,9 +10,9 @@
 
 #include "core/map/map.h"
 #include "psoloc/v1/map_service.pb.h"
-#include "server/convert/map_convert.h"
 #include "server/handlers/limits.h"
 #include "tests/fuzz/fuzz_check.h"
+#include "wire/map_convert.h"
 
 // NOLINTNEXTLINE(readability-identifier-naming): the name libFuzzer calls.
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {

@@ -12,9 +12,9 @@
 #include "core/config/config_validation.h"
 #include "core/localize/localizer_config.h"
 #include "psoloc/v1/session_service.pb.h"
-#include "server/convert/config_convert.h"
 #include "server/handlers/limits.h"
 #include "tests/fuzz/fuzz_check.h"
+#include "wire/config_convert.h"
 
 // NOLINTNEXTLINE(readability-identifier-naming): the name libFuzzer calls.
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {

@@ -8,11 +8,11 @@
 
 #include "core/localize/make_localizer.h"
 #include "core/sim/simulation.h"
-#include "server/convert/config_convert.h"
-#include "server/convert/map_convert.h"
 #include "server/psoloc_server.h"
 #include "tests/support/pose_matchers.h"
 #include "tools/psoloc/run/log_run.h"
+#include "wire/config_convert.h"
+#include "wire/map_convert.h"
 
 namespace psoloc {
 namespace {
@@ -139,6 +139,29 @@ TEST_F(RemoteLocalizerTest, ServerLossSetsErrorAndProcessReturnsAtOnce) {
   EXPECT_NE((*remote)->error().error().find((*remote)->session_id()), std::string::npos);
   // Later calls fail fast with the same error.
   EXPECT_EQ((*remote)->process(log.scans[1].scan, Pose2()).status, LocalizationStatus::kLost);
+}
+
+// A scan the rules refuse is one REJECTED result naming the field (what --per-scan and
+// the CSV print), not the end of the run.
+TEST_F(RemoteLocalizerTest, ARefusedScanIsRejectedAndTheRunGoesOn) {
+  Result<std::unique_ptr<RemoteLocalizer>> remote =
+      RemoteLocalizer::create(*client_, "lab", test_config());
+  ASSERT_TRUE(remote.ok()) << remote.error();
+  const CarmenLog log = simulated_log();
+  ASSERT_GE(log.scans.size(), 2U);
+  Scan bad = log.scans[0].scan;
+  bad.lasers[0].ranges_m[2] = -1.0F;
+  const LocalizationResult rejected = (*remote)->process(bad, Pose2());
+  EXPECT_EQ(rejected.status, LocalizationStatus::kRejected);
+  EXPECT_EQ(rejected.rejection,
+            "scan.lasers[0].ranges[2] is -1, must be >= 0 (NaN or +-inf mean no return)");
+  EXPECT_FALSE(rejected.has_pose);
+  ASSERT_TRUE((*remote)->error().ok()) << (*remote)->error().error();
+
+  const LocalizationResult next = (*remote)->process(log.scans[1].scan, Pose2());
+  EXPECT_NE(next.status, LocalizationStatus::kRejected);
+  EXPECT_NE(next.status, LocalizationStatus::kLost);
+  ASSERT_TRUE((*remote)->error().ok()) << (*remote)->error().error();
 }
 
 TEST_F(RemoteLocalizerTest, ResetOpensAFreshSession) {

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 
 #include <grpcpp/generic/generic_stub.h>
@@ -16,13 +17,13 @@
 #include "core/sim/lidar_layout.h"
 #include "core/sim/lidar_simulator.h"
 #include "server/auth/token_auth.h"
-#include "server/convert/config_convert.h"
-#include "server/convert/map_convert.h"
-#include "server/convert/pose_convert.h"
-#include "server/convert/scan_convert.h"
 #include "tests/server/health_check.h"
 #include "tests/server/server_test_support.h"
 #include "tests/support/pose_matchers.h"
+#include "wire/config_convert.h"
+#include "wire/map_convert.h"
+#include "wire/pose_convert.h"
+#include "wire/scan_convert.h"
 
 namespace psoloc {
 namespace {
@@ -212,34 +213,18 @@ TEST(PsolocServer, BadInputsGetPreciseCodesAndTheServerKeepsServing) {
       {"stream on unknown session",
        [&] { return stream_status(h, localize_request(unknown_id, 1)); },
        grpc::StatusCode::NOT_FOUND, "no session"},
-      {"NaN range",
+      {"session id changed within the stream",
        [&] {
-         v1::LocalizeRequest r = localize_request(id, 1);
-         r.mutable_scan()->mutable_lasers(0)->set_ranges(3, std::nanf(""));
-         return stream_status(h, r);
+         grpc::ClientContext context;
+         auto stream = h.sessions().Localize(&context);
+         stream->Write(localize_request(id, 1));
+         stream->Write(localize_request(unknown_id, 2));
+         v1::PoseEstimate estimate;
+         while (stream->Read(&estimate)) {
+         }
+         return stream->Finish();
        },
-       grpc::StatusCode::INVALID_ARGUMENT, "scan.lasers[0].ranges[3] is NaN"},
-      {"zero angle increment",
-       [&] {
-         v1::LocalizeRequest r = localize_request(id, 1);
-         r.mutable_scan()->mutable_lasers(0)->set_angle_increment(0.0);
-         return stream_status(h, r);
-       },
-       grpc::StatusCode::INVALID_ARGUMENT, "scan.lasers[0].angle_increment is 0, must be > 0"},
-      {"no lasers",
-       [&] {
-         v1::LocalizeRequest r = localize_request(id, 1);
-         r.mutable_scan()->clear_lasers();
-         return stream_status(h, r);
-       },
-       grpc::StatusCode::INVALID_ARGUMENT, "scan has no lasers"},
-      {"too many beams",
-       [&] {
-         v1::LocalizeRequest r = localize_request(id, 1);
-         *r.mutable_scan() = testing::simple_scan(100);
-         return stream_status(h, r);
-       },
-       grpc::StatusCode::RESOURCE_EXHAUSTED, "scan has 100 beams, the server allows 64"},
+       grpc::StatusCode::INVALID_ARGUMENT, "session_id changed within the stream"},
       {"NaN odometry once",
        [&] {
          v1::LocalizeOnceRequest r;
@@ -285,6 +270,80 @@ TEST(PsolocServer, BadInputsGetPreciseCodesAndTheServerKeepsServing) {
   EXPECT_EQ(estimate.status(), v1::STATUS_LOCALIZED);
   stream->WritesDone();
   EXPECT_TRUE(stream->Finish().ok());
+}
+
+// A bad scan is the robot's problem for one scan, not a protocol error: it is answered
+// with STATUS_REJECTED naming the field, the stream goes on, and the rejected scans'
+// odometry reaches the localizer with the next good scan.
+TEST(PsolocServer, BadScansAreRejectedOneByOneAndTheStreamGoesOn) {
+  auto log = std::make_shared<FakeLog>();
+  ServerOptions options;
+  options.localizer_factory = testing::fake_factory(log);
+  options.limits.max_beams_per_scan = 64;
+  ServerHarness h(options);
+  ASSERT_TRUE(h.ok()) << h.error();
+  ASSERT_TRUE(h.put_map(room_map("room")).ok());
+  const std::string id = h.create_session("room");
+  ASSERT_FALSE(id.empty());
+
+  struct Bad {
+    std::function<void(v1::LocalizeRequest&)> mutate;
+    std::string rejection;
+  };
+  const std::vector<Bad> bad = {
+      {[](v1::LocalizeRequest& r) { r.mutable_scan()->mutable_lasers(0)->set_ranges(3, -1.0F); },
+       "scan.lasers[0].ranges[3] is -1, must be >= 0 (NaN or +-inf mean no return)"},
+      {[](v1::LocalizeRequest& r) {
+         r.mutable_scan()->mutable_lasers(0)->set_angle_increment(0.0);
+       },
+       "scan.lasers[0].angle_increment is 0, must be > 0 and <= 6.283185307179586 rad (one "
+       "turn)"},
+      {[](v1::LocalizeRequest& r) { r.mutable_scan()->clear_lasers(); }, "scan has no lasers"},
+      {[](v1::LocalizeRequest& r) { *r.mutable_scan() = testing::simple_scan(100); },
+       "scan has 100 beams, the server allows 64"},
+      {[](v1::LocalizeRequest& r) { r.set_timestamp(std::nan("")); }, "timestamp is NaN"},
+      {[](v1::LocalizeRequest& r) { r.mutable_odometry()->set_dtheta(std::nan("")); },
+       "odometry.dtheta is NaN"},
+  };
+  grpc::ClientContext context;
+  auto stream = h.sessions().Localize(&context);
+  ASSERT_TRUE(stream->Write(localize_request(id, 1)));
+  v1::PoseEstimate estimate;
+  ASSERT_TRUE(stream->Read(&estimate));
+  EXPECT_EQ(estimate.status(), v1::STATUS_LOCALIZED);
+  uint64_t sequence = 1;
+  for (const Bad& b : bad) {
+    v1::LocalizeRequest r = localize_request(id, ++sequence, 0.1);
+    b.mutate(r);
+    ASSERT_TRUE(stream->Write(r)) << b.rejection;
+    ASSERT_TRUE(stream->Read(&estimate)) << b.rejection;
+    EXPECT_EQ(estimate.sequence(), sequence);
+    EXPECT_EQ(estimate.status(), v1::STATUS_REJECTED);
+    EXPECT_EQ(estimate.rejection(), b.rejection);
+    EXPECT_FALSE(estimate.has_pose());
+  }
+  // NaN readings are "no return" (types.proto): localized, not rejected.
+  v1::LocalizeRequest nan_readings = localize_request(id, ++sequence, 0.1);
+  nan_readings.mutable_scan()->mutable_lasers(0)->set_ranges(2, std::nanf(""));
+  ASSERT_TRUE(stream->Write(nan_readings));
+  ASSERT_TRUE(stream->Read(&estimate));
+  EXPECT_EQ(estimate.sequence(), sequence);
+  EXPECT_EQ(estimate.status(), v1::STATUS_LOCALIZED);
+  EXPECT_TRUE(estimate.rejection().empty());
+  stream->WritesDone();
+  EXPECT_TRUE(stream->Finish().ok());
+
+  // Two scans reached the localizer; the second carries the motion of the five
+  // rejected scans whose odometry was valid, plus its own.
+  {
+    std::lock_guard<std::mutex> lock(log->mutex);
+    ASSERT_EQ(log->deltas.size(), 2U);
+    EXPECT_NEAR(log->deltas[1].x, 0.1 * 6, 1e-12);
+  }
+  const v1::SessionInfo info = h.get_session(id);
+  EXPECT_EQ(info.counters().rejected(), bad.size());
+  EXPECT_EQ(info.counters().scans(), bad.size() + 2);
+  EXPECT_EQ(info.last_status(), v1::STATUS_LOCALIZED);
 }
 
 TEST(PsolocServer, MapsPersistAcrossRestartsAndInUseMapsCannotBeDeleted) {

@@ -76,7 +76,8 @@ TEST(ScanValidation, NamesTheField) {
   EXPECT_TRUE(validate(scan).ok());
   scan.lasers[1].angle_increment_rad = 0.0;
   EXPECT_EQ(validate(scan).error(),
-            "scan.lasers[1].angle_increment is 0.000000, must be > 0 and <= 6.283185 (one turn)");
+            "scan.lasers[1].angle_increment is 0, must be > 0 and <= 6.283185307179586 rad (one "
+            "turn)");
   scan.lasers[1].angle_increment_rad = 0.1;
   scan.lasers[1].range_max_m = 0.05;
   EXPECT_NE(validate(scan).error().find("scan.lasers[1].range_max"), std::string::npos);
@@ -99,6 +100,19 @@ TEST(ScanValidation, NamesTheField) {
   EXPECT_NE(validate(scan).error().find("scan.lasers[0].angle_min is"), std::string::npos);
   scan.lasers[0].angle_min_rad = -kPi;
   EXPECT_TRUE(validate(scan).ok());
+}
+
+TEST(ScanValidation, NanAndInfReadingsAreNoReturnANegativeOneIsAnError) {
+  Scan scan;
+  scan.lasers.push_back(fan(4, 1.0));
+  scan.lasers[0].ranges_m = {1.0F, std::numeric_limits<float>::quiet_NaN(),
+                             std::numeric_limits<float>::infinity(),
+                             -std::numeric_limits<float>::infinity()};
+  ASSERT_TRUE(validate(scan).ok());
+  for (size_t i = 1; i < 4; ++i) EXPECT_FALSE(scan.lasers[0].is_return(i)) << i;
+  scan.lasers[0].ranges_m[3] = -0.5F;
+  EXPECT_EQ(validate(scan).error(),
+            "scan.lasers[0].ranges[3] is -0.5, must be >= 0 (NaN or +-inf mean no return)");
 }
 
 }  // namespace

@@ -32,6 +32,16 @@ TEST(EstimatePublication, CovarianceGoesToTheXYAndYawEntriesOfTheRosMatrix) {
   EXPECT_EQ(sum, 45);  // nothing else set
 }
 
+TEST(EstimatePublication, ARejectedScanIsAWarningThatNamesTheField) {
+  client::PoseEstimate e;
+  e.status = client::LocalizationStatus::kRejected;
+  e.rejection = "scan.lasers[0].range_max is 200000, must be > range_min (0) and <= 100000";
+  const EstimatePublication p = plan_publication(e, {}, 1.0);
+  EXPECT_FALSE(p.publish_pose);
+  EXPECT_EQ(p.level, DiagnosticLevel::kWarn);
+  EXPECT_EQ(p.message, "REJECTED: " + e.rejection);
+}
+
 TEST(EstimatePublication, OnlyAVerifiedPoseIsPublished) {
   client::PoseEstimate e;
   e.has_pose = true;
@@ -39,7 +49,7 @@ TEST(EstimatePublication, OnlyAVerifiedPoseIsPublished) {
   for (const client::LocalizationStatus s :
        {client::LocalizationStatus::kNeedMoreData, client::LocalizationStatus::kUnverified,
         client::LocalizationStatus::kLost, client::LocalizationStatus::kAmbiguous,
-        client::LocalizationStatus::kUnspecified}) {
+        client::LocalizationStatus::kRejected, client::LocalizationStatus::kUnspecified}) {
     e.status = s;
     EXPECT_FALSE(plan_publication(e, {}, 0.0).publish_pose) << client::to_string(s);
   }

@@ -30,7 +30,7 @@ class SessionTest : public ::testing::Test {
   static ScanRequest scan(uint64_t sequence, const Pose2& delta) {
     Scan s;
     s.timestamp_s = static_cast<double>(sequence);
-    return ScanRequest{sequence, static_cast<double>(sequence), s, delta, {}};
+    return ScanRequest{sequence, static_cast<double>(sequence), s, delta, {}, {}};
   }
   void TearDown() override { pool_.join(); }
 

@@ -5,8 +5,8 @@
 #include <algorithm>
 #include <thread>
 
-#include "server/convert/map_convert.h"
 #include "server/psoloc_server.h"
+#include "wire/map_convert.h"
 
 namespace psoloc {
 

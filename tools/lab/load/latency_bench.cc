@@ -40,6 +40,8 @@ client::LocalizationStatus to_client(LocalizationStatus status) {
       return client::LocalizationStatus::kLost;
     case LocalizationStatus::kAmbiguous:
       return client::LocalizationStatus::kAmbiguous;
+    case LocalizationStatus::kRejected:
+      return client::LocalizationStatus::kRejected;
   }
   return client::LocalizationStatus::kUnspecified;
 }

@@ -3,8 +3,8 @@ file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 add_library(psoloc_cli ${sources})
 add_library(psoloc::cli ALIAS psoloc_cli)
 target_include_directories(psoloc_cli PUBLIC ${PROJECT_SOURCE_DIR})
-# psoloc::server only for the core <-> proto converters in server/convert; they
-# become their own target (psoloc::wire), which replaces it here.
+# psoloc::wire for the map commands (core Map <-> v1::Map) and `session watch`
+# (statuses); the CLI never links the server.
 target_link_libraries(psoloc_cli
   PUBLIC psoloc::cli_run psoloc::render psoloc::remote psoloc::client
-  PRIVATE psoloc::server yaml-cpp psoloc::warnings)
+  PRIVATE psoloc::wire yaml-cpp psoloc::warnings)

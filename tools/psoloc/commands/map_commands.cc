@@ -7,10 +7,10 @@
 #include <string>
 
 #include "core/io/map_file.h"
-#include "server/convert/map_convert.h"
 #include "tools/psoloc/commands/commands.h"
 #include "tools/psoloc/run/command_error.h"
 #include "tools/psoloc/run/server_options.h"
+#include "wire/map_convert.h"
 
 namespace psoloc {
 namespace {

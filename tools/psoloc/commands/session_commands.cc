@@ -88,6 +88,7 @@ void print_info(const v1::SessionInfo& s) {
   std::printf("scans:       %llu\n", static_cast<unsigned long long>(c.scans()));
   std::printf("answered:    %llu\n", static_cast<unsigned long long>(c.answered()));
   std::printf("dropped:     %llu\n", static_cast<unsigned long long>(c.dropped()));
+  std::printf("rejected:    %llu\n", static_cast<unsigned long long>(c.rejected()));
   std::printf("localized:   %llu\n", static_cast<unsigned long long>(c.localized()));
   std::printf("unverified:  %llu\n", static_cast<unsigned long long>(c.unverified()));
   std::printf("repeats:     %llu\n", static_cast<unsigned long long>(c.repeats()));

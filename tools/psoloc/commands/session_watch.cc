@@ -20,10 +20,10 @@
 #include <vector>
 
 #include "core/localize/localizer.h"
-#include "server/convert/estimate_convert.h"
 #include "tools/psoloc/commands/commands.h"
 #include "tools/psoloc/run/command_error.h"
 #include "tools/psoloc/run/server_options.h"
+#include "wire/estimate_convert.h"
 
 namespace psoloc {
 namespace {

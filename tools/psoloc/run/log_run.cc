@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <string>
 #include <thread>
 
 #include "core/eval/localization_metrics.h"
@@ -32,6 +33,15 @@ ScanOutcome* find_anchor(std::vector<ScanOutcome>& outcomes, double timestamp_s)
     if (std::abs(it->timestamp_s - timestamp_s) < 1e-9) return &*it;
   }
   return nullptr;
+}
+
+// An RFC 4180 field: quoted (a rejection names ranges and intervals with commas), inner
+// quotes doubled; empty stays empty.
+std::string csv_quoted(const std::string& text) {
+  if (text.empty()) return text;
+  std::string out = "\"";
+  for (const char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
 }
 
 }  // namespace
@@ -104,7 +114,8 @@ Status write_run_outputs(const LogRun& run, const RunOutputs& outputs) {
                  "scan,timestamp,status,has_pose,x,y,theta,fitness,repeats,evaluations,"
                  "compute_ms,from_anchor,hypotheses,sigma_x,sigma_y,sigma_theta");
     if (with_truth) std::fprintf(f, ",true_x,true_y,true_theta,err_x,err_y,err_theta_deg,err_m");
-    std::fprintf(f, "\n");
+    // Last, so a reader that splits on every comma still finds the columns before it.
+    std::fprintf(f, ",rejection\n");
     for (const ScanOutcome& o : run.outcomes) {
       const LocalizationResult& r = o.result;
       std::fprintf(f, "%zu,%.6f,%s,%d,%.6f,%.6f,%.6f,%.6f,%d,%lld,%.3f,%d", o.scan_index,
@@ -132,7 +143,7 @@ Status write_run_outputs(const LogRun& run, const RunOutputs& outputs) {
           std::fprintf(f, ",,,,,,,");
         }
       }
-      std::fprintf(f, "\n");
+      std::fprintf(f, ",%s\n", csv_quoted(r.rejection).c_str());
     }
     if (std::fclose(f) != 0) return make_error(outputs.report_path->string() + ": write failed");
   }
@@ -157,6 +168,7 @@ void print_scan_line(const ScanOutcome& o, std::FILE* out) {
                    rad_to_deg(e.dtheta_rad));
     }
   }
+  if (r.status == LocalizationStatus::kRejected) std::fprintf(out, "  %s", r.rejection.c_str());
   std::fprintf(out, "%s\n", o.pose_from_anchor ? "  anchor" : "");
 }
 
@@ -191,6 +203,9 @@ void print_run_summary(const LogRun& run, std::FILE* out, bool per_scan) {
                counts[static_cast<int>(LocalizationStatus::kUnverified)],
                counts[static_cast<int>(LocalizationStatus::kLost)],
                counts[static_cast<int>(LocalizationStatus::kNeedMoreData)]);
+  if (const int rejected = counts[static_cast<int>(LocalizationStatus::kRejected)]; rejected > 0) {
+    std::fprintf(out, "rejected %d scans (refused by the server; --per-scan says why)\n", rejected);
+  }
   std::fprintf(out, "compute: %.1f ms total, %.2f ms mean per scan, %.2f ms max\n", compute_ms,
                n > 0 ? compute_ms / static_cast<double>(n) : 0.0, max_ms);
   if (!errors.empty()) {

@@ -88,9 +88,12 @@ class Session {
 
   // Queues a scan with the robot's motion since the previous send() (identity for
   // the first). Returns the sequence number its estimate will carry, or an error:
-  // INVALID_ARGUMENT for a malformed scan (the message names the field), the
-  // failure status once kFailed, FAILED_PRECONDITION after close(). Never blocks on
-  // the network.
+  // INVALID_ARGUMENT for a scan or odometry the server would refuse (the server's
+  // own rules; the message names the field, e.g. "scan.lasers[0].ranges[3] is -1, must
+  // be >= 0 (...)"), the failure status once kFailed, FAILED_PRECONDITION after
+  // close(). A refused scan's valid odometry is kept: the next scan carries it. A scan
+  // the server still refuses (its size limits) comes back as a kRejected estimate
+  // naming the reason; the session goes on. Never blocks on the network.
   StatusOr<uint64_t> send(const Scan& scan, const OdometryDelta& odometry);
 
   // The oldest estimate not yet taken, waiting up to `timeout`. DEADLINE_EXCEEDED

@@ -7,6 +7,7 @@
 #include <array>
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -50,6 +51,9 @@ enum class LocalizationStatus {
   kUnverified,    // best estimate; the check failed after the capped repeats
   kLost,          // re-initializing (kidnapped robot)
   kAmbiguous,     // several places fit the data about equally: no pose is promised
+  // The server refused this scan (PoseEstimate::rejection names the field); the
+  // session goes on and the scan's odometry is carried to the next one.
+  kRejected,
 };
 
 std::string_view to_string(LocalizationStatus status);
@@ -89,6 +93,8 @@ struct PoseEstimate {
   // The surviving hypotheses, best first: always filled when kAmbiguous; may hold
   // the single dominant one otherwise.
   std::vector<PoseHypothesis> hypotheses;
+  // Why the server refused the scan, naming the field; set only with kRejected.
+  std::string rejection;
 };
 
 }  // namespace psoloc::client

@@ -156,6 +156,42 @@ TEST_F(LogRunOutputs, PerScanPrintsTheHypothesisCount) {
   EXPECT_EQ(count, "2");
 }
 
+// A scan a server refused: the CSV's last column and the --per-scan line say why, and
+// the summary counts it.
+TEST_F(LogRunOutputs, ARejectedScanShowsItsReasonInTheCsvAndPerScan) {
+  LocalizationResult rejected;
+  rejected.status = LocalizationStatus::kRejected;
+  rejected.rejection =
+      "scan.lasers[0].range_max is 200000, must be > range_min (0.1) and <= 100000";
+  script_[3] = rejected;
+
+  RunOutputs outputs;
+  outputs.report_path = dir_ / "scans.csv";
+  ASSERT_TRUE(write_run_outputs(run(), outputs).ok());
+  std::ifstream in(*outputs.report_path);
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  ASSERT_EQ(lines.size(), 5u);
+  EXPECT_EQ(split(lines[0]).back(), "rejection");
+  EXPECT_EQ(split(lines[1]).back(), "");  // not rejected: empty
+  EXPECT_NE(lines[4].find(",REJECTED,"), std::string::npos) << lines[4];
+  const std::string quoted = ",\"" + rejected.rejection + "\"";  // RFC 4180: it has commas
+  ASSERT_GE(lines[4].size(), quoted.size());
+  EXPECT_EQ(lines[4].substr(lines[4].size() - quoted.size()), quoted) << lines[4];
+
+  const std::filesystem::path text = dir_ / "per_scan.txt";
+  std::FILE* f = std::fopen(text.c_str(), "w");
+  ASSERT_NE(f, nullptr);
+  print_run_summary(run(), f, true);
+  std::fclose(f);
+  std::ifstream printed(text);
+  std::string all;
+  for (std::string line; std::getline(printed, line);) all += line + "\n";
+  EXPECT_NE(all.find("REJECTED"), std::string::npos) << all;
+  EXPECT_NE(all.find(rejected.rejection), std::string::npos) << all;
+  EXPECT_NE(all.find("rejected 1 scans"), std::string::npos) << all;
+}
+
 }  // namespace
 }  // namespace psoloc
 

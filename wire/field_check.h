@@ -1,6 +1,6 @@
 #pragma once
 
-// Small helpers for FromProto validation: each failure names the field path, e.g.
+// Small helpers for from_proto validation: each failure names the field path, e.g.
 // "scan.lasers[1].ranges[7] is NaN". Shared by every *_convert.cc.
 
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "server/convert/config_convert.h"
+#include "wire/config_convert.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

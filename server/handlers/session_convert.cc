@@ -1,8 +1,8 @@
-#include "server/convert/session_convert.h"
+#include "server/handlers/session_convert.h"
 
-#include "server/convert/config_convert.h"
-#include "server/convert/estimate_convert.h"
-#include "server/convert/pose_convert.h"
+#include "wire/config_convert.h"
+#include "wire/estimate_convert.h"
+#include "wire/pose_convert.h"
 
 namespace psoloc {
 
@@ -15,6 +15,7 @@ v1::SessionCounters to_proto(const SessionCounters& counters) {
   out.set_unverified(counters.unverified);
   out.set_localized(counters.localized);
   out.set_compute_ms(counters.compute_ms);
+  out.set_rejected(counters.rejected);
   return out;
 }
 

@@ -1,6 +1,7 @@
-#include "server/convert/pose_convert.h"
+#include "wire/pose_convert.h"
 
-#include "server/convert/field_check.h"
+#include "rules/scan_rules.h"
+#include "wire/field_check.h"
 
 namespace psoloc {
 
@@ -31,9 +32,10 @@ v1::OdometryDelta to_odometry_proto(const Pose2& delta) {
 }
 
 Result<Pose2> from_proto(const v1::OdometryDelta& delta, const std::string& path) {
-  PSOLOC_RETURN_IF_ERROR(check_finite(delta.dx(), field(path, "dx")));
-  PSOLOC_RETURN_IF_ERROR(check_finite(delta.dy(), field(path, "dy")));
-  PSOLOC_RETURN_IF_ERROR(check_finite(delta.dtheta(), field(path, "dtheta")));
+  if (scan_rules::Refusal r =
+          scan_rules::check_odometry(delta.dx(), delta.dy(), delta.dtheta(), path)) {
+    return make_error(*r);
+  }
   return Pose2(delta.dx(), delta.dy(), normalize_angle(delta.dtheta()));
 }
 

@@ -15,6 +15,7 @@ v1::Pose2 to_proto(const Pose2& pose);
 Result<Pose2> from_proto(const v1::Pose2& pose, const std::string& path);
 
 v1::OdometryDelta to_odometry_proto(const Pose2& delta);
+// The scan rules' odometry check (rules/scan_rules.h), as the SDK applies it.
 Result<Pose2> from_proto(const v1::OdometryDelta& delta, const std::string& path);
 
 }  // namespace psoloc

@@ -1,9 +1,9 @@
-#include "server/convert/map_convert.h"
+#include "wire/map_convert.h"
 
 #include <climits>
 
-#include "server/convert/field_check.h"
-#include "server/convert/pose_convert.h"
+#include "wire/field_check.h"
+#include "wire/pose_convert.h"
 
 namespace psoloc {
 

@@ -1,4 +1,4 @@
-#include "server/convert/config_convert.h"
+#include "wire/config_convert.h"
 
 #include <set>
 #include <string>

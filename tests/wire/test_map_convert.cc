@@ -1,11 +1,11 @@
-#include "server/convert/map_convert.h"
+#include "wire/map_convert.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <functional>
 
-#include "tests/server/server_test_support.h"
+#include "tests/support/proto_messages.h"
 
 namespace psoloc {
 namespace {

@@ -1,4 +1,4 @@
-#include "server/convert/estimate_convert.h"
+#include "wire/estimate_convert.h"
 
 #include <gtest/gtest.h>
 
@@ -23,18 +23,19 @@ TEST(EstimateConvert, CarriesEveryFieldAndTheAnchor) {
   EXPECT_TRUE(estimate.has_anchor());
   EXPECT_EQ(estimate.anchor_timestamp(), 4.0);
 
-  const LocalizationResult back = from_proto(estimate);
-  EXPECT_EQ(back.status, result.status);
-  EXPECT_EQ(back.pose, result.pose);
-  EXPECT_EQ(back.fitness, result.fitness);
-  EXPECT_EQ(back.repeats, result.repeats);
-  EXPECT_EQ(back.evaluations, result.evaluations);
-  EXPECT_EQ(back.compute_ms, result.compute_ms);
-  ASSERT_TRUE(back.anchor.has_value());
-  EXPECT_EQ(back.anchor->pose, result.anchor->pose);
+  ASSERT_TRUE(estimate.has_pose());
+  EXPECT_EQ(estimate.pose().x(), 1.0);
+  EXPECT_EQ(estimate.pose().y(), 2.0);
+  EXPECT_EQ(estimate.pose().theta(), 0.5);
+  EXPECT_EQ(estimate.fitness(), 0.02);
+  EXPECT_EQ(estimate.repeats(), 3U);
+  EXPECT_EQ(estimate.evaluations(), 2100U);
+  EXPECT_EQ(estimate.compute_ms(), 12.5);
+  EXPECT_EQ(estimate.anchor_pose().x(), 0.9);
+  EXPECT_EQ(estimate.anchor_pose().theta(), 0.4);
 }
 
-TEST(EstimateConvert, CovarianceTravelsRowMajorAndBack) {
+TEST(EstimateConvert, CovarianceTravelsRowMajor) {
   LocalizationResult result;
   result.status = LocalizationStatus::kLocalized;
   result.has_pose = true;
@@ -46,10 +47,8 @@ TEST(EstimateConvert, CovarianceTravelsRowMajorAndBack) {
   ASSERT_EQ(estimate.covariance_size(), 9);
   EXPECT_EQ(estimate.covariance(1), 1.5e-5);  // row 0, column 1
   EXPECT_EQ(estimate.covariance(3), 1e-5);    // row 1, column 0
+  EXPECT_EQ(estimate.covariance(6), 2e-6);    // row 2, column 0
   EXPECT_EQ(estimate.covariance(8), 1e-4);
-  const LocalizationResult back = from_proto(estimate);
-  ASSERT_TRUE(back.covariance.has_value());
-  EXPECT_EQ(*back.covariance, c);
 }
 
 TEST(EstimateConvert, NoCovarianceIsEmptyOnTheWire) {
@@ -57,7 +56,6 @@ TEST(EstimateConvert, NoCovarianceIsEmptyOnTheWire) {
   result.has_pose = true;
   const v1::PoseEstimate estimate = to_proto(result, 1, 0.0, 0);
   EXPECT_EQ(estimate.covariance_size(), 0);
-  EXPECT_FALSE(from_proto(estimate).covariance.has_value());
 }
 
 TEST(EstimateConvert, HypothesesTravelInOrderWithTheirCovariance) {
@@ -75,13 +73,17 @@ TEST(EstimateConvert, HypothesesTravelInOrderWithTheirCovariance) {
   const v1::PoseEstimate estimate = to_proto(result, 7, 1.0, 0);
   EXPECT_EQ(estimate.status(), v1::STATUS_AMBIGUOUS);
   ASSERT_EQ(estimate.hypotheses_size(), 3);
-  const LocalizationResult back = from_proto(estimate);
-  ASSERT_EQ(back.hypotheses.size(), result.hypotheses.size());
-  for (size_t k = 0; k < result.hypotheses.size(); ++k) {
-    EXPECT_EQ(back.hypotheses[k].pose, result.hypotheses[k].pose);
-    EXPECT_EQ(back.hypotheses[k].covariance, result.hypotheses[k].covariance);
-    EXPECT_EQ(back.hypotheses[k].evidence, result.hypotheses[k].evidence);
-    EXPECT_EQ(back.hypotheses[k].share, result.hypotheses[k].share);
+  for (int k = 0; k < 3; ++k) {
+    const v1::Hypothesis& wire = estimate.hypotheses(k);
+    const PoseHypothesis& h = result.hypotheses[static_cast<size_t>(k)];
+    EXPECT_EQ(wire.pose().x(), h.pose.x);
+    EXPECT_EQ(wire.pose().y(), h.pose.y);
+    EXPECT_EQ(wire.pose().theta(), h.pose.theta);
+    ASSERT_EQ(wire.covariance_size(), 9);
+    EXPECT_EQ(wire.covariance(0), h.covariance(0, 0));
+    EXPECT_EQ(wire.covariance(6), h.covariance(2, 0));  // row-major
+    EXPECT_EQ(wire.evidence(), h.evidence);
+    EXPECT_EQ(wire.share(), h.share);
   }
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 
-// Core LocalizationResult -> PoseEstimate / LocalizeOnceResponse.
+// Core LocalizationResult -> PoseEstimate. The way back is the SDK's
+// (client/src/proto_convert.cc): nothing on the server reads an estimate.
 
 #include <cstdint>
 
@@ -10,15 +11,12 @@
 namespace psoloc {
 
 v1::LocalizationStatus to_proto(LocalizationStatus status);
-LocalizationStatus from_proto(v1::LocalizationStatus status);  // UNSPECIFIED -> kNeedMoreData
+// For `psoloc session watch` (SessionInfo.last_status). UNSPECIFIED -> kNeedMoreData.
+LocalizationStatus from_proto(v1::LocalizationStatus status);
 
 // sequence / timestamp_s: the request this estimate answers; dropped: scans
 // coalesced into it by backpressure.
 v1::PoseEstimate to_proto(const LocalizationResult& result, uint64_t sequence, double timestamp_s,
                           uint32_t dropped);
-
-// The inverse (for the client SDK and tests): the swarm is not carried; a
-// covariance of other than 9 values reads as none.
-LocalizationResult from_proto(const v1::PoseEstimate& estimate);
 
 }  // namespace psoloc

@@ -1,4 +1,4 @@
-#include "server/convert/scan_convert.h"
+#include "wire/scan_convert.h"
 
 #include <gtest/gtest.h>
 
@@ -6,8 +6,8 @@
 #include <functional>
 #include <limits>
 
-#include "server/convert/pose_convert.h"
-#include "tests/server/server_test_support.h"
+#include "tests/support/proto_messages.h"
+#include "wire/pose_convert.h"
 
 namespace psoloc {
 namespace {
@@ -45,15 +45,19 @@ TEST(ScanConvert, RoundTripKeepsEveryField) {
   }
 }
 
-TEST(ScanConvert, InfinityIsLegalNoReturn) {
-  v1::Scan scan = simple_scan(3);
+// types.proto: NaN and +-inf mean no return (REP 117), so they pass and the fitness
+// skips them.
+TEST(ScanConvert, NanAndInfinityAreLegalNoReturn) {
+  v1::Scan scan = simple_scan(4);
   scan.mutable_lasers(0)->set_ranges(0, std::numeric_limits<float>::infinity());
   scan.mutable_lasers(0)->set_ranges(1, -std::numeric_limits<float>::infinity());
+  scan.mutable_lasers(0)->set_ranges(2, std::numeric_limits<float>::quiet_NaN());
   Result<Scan> converted = from_proto(scan, 0.0);
   ASSERT_TRUE(converted.ok()) << converted.error();
   EXPECT_FALSE(converted->lasers[0].is_return(0));
   EXPECT_FALSE(converted->lasers[0].is_return(1));
-  EXPECT_TRUE(converted->lasers[0].is_return(2));
+  EXPECT_FALSE(converted->lasers[0].is_return(2));
+  EXPECT_TRUE(converted->lasers[0].is_return(3));
 }
 
 struct BadScan {
@@ -63,27 +67,33 @@ struct BadScan {
 };
 
 TEST(ScanConvert, EachInvalidFieldIsNamed) {
-  const float nan = std::numeric_limits<float>::quiet_NaN();
   const std::vector<BadScan> cases = {
       {"no lasers", [](v1::Scan& s) { s.clear_lasers(); }, "scan has no lasers"},
-      {"NaN range",
+      {"negative range in the second laser",
        [&](v1::Scan& s) {
          *s.add_lasers() = s.lasers(0);
-         s.mutable_lasers(1)->set_ranges(7, nan);
+         s.mutable_lasers(1)->set_ranges(7, -1.0F);
        },
-       "scan.lasers[1].ranges[7] is NaN"},
+       "scan.lasers[1].ranges[7] is -1, must be >= 0 (NaN or +-inf mean no return)"},
       {"negative range", [](v1::Scan& s) { s.mutable_lasers(0)->set_ranges(2, -0.5F); },
-       "scan.lasers[0].ranges[2] is -0.5, must be >= 0 (use +inf for no return)"},
+       "scan.lasers[0].ranges[2] is -0.5, must be >= 0 (NaN or +-inf mean no return)"},
       {"zero increment", [](v1::Scan& s) { s.mutable_lasers(0)->set_angle_increment(0.0); },
-       "scan.lasers[0].angle_increment is 0, must be > 0"},
+       "scan.lasers[0].angle_increment is 0, must be > 0 and <= 6.283185307179586 rad (one "
+       "turn)"},
       {"negative increment", [](v1::Scan& s) { s.mutable_lasers(0)->set_angle_increment(-0.1); },
-       "scan.lasers[0].angle_increment is -0.1, must be > 0"},
+       "scan.lasers[0].angle_increment is -0.1, must be > 0 and <= 6.283185307179586 rad (one "
+       "turn)"},
       {"NaN angle_min", [](v1::Scan& s) { s.mutable_lasers(0)->set_angle_min(std::nan("")); },
        "scan.lasers[0].angle_min is NaN"},
       {"negative range_min", [](v1::Scan& s) { s.mutable_lasers(0)->set_range_min(-1.0); },
        "scan.lasers[0].range_min is -1, must be >= 0"},
       {"range_max <= range_min", [](v1::Scan& s) { s.mutable_lasers(0)->set_range_max(0.1); },
-       "scan.lasers[0].range_max is 0.1, must be > range_min (0.1)"},
+       "scan.lasers[0].range_max is 0.1, must be > range_min (0.1) and <= 100000"},
+      {"range_max beyond the ceiling", [](v1::Scan& s) { s.mutable_lasers(0)->set_range_max(2e5); },
+       "scan.lasers[0].range_max is 200000, must be > range_min (0.1) and <= 100000"},
+      {"mount far off the robot",
+       [](v1::Scan& s) { s.mutable_lasers(0)->mutable_mount()->set_x(150.0); },
+       "scan.lasers[0].mount is 150 m from the robot centre, must be <= 100"},
       {"infinite mount",
        [](v1::Scan& s) {
          s.mutable_lasers(0)->mutable_mount()->set_y(std::numeric_limits<double>::infinity());
@@ -103,10 +113,11 @@ TEST(ScanConvert, EachInvalidFieldIsNamed) {
 
 TEST(ScanConvert, PathPrefixNamesTheRequestField) {
   v1::Scan scan = simple_scan(4);
-  scan.mutable_lasers(0)->set_ranges(3, std::numeric_limits<float>::quiet_NaN());
+  scan.mutable_lasers(0)->set_ranges(3, -2.0F);
   Result<Scan> converted = from_proto(scan, 0.0, "second");
   ASSERT_FALSE(converted.ok());
-  EXPECT_EQ(converted.error(), "second.lasers[0].ranges[3] is NaN");
+  EXPECT_EQ(converted.error(),
+            "second.lasers[0].ranges[3] is -2, must be >= 0 (NaN or +-inf mean no return)");
 }
 
 TEST(ScanConvert, BeamCountSumsLasers) {
