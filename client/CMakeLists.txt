@@ -30,6 +30,11 @@ file(GLOB client_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cc)
 file(GLOB client_headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/include/psoloc/client/*.h)
 
 if(psoloc_client_standalone)
+  # The SDK checks scans with the server's own rules: the one header both include.
+  if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/../rules/scan_rules.h)
+    message(FATAL_ERROR "client/ builds inside a psoloc checkout: it needs ../proto and "
+                        "../rules/scan_rules.h next to it")
+  endif()
   get_filename_component(proto_root ${CMAKE_CURRENT_SOURCE_DIR}/../proto ABSOLUTE)
   set(proto_files
     ${proto_root}/psoloc/v1/types.proto
