@@ -30,6 +30,11 @@ file(GLOB client_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cc)
 file(GLOB client_headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/include/psoloc/client/*.h)
 
 if(psoloc_client_standalone)
+  # The SDK checks scans with the server's own rules: the one header both include.
+  if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/../rules/scan_rules.h)
+    message(FATAL_ERROR "client/ builds inside a psoloc checkout: it needs ../proto and "
+                        "../rules/scan_rules.h next to it")
+  endif()
   get_filename_component(proto_root ${CMAKE_CURRENT_SOURCE_DIR}/../proto ABSOLUTE)
   set(proto_files
     ${proto_root}/psoloc/v1/types.proto
@@ -62,7 +67,8 @@ add_library(psoloc::client ALIAS psoloc_client)
 set_target_properties(psoloc_client PROPERTIES EXPORT_NAME client POSITION_INDEPENDENT_CODE ON)
 target_include_directories(psoloc_client
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
-  # Internal headers are included as "client/src/...", rooted at the repo.
+  # Internal headers are included as "client/src/...", rooted at the repo; so is the
+  # one header the SDK shares with the server, rules/scan_rules.h (standard library only).
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(psoloc_client PUBLIC gRPC::grpc++ protobuf::libprotobuf Threads::Threads)
 
@@ -88,7 +94,7 @@ if(psoloc_client_standalone)
                 ${CMAKE_CURRENT_BINARY_DIR}/psolocConfigVersion.cmake
           DESTINATION ${config_dir})
 else()
-  target_link_libraries(psoloc_client PUBLIC psoloc::proto PRIVATE psoloc::warnings)
+  target_link_libraries(psoloc_client PUBLIC psoloc::proto PRIVATE psoloc::scan_rules psoloc::warnings)
 
   add_executable(psoloc_stream_log examples/stream_log.cc)
   target_link_libraries(psoloc_stream_log PRIVATE psoloc::client psoloc::warnings)
