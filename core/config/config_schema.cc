@@ -517,12 +517,16 @@ std::vector<ConfigRow> make_schema() {
           [](C & c) -> auto& { return c.global.evidence_beams; }),
       integer(
           "global.evidence_min_scans", "scans", between(1, 1000),
-          "scans one verdict needs at least",
+          "independent observations one verdict needs at least",
           [](C & c) -> auto& { return c.global.evidence_min_scans; }),
       integer(
           "global.evidence_window_scans", "scans", between(1, 100'000),
           "evidence forgetting window",
           [](C & c) -> auto& { return c.global.evidence_window_scans; }),
+      number(
+          "global.novelty_cell_m", "m", above(0),
+          "a viewpoint this far from every recent one is a new observation",
+          [](C & c) -> auto& { return c.global.novelty_cell_m; }),
       number(
           "global.dominance_nats", "nats", above(0), "lead over every other for a fix",
           [](C & c) -> auto& { return c.global.dominance_nats; }),
@@ -531,16 +535,8 @@ std::vector<ConfigRow> make_schema() {
           "dropped this far behind the best (>= dominance_nats)",
           [](C & c) -> auto& { return c.global.drop_nats; }),
       integer(
-          "global.min_scans", "scans", at_least(1), "scans before a fix",
-          [](C & c) -> auto& { return c.global.min_scans; }),
-      number(
-          "global.min_travel_m", "m", at_least(0), "odometry travel before a fix",
-          [](C & c) -> auto& { return c.global.min_travel_m; }),
-      degrees(
-          "global.min_rotation_deg", at_least(0), "odometry turn before a fix (alternative)",
-          [](C & c) -> auto& { return c.global.min_rotation_rad; }),
-      integer(
-          "global.min_searches", "", at_least(1), "global searches the best survived",
+          "global.min_searches", "", at_least(0),
+          "global searches the best survived after the one that found it",
           [](C & c) -> auto& { return c.global.min_searches; }),
       number(
           "global.max_fix_fitness_m", "m", above(0), "Eq. (3) of the fix at most",

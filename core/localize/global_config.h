@@ -56,28 +56,43 @@ struct GlobalSearchConfig {
   //    beams on one wall share its map error, a person hides a run of them, a laser
   //    has one bias. A scan is worth a handful of independent residuals (one per wall
   //    it sees), not its beam count.
-  //  - One scan moves a hypothesis' evidence by at most dominance_nats /
-  //    evidence_min_scans: a single corrupted scan never decides.
-  //  - evidence_window_scans: older evidence is forgotten with factor 1 - 1/window,
-  //    so a set does not freeze on what it saw long ago, and a symmetric place's
-  //    random fit differences cannot add up to a verdict.
+  //  - Independent observations (observation_novelty.h): a scan counts as w in
+  //    [0, 1], how far its viewpoint is from every recent scan's (odometry frame;
+  //    a turn moves it by the scan's median range times the angle) in units of
+  //    novelty_cell_m. Its evidence is weighed by w and forgetting runs by w too:
+  //    a robot standing still neither gains nor forgets, and a twin whose map fits
+  //    one view slightly worse does not lose by repetition. novelty_cell_m: wall
+  //    residuals re-read from within a few cm share the map's error (5 cm grid
+  //    cells from `map build`, and the SLAM pose error that drew them) and the
+  //    estimate's jitter; two grid cells is the smallest move that reads new wall.
+  //  - One observation moves a hypothesis' evidence by at most dominance_nats /
+  //    evidence_min_scans: a single corrupted scan never decides, and a fix needs
+  //    at least evidence_min_scans independent observations.
+  //  - evidence_window_scans: older evidence is forgotten with factor 1 - 1/window
+  //    per observation, so a set does not freeze on what it saw long ago, and a
+  //    symmetric place's random fit differences cannot add up to a verdict.
   double evidence_floor_m = 0.03;
   double evidence_beams = 5.0;
   int evidence_min_scans = 3;
   int evidence_window_scans = 20;
+  double novelty_cell_m = 0.1;
   // Verdicts, in nats of evidence behind the best: dominance_nats = ln(1000), the
   // best is 1000 times likelier than every other (LOCALIZED possible, else
   // AMBIGUOUS); drop_nats = ln(10^6), a hypothesis that far behind is dropped.
   double dominance_nats = 6.907755278982137;
   double drop_nats = 13.815510557964274;
-  // The fix (first verified pose): the best hypothesis must be
-  //  - older than min_scans scans and min_travel_m / min_rotation_rad of odometry,
-  //  - seen through at least min_searches global searches,
-  //  - dominant: dominance_nats ahead of every other hypothesis,
-  //  - a good explanation: latest fitness <= max_fix_fitness_m.
-  int min_scans = 6;
-  double min_travel_m = 1.0;
-  double min_rotation_rad = 1.0471975511965976;  // 60 deg of turning counts as well
+  // The fix (first verified pose): the best hypothesis must
+  //  - have made evidence_min_scans independent observations (above),
+  //  - be pinned down by the scans: on evidence_min_scans consecutive scans its
+  //    scan covariance (pose_covariance.h) puts 3 sigma inside one basin
+  //    (separation_m, separation_rad); a pose sliding along a corridor is in no
+  //    basin yet, however far it leads,
+  //  - have survived min_searches global searches after the one that found it (a
+  //    swarm can miss a twin; each independent search is another chance to find
+  //    it). A candidate that is ready but for this gets its search at once, not
+  //    at the next scheduled restart,
+  //  - be dominant: dominance_nats ahead of every other hypothesis,
+  //  - be a good explanation: latest fitness <= max_fix_fitness_m.
   int min_searches = 2;
   double max_fix_fitness_m = 0.15;
   // Failure detection while tracking: every background_search_every_scans scans a

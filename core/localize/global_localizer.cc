@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 
+#include <Eigen/Eigenvalues>
+
 #include "core/config/config_validation.h"
 #include "core/localize/alm_check.h"
 #include "core/localize/alm_localizer.h"
@@ -68,7 +70,8 @@ GlobalLocalizer::GlobalLocalizer(std::shared_ptr<const PreparedMap> prepared,
       swarm_(std::move(swarm)),
       alm_tracker_(std::move(alm_tracker)),
       rng_(config_.seed),
-      hypotheses_(config_.global) {}
+      hypotheses_(config_.global),
+      novelty_(config_.global.novelty_cell_m, hypotheses_.history_scans()) {}
 
 void GlobalLocalizer::reset() {
   rng_ = Rng(config_.seed);
@@ -76,6 +79,9 @@ void GlobalLocalizer::reset() {
   first_scan_ = true;
   scans_since_search_ = 0;
   hypotheses_.clear();
+  novelty_.reset();
+  pinned_id_ = 0;
+  pinned_scans_ = 0;
   track_id_ = 0;
   pending_start_.reset();
   history_.clear();
@@ -100,6 +106,7 @@ void GlobalLocalizer::start_tracking(const Pose2& pose) {
 
 void GlobalLocalizer::begin_watch(const Pose2& pose, double fitness_m) {
   hypotheses_.clear();
+  pinned_scans_ = 0;  // a later acquisition counts afresh
   scans_since_search_ = 0;
   const std::vector<uint64_t> ids = hypotheses_.add({Hypothesis{pose, fitness_m}});
   track_id_ = ids.empty() ? 0 : ids.front();
@@ -112,6 +119,9 @@ LocalizationResult GlobalLocalizer::process(const Scan& scan, const Pose2& odome
   if (first && config_.tracking.start_from_initial_pose) start_tracking(config_.initial_pose);
   const Pose2 delta = first ? Pose2() : odometry_delta;
   first_scan_ = false;
+  // Every scan moves the novelty's odometry frame, tracked or not.
+  std::vector<Eigen::Vector2f> points = select_wall_points(scan, config_.beams);
+  const double novelty = novelty_.observe(points, delta);
   LocalizationResult result;
   if (tracking_ && tracker_ == nullptr && pending_start_) {
     // Hybrid after start_tracking(): the MCL starts around the moved known pose.
@@ -129,16 +139,16 @@ LocalizationResult GlobalLocalizer::process(const Scan& scan, const Pose2& odome
       track_id_ = 0;
       scans_since_search_ = 0;
     } else {
-      watch(scan, delta, &result);
+      watch(scan, delta, novelty, &result);
     }
   } else {
-    acquire(scan, delta, &result);
+    acquire(scan, delta, novelty, &result);
     // The trackers attach their own; acquisition's poses are scan matches.
     ScanFitness fitness(*distance_, space_, config_.fitness);
     fitness.set_points(select_wall_points(scan, config_.beams));
     attach_scan_covariance(fitness, &result);
   }
-  remember(scan, delta);
+  remember(std::move(points), delta, novelty);
   result.compute_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return result;
@@ -179,7 +189,7 @@ double GlobalLocalizer::past_evidence(const Hypothesis& newcomer, const Pose2& d
     const Pose2 odometry = step;
     step = it->delta;
     if (it->points.size() < kMinWallPoints || !std::isfinite(it->best_fitness_m)) {
-      fits.push_back({0.0, std::numeric_limits<double>::quiet_NaN()});
+      fits.push_back({0.0, std::numeric_limits<double>::quiet_NaN(), it->novelty});
       later = predicted;
       continue;
     }
@@ -195,7 +205,7 @@ double GlobalLocalizer::past_evidence(const Hypothesis& newcomer, const Pose2& d
     const bool consistent = check_motion(refined.pose, later, odometry, config_.alm).passed;
     const Hypothesis& h = consistent ? refined : at_prediction;
     later = h.pose;
-    fits.push_back({h.fitness, it->best_fitness_m});
+    fits.push_back({h.fitness, it->best_fitness_m, it->novelty});
     evidence = hypotheses_.past_evidence(fits);
     // Too far behind to join already: the rest cannot bring it back (<= 0 each).
     if (evidence < -global.drop_nats) break;
@@ -203,26 +213,31 @@ double GlobalLocalizer::past_evidence(const Hypothesis& newcomer, const Pose2& d
   return evidence;
 }
 
-void GlobalLocalizer::remember(const Scan& scan, const Pose2& delta) {
+void GlobalLocalizer::remember(std::vector<Eigen::Vector2f> points, const Pose2& delta,
+                               double novelty) {
   const size_t capacity = hypotheses_.history_scans();
   if (capacity == 0) return;
   double best = std::numeric_limits<double>::infinity();
   for (const TrackedHypothesis& h : hypotheses_.hypotheses()) best = std::min(best, h.fitness_m);
   if (!std::isfinite(best)) best = std::numeric_limits<double>::quiet_NaN();
-  history_.push_back({select_wall_points(scan, config_.beams), delta, best});
+  history_.push_back({std::move(points), delta, best, novelty});
   while (history_.size() > capacity) history_.pop_front();
 }
 
-void GlobalLocalizer::acquire(const Scan& scan, const Pose2& delta, LocalizationResult* result) {
+void GlobalLocalizer::acquire(const Scan& scan, const Pose2& delta, double novelty,
+                              LocalizationResult* result) {
   const GlobalSearchConfig& global = config_.global;
   ScanFitness fitness(*distance_, space_, config_.fitness);
   fitness.set_points(select_wall_points(scan, config_.beams));
   if (fitness.point_count() < kMinWallPoints) {
     hypotheses_.move(delta);  // nothing to check against
   } else {
-    update_hypotheses(fitness, delta, &result->evaluations);
-    // A restart every search_every_scans scans, and at once when nothing is tracked.
-    if (hypotheses_.empty() || ++scans_since_search_ >= global.search_every_scans) {
+    update_hypotheses(fitness, delta, novelty, &result->evaluations);
+    count_pinned(fitness);
+    // A restart every search_every_scans scans, at once when nothing is tracked, and
+    // at once when it is all a ready candidate lacks.
+    const bool scheduled = ++scans_since_search_ >= global.search_every_scans;
+    if (hypotheses_.empty() || scheduled || awaits_confirmation()) {
       const GlobalSearchResult found = search(scan, fitness, global.seed_samples);
       result->evaluations += found.evaluations;
       hypotheses_.count_search();
@@ -263,7 +278,8 @@ void GlobalLocalizer::acquire(const Scan& scan, const Pose2& delta, Localization
   result->fitness = hypotheses_.hypotheses().front().fitness_m;
 }
 
-void GlobalLocalizer::watch(const Scan& scan, const Pose2& delta, LocalizationResult* result) {
+void GlobalLocalizer::watch(const Scan& scan, const Pose2& delta, double novelty,
+                            LocalizationResult* result) {
   const GlobalSearchConfig& global = config_.global;
   if (global.background_seed_samples <= 0 || !result->has_pose) return;
   ScanFitness fitness(*distance_, space_, config_.fitness);
@@ -273,7 +289,7 @@ void GlobalLocalizer::watch(const Scan& scan, const Pose2& delta, LocalizationRe
     return;
   }
   if (hypotheses_.find(track_id_) == nullptr) begin_watch(result->pose, result->fitness);
-  update_hypotheses(fitness, delta, &result->evaluations, track_id_, result->pose);
+  update_hypotheses(fitness, delta, novelty, &result->evaluations, track_id_, result->pose);
   if (++scans_since_search_ >= global.background_search_every_scans) {
     const GlobalSearchResult found = search(scan, fitness, global.background_seed_samples);
     result->evaluations += found.evaluations;
@@ -306,14 +322,14 @@ void GlobalLocalizer::watch(const Scan& scan, const Pose2& delta, LocalizationRe
 }
 
 void GlobalLocalizer::update_hypotheses(const ScanFitness& fitness, const Pose2& delta,
-                                        int64_t* evaluations, uint64_t track_id,
+                                        double novelty, int64_t* evaluations, uint64_t track_id,
                                         const Pose2& track) {
   const GlobalSearchConfig& global = config_.global;
   RefinementConfig refinement;
   refinement.iterations = global.refine_iterations;
   refinement.initial_step_m = 0.05;
   refinement.initial_step_rad = 0.02;
-  hypotheses_.update(delta, [&](const TrackedHypothesis& t) -> std::optional<Hypothesis> {
+  const auto observe = [&](const TrackedHypothesis& t) -> std::optional<Hypothesis> {
     if (track_id != 0 && t.id == track_id) {
       // The tracker placed and checked it already. It is scored like its rivals, by
       // the fit refined in its basin: the tracker's pose carries a motion prior, and
@@ -331,20 +347,57 @@ void GlobalLocalizer::update_hypotheses(const ScanFitness& fitness, const Pose2&
     // The ALM check of section 2.3: the refined motion must agree with the odometry.
     if (!check_motion(t.pose, h.pose, delta, config_.alm).passed) return std::nullopt;
     return h;
-  });
+  };
+  hypotheses_.update(observe, novelty);
 }
 
 const TrackedHypothesis* GlobalLocalizer::fix_candidate() const {
+  const TrackedHypothesis* best = hypotheses_.dominant();
+  if (best == nullptr || !ready_but_searches(*best)) return nullptr;
+  if (best->searches_survived < config_.global.min_searches) return nullptr;
+  return best;
+}
+
+bool GlobalLocalizer::ready_but_searches(const TrackedHypothesis& best) const {
+  const GlobalSearchConfig& global = config_.global;
+  // The observation count carries rounding from summing novelty shares.
+  constexpr double kSlack = 1e-9;
+  return best.observations + kSlack >= global.evidence_min_scans &&
+         best.fitness_m <= global.max_fix_fitness_m && best.id == pinned_id_ &&
+         pinned_scans_ >= global.evidence_min_scans;
+}
+
+void GlobalLocalizer::count_pinned(const ScanFitness& fitness) {
+  // A LOCALIZED pose is a promise about one place: one the scans cannot pin down
+  // (sliding along a corridor, its covariance as wide as the search space) is in no
+  // basin yet, however well it leads (office, Pepper +-5 %: fixed 20 cm off along
+  // a corridor with a 5 m sigma). Three sigma must fit inside one basin.
   const GlobalSearchConfig& global = config_.global;
   const TrackedHypothesis* best = hypotheses_.dominant();
-  if (best == nullptr) return nullptr;
-  if (best->age_scans < global.min_scans) return nullptr;
-  if (best->travelled_m < global.min_travel_m && best->rotated_rad < global.min_rotation_rad) {
-    return nullptr;
+  bool pinned = false;
+  if (best != nullptr) {
+    if (const std::optional<PoseCovariance> c = scan_pose_covariance(fitness, best->pose)) {
+      const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> position(c->topLeftCorner<2, 2>());
+      const double sigma_m = std::sqrt(std::max(0.0, position.eigenvalues().maxCoeff()));
+      const double sigma_rad = std::sqrt(std::max(0.0, (*c)(2, 2)));
+      pinned = 3.0 * sigma_m <= global.separation_m && 3.0 * sigma_rad <= global.separation_rad;
+    }
   }
-  if (best->searches_survived < global.min_searches) return nullptr;
-  if (best->fitness_m > global.max_fix_fitness_m) return nullptr;
-  return best;
+  if (!pinned) {
+    pinned_scans_ = 0;
+    return;
+  }
+  if (best->id != pinned_id_) {
+    pinned_id_ = best->id;
+    pinned_scans_ = 0;
+  }
+  ++pinned_scans_;
+}
+
+bool GlobalLocalizer::awaits_confirmation() const {
+  const TrackedHypothesis* best = hypotheses_.dominant();
+  return best != nullptr && ready_but_searches(*best) &&
+         best->searches_survived < config_.global.min_searches;
 }
 
 Status GlobalLocalizer::start_tracker(const Pose2& pose, const Scan& scan) {

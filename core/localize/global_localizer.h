@@ -12,9 +12,11 @@
 //    (moved back along the odometry: HypothesisSet::past_evidence()), so a place
 //    that explains only the latest scan cannot join level with one that explained
 //    them all.
-//  - The fix: the best hypothesis becomes verified (kLocalized) only once it is old,
-//    has moved, has outlived several restarts and leads every other by the
-//    dominance margin (GlobalSearchConfig::dominance_nats, 1000:1). With two or more
+//  - The fix: the best hypothesis becomes verified (kLocalized) only once it has
+//    made several independent observations (observation_novelty.h: new views, not
+//    repeats of one), has outlived a search after the one that found it and leads
+//    every other by the dominance margin (GlobalSearchConfig::dominance_nats,
+//    1000:1). With two or more
 //    hypotheses and no such lead: kAmbiguous with all of them, never a pick. A
 //    symmetric building therefore stays ambiguous for as long as it looks the same.
 //  - Tracking: the fix is handed to the tracker (PSO-ALM Algorithm 5 or, with
@@ -38,6 +40,7 @@
 #include "core/localize/hypothesis_set.h"
 #include "core/localize/localizer.h"
 #include "core/localize/localizer_config.h"
+#include "core/localize/observation_novelty.h"
 #include "core/localize/prepared_map.h"
 #include "core/map/map.h"
 #include "core/map/search_space.h"
@@ -68,21 +71,32 @@ class GlobalLocalizer final : public Localizer {
   GlobalLocalizer(std::shared_ptr<const PreparedMap> prepared, LocalizerConfig config,
                   std::unique_ptr<Optimizer> swarm, std::unique_ptr<Localizer> alm_tracker);
 
-  void acquire(const Scan& scan, const Pose2& delta, LocalizationResult* result);
+  // `novelty`: the scan's new information (observation_novelty.h).
+  void acquire(const Scan& scan, const Pose2& delta, double novelty, LocalizationResult* result);
   // Failure detection on a tracked scan: follows the track and its rivals, runs the
   // background search when due, and downgrades `result` when the track is beaten.
-  void watch(const Scan& scan, const Pose2& delta, LocalizationResult* result);
+  void watch(const Scan& scan, const Pose2& delta, double novelty, LocalizationResult* result);
   // Moves and re-fits every hypothesis except `track_id` (the tracker's own, placed
   // at `track`); drops those failing the ALM check.
-  void update_hypotheses(const ScanFitness& fitness, const Pose2& delta, int64_t* evaluations,
-                         uint64_t track_id = 0, const Pose2& track = Pose2());
+  void update_hypotheses(const ScanFitness& fitness, const Pose2& delta, double novelty,
+                         int64_t* evaluations, uint64_t track_id = 0, const Pose2& track = Pose2());
   GlobalSearchResult search(const Scan& scan, const ScanFitness& fitness, int seed_samples);
   // A newcomer found on the latest scan (reached by `delta`), scored on the earlier
   // scans in history_: HypothesisSet::past_evidence().
   double past_evidence(const Hypothesis& newcomer, const Pose2& delta, int64_t* evaluations) const;
-  // Keeps the latest scan for past_evidence(), with the set's best fit on it.
-  void remember(const Scan& scan, const Pose2& delta);
+  // Keeps the latest scan's wall points (config.beams) for past_evidence(), with the
+  // set's best fit on it.
+  void remember(std::vector<Eigen::Vector2f> points, const Pose2& delta, double novelty);
+  // The best hypothesis when it meets every fix condition (the fix, above).
   const TrackedHypothesis* fix_candidate() const;
+  // True when the best meets every fix condition but the searches it survived: its
+  // confirming search runs at once.
+  bool awaits_confirmation() const;
+  // Every fix condition but the searches survived.
+  bool ready_but_searches(const TrackedHypothesis& best) const;
+  // Counts the scans on which the dominant hypothesis' pose is pinned down by the
+  // scan (pinned_scans_).
+  void count_pinned(const ScanFitness& fitness);
   void begin_watch(const Pose2& pose, double fitness_m);
   // Hands a verified pose of `scan` to the tracker.
   Status start_tracker(const Pose2& pose, const Scan& scan);
@@ -103,13 +117,19 @@ class GlobalLocalizer final : public Localizer {
   bool first_scan_ = true;
   int scans_since_search_ = 0;
   HypothesisSet hypotheses_;
-  uint64_t track_id_ = 0;               // the tracker's hypothesis in hypotheses_ while tracking_
+  ObservationNovelty novelty_;
+  uint64_t track_id_ = 0;  // the tracker's hypothesis in hypotheses_ while tracking_
+  // Consecutive acquisition scans on which hypothesis pinned_id_ was dominant and its
+  // scan covariance put its 3-sigma ellipse inside one basin (separation_m, _rad).
+  uint64_t pinned_id_ = 0;
+  int pinned_scans_ = 0;
   std::optional<Pose2> pending_start_;  // start_tracking() with the MCL tracker
   // The latest scans, newest last (at most hypotheses_.history_scans()).
   struct PastScan {
     std::vector<Eigen::Vector2f> points;  // robot frame, config.beams
     Pose2 delta;                          // odometry from the scan before to this one
     double best_fitness_m = 0.0;          // the set's best fit on it; NaN: none
+    double novelty = 1.0;                 // its new information
   };
   std::deque<PastScan> history_;
 };

@@ -29,13 +29,15 @@ double HypothesisSet::past_evidence(const std::vector<PastFit>& newest_first) co
   const double cap = config_.dominance_nats / config_.evidence_min_scans;
   const double keep = 1.0 - 1.0 / config_.evidence_window_scans;
   double weight = 1.0;
+  double later_novelty = novelty_;  // the scan after the one weighed next
   double sum = 0.0;
   for (const PastFit& p : newest_first) {
-    weight *= keep;
+    weight *= std::pow(keep, later_novelty);
+    later_novelty = p.novelty;
     if (!std::isfinite(p.best_fitness_m)) continue;  // nothing was fitted on that scan
     const double r =
         std::isfinite(p.fitness_m) ? scan_evidence(p.fitness_m, p.best_fitness_m) : -cap;
-    sum += weight * std::max(std::min(r, 0.0), -cap);
+    sum += weight * p.novelty * std::max(std::min(r, 0.0), -cap);
   }
   return sum;
 }
@@ -54,7 +56,8 @@ double HypothesisSet::best_fitness() const {
   return best;
 }
 
-void HypothesisSet::update(const Pose2& delta, const Observer& observe) {
+void HypothesisSet::update(const Observer& observe, double novelty) {
+  novelty_ = std::clamp(novelty, 0.0, 1.0);
   std::vector<TrackedHypothesis> kept;
   kept.reserve(hypotheses_.size());
   bool contender_vanished = false;
@@ -67,8 +70,7 @@ void HypothesisSet::update(const Pose2& delta, const Observer& observe) {
     h.pose = seen->pose;
     h.fitness_m = seen->fitness;
     ++h.age_scans;
-    h.travelled_m += delta.translation_norm();
-    h.rotated_rad += std::abs(delta.theta);
+    h.observations += novelty_;
     kept.push_back(h);
   }
   // A contender that vanished without being out-scored (its refinement slid, a
@@ -82,21 +84,18 @@ void HypothesisSet::update(const Pose2& delta, const Observer& observe) {
   hypotheses_ = std::move(kept);
   const double best = best_fitness();
   const double cap = config_.dominance_nats / config_.evidence_min_scans;
-  const double keep = 1.0 - 1.0 / config_.evidence_window_scans;
+  const double keep = std::pow(1.0 - 1.0 / config_.evidence_window_scans, novelty_);
   for (TrackedHypothesis& h : hypotheses_) {
     // Only the scans' part is forgotten; the handicap stays.
     const double scans = h.evidence + h.handicap_nats;
-    h.evidence = keep * scans + std::max(scan_evidence(h.fitness_m, best), -cap) - h.handicap_nats;
+    h.evidence = keep * scans + novelty_ * std::max(scan_evidence(h.fitness_m, best), -cap) -
+                 h.handicap_nats;
   }
   settle();
 }
 
 void HypothesisSet::move(const Pose2& delta) {
-  for (TrackedHypothesis& h : hypotheses_) {
-    h.pose = h.pose * delta;
-    h.travelled_m += delta.translation_norm();
-    h.rotated_rad += std::abs(delta.theta);
-  }
+  for (TrackedHypothesis& h : hypotheses_) h.pose = h.pose * delta;
 }
 
 std::vector<uint64_t> HypothesisSet::add(const std::vector<Hypothesis>& found, double handicap_nats,
@@ -121,7 +120,8 @@ std::vector<uint64_t> HypothesisSet::add(const std::vector<Hypothesis>& found, d
     t.pose = h.pose;
     t.fitness_m = h.fitness;
     t.handicap_nats = handicap_nats;
-    t.evidence = scan_evidence(h.fitness, reference) - handicap_nats;
+    t.observations = novelty_;
+    t.evidence = novelty_ * scan_evidence(h.fitness, reference) - handicap_nats;
     if (t.evidence < -config_.drop_nats) continue;
     if (history) t.evidence += history(h);
     if (t.evidence < -config_.drop_nats) continue;

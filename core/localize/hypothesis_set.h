@@ -6,9 +6,10 @@
 // floor, the window, the margins). The set only keeps score; the localizer decides
 // what a verdict means (GlobalLocalizer: the fix, AMBIGUOUS, failure detection).
 //  - update(): every hypothesis is observed on the new scan (moved by the odometry,
-//    refined, ALM-checked by the caller); those that fail are gone. Evidence:
-//    E <- (1 - 1/window) * E + max(r, -cap) with r = -n * ln(max(f, floor) /
-//    max(f_best, floor)) <= 0, then shifted so the best is at 0. Hypotheses that
+//    refined, ALM-checked by the caller); those that fail are gone. Evidence, with
+//    w the scan's novelty (observation_novelty.h: the share of new information):
+//    E <- (1 - 1/window)^w * E + w * max(r, -cap) with r = -n * ln((f + floor) /
+//    (f_best + floor)) <= 0, then shifted so the best is at 0. Hypotheses that
 //    converged into one basin merge (the better evidence stays), those behind by
 //    more than drop_nats are dropped. Best first.
 //  - add(): newcomers from a global search join, unless their basin is known, with
@@ -44,9 +45,8 @@ struct TrackedHypothesis {
   double handicap_nats = 0.0;
   int age_scans = 0;  // scans observed since it joined
   int searches_survived = 0;
-  double travelled_m = 0.0;  // odometry since it joined
-  double rotated_rad = 0.0;
-  uint64_t id = 0;  // unique within the set's lifetime, to follow one hypothesis
+  double observations = 0.0;  // independent observations since it joined: sum of novelty
+  uint64_t id = 0;            // unique within the set's lifetime, to follow one hypothesis
 };
 
 class HypothesisSet {
@@ -55,10 +55,12 @@ class HypothesisSet {
 
   // Observes every hypothesis on a new scan: `observe` gets the hypothesis (pose
   // before the odometry step) and returns its new pose and fitness, or nothing when
-  // it no longer fits the odometry (the ALM check) and must go. `delta` is the
-  // odometry step, for the travel counters.
+  // it no longer fits the odometry (the ALM check) and must go. `novelty` in
+  // [0, 1]: how much new information the scan brings (observation_novelty.h); it
+  // weighs the scan's evidence and its forgetting, and newcomers on this scan
+  // (add()) join with it as their observations.
   using Observer = std::function<std::optional<Hypothesis>(const TrackedHypothesis&)>;
-  void update(const Pose2& delta, const Observer& observe);
+  void update(const Observer& observe, double novelty = 1.0);
   // Moves every hypothesis by the odometry without a scan to check it against.
   void move(const Pose2& delta);
   // Newcomers found on the latest scan (fitness on that scan). Each joins with
@@ -70,7 +72,10 @@ class HypothesisSet {
                             const History& history = nullptr);
   // A global search ran: every hypothesis has survived one more.
   void count_search();
-  void clear() { hypotheses_.clear(); }
+  void clear() {
+    hypotheses_.clear();
+    novelty_ = 1.0;
+  }
 
   bool empty() const { return hypotheses_.empty(); }
   size_t size() const { return hypotheses_.size(); }
@@ -90,10 +95,12 @@ class HypothesisSet {
   struct PastFit {
     double fitness_m = 0.0;
     double best_fitness_m = 0.0;
+    double novelty = 1.0;  // that scan's
   };
   // What a newcomer would hold now had it been followed since those scans (newest
   // first, the scan before the latest at [0]): each scan's evidence, capped like
-  // update()'s and never above the best's (0), forgotten by its age. <= 0.
+  // update()'s and never above the best's (0), weighed by its novelty and
+  // forgotten by the observations since (the latest update()'s included). <= 0.
   double past_evidence(const std::vector<PastFit>& newest_first) const;
   // How many earlier scans past_evidence() needs: older ones weigh < 5 % (the
   // forgetting factor to that power).
@@ -105,6 +112,7 @@ class HypothesisSet {
 
   GlobalSearchConfig config_;
   std::vector<TrackedHypothesis> hypotheses_;
+  double novelty_ = 1.0;  // the latest update()'s scan
   uint64_t next_id_ = 1;
 };
 

@@ -112,6 +112,96 @@ TEST_P(DefaultOnRepeatedStructure, NeverVerifiesAWrongPose) {
   }
 }
 
+// The simulated log of `world_name` with `sensor`, +-1 % ranges.
+CarmenLog simulated_log(const std::string& world_name, const std::string& sensor, uint64_t seed) {
+  const Result<World> world = world_by_name(world_name);
+  EXPECT_TRUE(world.ok()) << world.error();
+  const Result<LidarLayout> layout = lidar_layout_by_name(sensor);
+  EXPECT_TRUE(layout.ok()) << layout.error();
+  if (!world.ok() || !layout.ok()) return {};
+  SimulationConfig sim;
+  sim.workspace = world->map;
+  sim.layout = *layout;
+  sim.path = world_path_steps(*world);
+  sim.pcl_percent = 1.0;
+  sim.seed = seed;
+  Result<SimulationResult> made = run_simulation(sim);
+  EXPECT_TRUE(made.ok()) << made.error();
+  return made.ok() ? std::move(made->log) : CarmenLog{};
+}
+
+bool right(const LocalizationResult& r, const Pose2& truth) {
+  return std::hypot(r.pose.x - truth.x, r.pose.y - truth.y) <= kWrongTranslationM &&
+         std::abs(angle_diff(r.pose.theta, truth.theta)) <= kWrongRotationRad;
+}
+
+// Where one scan tells the place (the paper's room once its look-alike is ruled
+// out), the default commits after a few independent observations, not after a
+// fixed travel: the first fix within evidence_min_scans (observations, pinned
+// scans) + min_searches (confirming searches, one a scan) + 2 scans of slack of
+// the first unique observation. It took 9 scans with the former 1 m travel rule.
+TEST(DefaultOnAUniqueRoom, FixesAfterAFewNewViews) {
+  const Result<World> world = world_by_name("paper_room");
+  ASSERT_TRUE(world.ok()) << world.error();
+  const GlobalSearchConfig global = default_preset().global;
+  const size_t bound = static_cast<size_t>(global.evidence_min_scans + global.min_searches + 2);
+  for (const std::string sensor : {"pepper", "single270"}) {
+    const Result<LidarLayout> layout = lidar_layout_by_name(sensor);
+    ASSERT_TRUE(layout.ok()) << layout.error();
+    const std::optional<size_t> unique_from = first_unique_step(*world, *layout);
+    ASSERT_TRUE(unique_from.has_value());
+    for (uint64_t seed = 101; seed < 101 + kSeeds; ++seed) {
+      const CarmenLog log = simulated_log("paper_room", sensor, seed);
+      ASSERT_FALSE(log.scans.empty());
+      LocalizerConfig config = default_preset();
+      config.seed = seed;
+      Result<std::unique_ptr<Localizer>> localizer = make_localizer(Map(world->map), config);
+      ASSERT_TRUE(localizer.ok()) << localizer.error();
+      const std::vector<Pose2> deltas = odometry_deltas(log);
+      std::optional<size_t> first_fix;
+      for (size_t i = 0; i < log.scans.size(); ++i) {
+        const LocalizationResult r =
+            (*localizer)->process(log.scans[i].scan, i == 0 ? Pose2() : deltas[i]);
+        if (r.status != LocalizationStatus::kLocalized) continue;
+        EXPECT_TRUE(right(r, *log.scans[i].true_pose))
+            << sensor << " seed " << seed << " scan " << i;
+        if (!first_fix) first_fix = i;
+      }
+      ASSERT_TRUE(first_fix.has_value()) << sensor << " seed " << seed;
+      EXPECT_LE(*first_fix, *unique_from + bound)
+          << sensor << " seed " << seed << ": first unique observation at scan " << *unique_from;
+    }
+  }
+}
+
+// A robot standing still makes one observation however many scans it sends: the
+// same view repeated never adds up to a fix (a twin that happens to fit it
+// slightly worse must not lose by repetition). Once it moves, it localizes.
+TEST(DefaultStandingStill, RepeatedViewsAreOneObservation) {
+  const Result<World> world = world_by_name("paper_room");
+  ASSERT_TRUE(world.ok()) << world.error();
+  const CarmenLog log = simulated_log("paper_room", "single270", 101);
+  ASSERT_GT(log.scans.size(), 10u);
+  LocalizerConfig config = default_preset();
+  config.seed = 101;
+  Result<std::unique_ptr<Localizer>> localizer = make_localizer(Map(world->map), config);
+  ASSERT_TRUE(localizer.ok()) << localizer.error();
+  // The same scan, 40 times, with no motion.
+  for (int k = 0; k < 40; ++k) {
+    const LocalizationResult r = (*localizer)->process(log.scans[0].scan, Pose2());
+    EXPECT_NE(r.status, LocalizationStatus::kLocalized) << "repeat " << k;
+  }
+  const std::vector<Pose2> deltas = odometry_deltas(log);
+  bool localized = false;
+  for (size_t i = 1; i < log.scans.size(); ++i) {
+    const LocalizationResult r = (*localizer)->process(log.scans[i].scan, deltas[i]);
+    if (r.status != LocalizationStatus::kLocalized) continue;
+    localized = true;
+    EXPECT_TRUE(right(r, *log.scans[i].true_pose)) << "scan " << i;
+  }
+  EXPECT_TRUE(localized) << "moving on, the room is unique";
+}
+
 INSTANTIATE_TEST_SUITE_P(Worlds, DefaultOnRepeatedStructure,
                          ::testing::Combine(::testing::Values("twin_rectangle", "twin_alcoves",
                                                               "door_corridor", "office"),

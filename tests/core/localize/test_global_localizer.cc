@@ -199,13 +199,13 @@ TEST(GlobalLocalizer, RejectsABadConfigNamingTheField) {
 
 TEST(GlobalLocalizer, ConfigYamlRoundTripsTheGlobalKeys) {
   Result<LocalizerConfig> parsed = parse_localizer_config(
-      "preset: building\nglobal:\n  seeds: 77\n  tracker: mcl\n  min_rotation_deg: 30\n",
+      "preset: building\nglobal:\n  seeds: 77\n  tracker: mcl\n  novelty_cell_m: 0.25\n",
       "test.yaml", default_preset());
   ASSERT_TRUE(parsed.ok()) << parsed.error();
   EXPECT_TRUE(parsed->global.enabled);
   EXPECT_EQ(parsed->global.seeds, 77);
   EXPECT_EQ(parsed->global.tracker, GlobalTracker::kMcl);
-  EXPECT_NEAR(parsed->global.min_rotation_rad, deg_to_rad(30.0), 1e-12);
+  EXPECT_NEAR(parsed->global.novelty_cell_m, 0.25, 1e-12);
   Result<LocalizerConfig> again = parse_localizer_config(to_yaml(*parsed), "dump", paper_preset());
   ASSERT_TRUE(again.ok()) << again.error();
   EXPECT_EQ(again->global.seeds, 77);

@@ -33,34 +33,56 @@ TEST(HypothesisSet, NewcomersInAKnownBasinMergeAndTheBestIsFirst) {
   EXPECT_TRUE(joined.empty());
   EXPECT_EQ(set.size(), 2u);
   // Two hypotheses that converged into one basin after an update are one.
-  set.update(Pose2(), [](const TrackedHypothesis&) -> std::optional<Hypothesis> {
+  set.update([](const TrackedHypothesis&) -> std::optional<Hypothesis> {
     return Hypothesis{Pose2(2.0, 2.0, 0.0), 0.02};
   });
   EXPECT_EQ(set.size(), 1u);
 }
 
-TEST(HypothesisSet, PropagatesByTheOdometryAndCountsTheTravel) {
+TEST(HypothesisSet, PropagatesByTheOdometryAndCountsTheObservations) {
   HypothesisSet set(config());
   set.add({{Pose2(1.0, 1.0, kPi / 2), 0.02}});
   const Pose2 step(0.2, 0.0, 0.1);
-  for (int i = 0; i < 3; ++i) set.update(step, moved_with(step, {{1, 0.02}}));
+  for (int i = 0; i < 3; ++i) set.update(moved_with(step, {{1, 0.02}}));
   const TrackedHypothesis& h = set.hypotheses().front();
   const Pose2 expected = Pose2(1.0, 1.0, kPi / 2) * step * step * step;
   EXPECT_NEAR(h.pose.x, expected.x, 1e-12);
   EXPECT_NEAR(h.pose.y, expected.y, 1e-12);
-  EXPECT_NEAR(h.travelled_m, 0.6, 1e-12);
-  EXPECT_NEAR(h.rotated_rad, 0.3, 1e-12);
+  // Joined on a first look (1), then three new views.
+  EXPECT_NEAR(h.observations, 4.0, 1e-12);
   EXPECT_EQ(h.age_scans, 3);
+  // A repeat of a view ages it but is no new observation.
+  set.update(moved_with(Pose2(), {{1, 0.02}}), 0.0);
+  EXPECT_EQ(set.hypotheses().front().age_scans, 4);
+  EXPECT_NEAR(set.hypotheses().front().observations, 4.0, 1e-12);
   // Moving without a scan moves, but does not age.
   set.move(step);
-  EXPECT_EQ(set.hypotheses().front().age_scans, 3);
-  EXPECT_NEAR(set.hypotheses().front().travelled_m, 0.8, 1e-12);
+  EXPECT_EQ(set.hypotheses().front().age_scans, 4);
+}
+
+TEST(HypothesisSet, RepeatedViewsNeitherAddEvidenceNorForgetIt) {
+  // A twin whose map fits one view slightly worse must not fall behind by the
+  // robot standing still: the same view a hundred times is one observation.
+  const GlobalSearchConfig c = config();
+  HypothesisSet set(c);
+  set.add({{Pose2(1.0, 1.0, 0.0), 0.03}, {Pose2(5.0, 3.0, kPi), 0.03}});
+  set.update(moved_with(Pose2(), {{1, 0.03}, {2, 0.035}}));
+  const double after_one = set.find(2)->evidence;
+  ASSERT_LT(after_one, 0.0);
+  for (int i = 0; i < 100; ++i) set.update(moved_with(Pose2(), {{1, 0.03}, {2, 0.035}}), 0.0);
+  EXPECT_NEAR(set.find(2)->evidence, after_one, 1e-12);
+  EXPECT_EQ(set.dominant(), nullptr);
+  // Half-new views count half: evidence and forgetting both.
+  set.update(moved_with(Pose2(), {{1, 0.03}, {2, 0.035}}), 0.5);
+  const double keep = std::pow(1.0 - 1.0 / c.evidence_window_scans, 0.5);
+  EXPECT_NEAR(set.find(2)->evidence, keep * after_one + 0.5 * set.scan_evidence(0.035, 0.03),
+              1e-12);
 }
 
 TEST(HypothesisSet, AHypothesisFailingTheCheckIsGone) {
   HypothesisSet set(config());
   set.add({{Pose2(1.0, 1.0, 0.0), 0.02}, {Pose2(5.0, 1.0, 3.0), 0.02}});
-  set.update(Pose2(), moved_with(Pose2(), {{2, 0.02}}));
+  set.update(moved_with(Pose2(), {{2, 0.02}}));
   ASSERT_EQ(set.size(), 1u);
   EXPECT_EQ(set.hypotheses().front().id, 2u);
 }
@@ -72,7 +94,7 @@ TEST(HypothesisSet, EqualFitsNeverDominateHoweverLong) {
   set.add({{Pose2(1.0, 1.0, 0.0), 0.005}, {Pose2(5.0, 3.0, kPi), 0.006}});
   for (int i = 0; i < 1000; ++i) {
     const double noise = 0.002 * std::sin(0.7 * i);  // +-5 % around 0.04 m
-    set.update(Pose2(), moved_with(Pose2(), {{1, 0.04 + noise}, {2, 0.04 - noise}}));
+    set.update(moved_with(Pose2(), {{1, 0.04 + noise}, {2, 0.04 - noise}}));
     ASSERT_EQ(set.size(), 2u) << "scan " << i;
     ASSERT_EQ(set.dominant(), nullptr) << "scan " << i;
   }
@@ -90,7 +112,7 @@ TEST(HypothesisSet, AConsistentlyWorseFitLosesAfterTheMinimumScansThenIsDropped)
   int dropped_at = -1;
   for (int i = 1; i <= 60 && dropped_at < 0; ++i) {
     // Twice the residual: 5 * ln 2 = 3.5 nats, capped at ln(1000) / 3 per scan.
-    set.update(Pose2(), moved_with(Pose2(), {{1, 0.03}, {2, 0.06}}));
+    set.update(moved_with(Pose2(), {{1, 0.03}, {2, 0.06}}));
     if (dominated_at < 0 && set.dominant() != nullptr) dominated_at = i;
     if (set.size() == 1) dropped_at = i;
   }
@@ -112,10 +134,10 @@ TEST(HypothesisSet, DominanceMarginIsTheConfiguredOdds) {
   const double floor = c.evidence_floor_m;
   const auto worse = [floor](double ratio) { return (0.03 + floor) * ratio - floor; };
   const double under = std::exp(0.99 * c.dominance_nats / c.evidence_beams);
-  set.update(Pose2(), moved_with(Pose2(), {{1, 0.03}, {2, worse(under)}}));
+  set.update(moved_with(Pose2(), {{1, 0.03}, {2, worse(under)}}));
   EXPECT_EQ(set.dominant(), nullptr);
   EXPECT_NEAR(set.hypotheses()[1].evidence, -0.99 * c.dominance_nats, 1e-6);
-  set.update(Pose2(), moved_with(Pose2(), {{1, 0.03}, {2, worse(std::exp(0.02))}}));
+  set.update(moved_with(Pose2(), {{1, 0.03}, {2, worse(std::exp(0.02))}}));
   ASSERT_NE(set.dominant(), nullptr);
   EXPECT_EQ(set.dominant()->id, 1u);
 }
@@ -125,11 +147,11 @@ TEST(HypothesisSet, OldEvidenceIsForgottenSoTheSetDoesNotFreeze) {
   HypothesisSet set(c);
   set.add({{Pose2(1.0, 1.0, 0.0), 0.03}, {Pose2(5.0, 3.0, kPi), 0.03}});
   // Hypothesis 2 falls behind (not dropped), then the scans turn in its favour.
-  for (int i = 0; i < 3; ++i) set.update(Pose2(), moved_with(Pose2(), {{1, 0.03}, {2, 0.06}}));
+  for (int i = 0; i < 3; ++i) set.update(moved_with(Pose2(), {{1, 0.03}, {2, 0.06}}));
   ASSERT_EQ(set.size(), 2u);
   int leads_after = -1;
   for (int i = 1; i <= 20; ++i) {
-    set.update(Pose2(), moved_with(Pose2(), {{1, 0.06}, {2, 0.03}}));
+    set.update(moved_with(Pose2(), {{1, 0.06}, {2, 0.03}}));
     if (set.hypotheses().front().id == 2u) {
       leads_after = i;
       break;
@@ -150,7 +172,7 @@ TEST(HypothesisSet, AHandicappedRivalMustOutFitTheTrack) {
   const std::vector<uint64_t> rival = set.add({{Pose2(5.0, 3.0, kPi), 0.04}}, c.drop_nats);
   ASSERT_EQ(rival.size(), 1u);
   for (int i = 0; i < 200; ++i) {
-    set.update(Pose2(), moved_with(Pose2(), {{track, 0.04}, {rival.front(), 0.04}}));
+    set.update(moved_with(Pose2(), {{track, 0.04}, {rival.front(), 0.04}}));
     ASSERT_NE(set.dominant(), nullptr) << "scan " << i;
     ASSERT_EQ(set.dominant()->id, track);
   }
@@ -158,7 +180,7 @@ TEST(HypothesisSet, AHandicappedRivalMustOutFitTheTrack) {
   // away within a few scans.
   int lost_at = -1;
   for (int i = 1; i <= 10; ++i) {
-    set.update(Pose2(), moved_with(Pose2(), {{track, 0.12}, {rival.front(), 0.04}}));
+    set.update(moved_with(Pose2(), {{track, 0.12}, {rival.front(), 0.04}}));
     if (set.dominant() == nullptr || set.dominant()->id != track) {
       lost_at = i;
       break;
@@ -218,6 +240,10 @@ TEST(HypothesisSet, PastEvidenceIsForgottenCappedAndNeverPositive) {
   EXPECT_NEAR(set.past_evidence({{std::numeric_limits<double>::infinity(), 0.02},
                                  {0.02, std::numeric_limits<double>::quiet_NaN()}}),
               -keep * cap, 1e-12);
+  // After a repeated view (novelty 0) nothing is forgotten by it, and a past scan
+  // counts by its own novelty.
+  set.update([](const TrackedHypothesis&) { return std::optional<Hypothesis>(); }, 0.0);
+  EXPECT_NEAR(set.past_evidence({{0.03, 0.02, 0.5}}), 0.5 * set.scan_evidence(0.03, 0.02), 1e-12);
   // Enough history for the forgetting weights to fall below 5 %.
   const size_t n = set.history_scans();
   EXPECT_LT(std::pow(keep, static_cast<double>(n)), 0.05);

@@ -172,6 +172,30 @@ const std::vector<std::string> kRowHeaders = {"world / log",
                                               "mean hypotheses",
                                               "CPU per scan [ms]"};
 
+const std::vector<std::string> kWindowHeaders = {"log",
+                                                 "windows",
+                                                 "localized and stayed right",
+                                                 "verified",
+                                                 "wrong verified",
+                                                 "median scans to first fix",
+                                                 "coverage after first fix [%]",
+                                                 "mean error (correct verified) [cm]",
+                                                 "CPU per scan [ms]"};
+
+const std::vector<std::string> kWholeLogHeaders = {"log",
+                                                   "scans",
+                                                   "judged",
+                                                   "verified",
+                                                   "wrong verified",
+                                                   "scans to first fix",
+                                                   "coverage [%]",
+                                                   "coverage after first fix [%]",
+                                                   "mean error (correct verified) [cm]",
+                                                   "CPU per scan [ms]"};
+
+// A global-start window succeeds when it localizes and no verified pose is wrong.
+bool stayed_right(const RunScore& score) { return score.scans_to_fix && score.wrong == 0; }
+
 // The figure's run: each of the best hypotheses' distance to the truth per scan, and
 // the verified pose's.
 std::string hypotheses_figure(const std::string& title, const std::vector<JudgedScan>& scans) {
@@ -216,8 +240,13 @@ Result<IntegrityBenchSummary> run_integrity_bench(const IntegrityBenchOptions& o
   const int starts = options.real_starts > 0 ? options.real_starts : (options.quick ? 2 : 20);
   const size_t real_scans =
       options.real_scans > 0 ? options.real_scans : (options.quick ? 100 : 150);
+  const int windows =
+      options.windows < 0 ? 0 : (options.windows > 0 ? options.windows : (options.quick ? 1 : 10));
+  const size_t window_scans =
+      options.window_scans > 0 ? options.window_scans : (options.quick ? 200 : 1000);
   std::vector<World> worlds;
   for (World& w : all_worlds()) {
+    if (!options.simulation) break;
     if (options.worlds.empty() ||
         std::find(options.worlds.begin(), options.worlds.end(), w.name) != options.worlds.end()) {
       worlds.push_back(std::move(w));
@@ -271,7 +300,7 @@ Result<IntegrityBenchSummary> run_integrity_bench(const IntegrityBenchOptions& o
 
   // Real logs: loaded first (each builds its map from the corrected log).
   std::vector<std::string> log_names =
-      options.logs.empty() ? std::vector<std::string>{"intel", "aces"} : options.logs;
+      options.logs.empty() ? std::vector<std::string>{"intel", "aces", "fr079"} : options.logs;
   std::vector<RealDataset> datasets;
   std::string real_note;
   if (options.real) {
@@ -297,12 +326,30 @@ Result<IntegrityBenchSummary> run_integrity_bench(const IntegrityBenchOptions& o
                                static_cast<size_t>(std::max(1, starts)));
     }
   }
-  size_t real_runs = 0;
+  std::vector<std::vector<size_t>> window_starts(datasets.size());
+  for (size_t d = 0; d < datasets.size(); ++d) {
+    const size_t n = datasets[d].log.scans.size();
+    if (n < window_scans) continue;
+    for (int k = 0; k < windows; ++k) {
+      window_starts[d].push_back(windows == 1 ? 0
+                                              : static_cast<size_t>(k) * (n - window_scans) /
+                                                    static_cast<size_t>(windows - 1));
+    }
+  }
+  const bool whole_logs = options.whole_logs && !options.quick;
+  size_t real_runs = whole_logs ? datasets.size() : 0;
   for (const auto& s : real_starts) real_runs += s.size();
+  for (const auto& s : window_starts) real_runs += s.size();
 
   std::vector<RunOutcome> sim_out(specs.size());
   std::vector<std::vector<RunOutcome>> real_out(datasets.size());
-  for (size_t d = 0; d < datasets.size(); ++d) real_out[d].resize(real_starts[d].size());
+  std::vector<std::vector<RunOutcome>> window_out(datasets.size());
+  std::vector<std::vector<RunOutcome>> whole_out(datasets.size());
+  for (size_t d = 0; d < datasets.size(); ++d) {
+    real_out[d].resize(real_starts[d].size());
+    window_out[d].resize(window_starts[d].size());
+    whole_out[d].resize(whole_logs ? 1 : 0);
+  }
 
   Progress progress("integrity", specs.size() + real_runs, options.progress,
                     options.progress != nullptr && isatty(fileno(options.progress)) == 1);
@@ -343,26 +390,40 @@ Result<IntegrityBenchSummary> run_integrity_bench(const IntegrityBenchOptions& o
   }
   const PoseTolerance real_tolerance;  // tools/lab/real: 0.5 m, 10 deg
   const WrongPoseTolerance real_wrong{real_tolerance.translation_m, real_tolerance.rotation_rad};
+  // One global start on a real log: scans [begin, begin + count) to a fresh localizer.
+  const auto real_task = [&](size_t d, size_t k, size_t begin, size_t count, RunOutcome* out) {
+    return [&, d, k, begin, count, out] {
+      const RealDataset& data = datasets[d];
+      Result<RunOutcome> run = feed(
+          Map(data.map), preset_config(options.preset, options.seed + k), data.log,
+          data.odometry_deltas, begin, begin + count,
+          [&](size_t i) -> std::optional<Pose2> {
+            if (!reference_trusted(data, i, real_tolerance)) return std::nullopt;
+            return data.reference[i];
+          },
+          std::nullopt, real_wrong, false);
+      if (run.ok()) {
+        *out = std::move(run).value();
+      } else {
+        out->error = run.error();
+      }
+      tick();
+    };
+  };
+  for (size_t d = 0; d < datasets.size(); ++d) {
+    if (whole_logs) {
+      tasks.push_back(real_task(d, 0, 0, datasets[d].log.scans.size(), &whole_out[d].front()));
+    }
+  }
+  for (size_t d = 0; d < datasets.size(); ++d) {
+    // The long windows first: with --jobs > 1 the short starts fill in behind them.
+    for (size_t k = 0; k < window_starts[d].size(); ++k) {
+      tasks.push_back(real_task(d, k, window_starts[d][k], window_scans, &window_out[d][k]));
+    }
+  }
   for (size_t d = 0; d < datasets.size(); ++d) {
     for (size_t k = 0; k < real_starts[d].size(); ++k) {
-      tasks.push_back([&, d, k] {
-        const RealDataset& data = datasets[d];
-        const size_t begin = real_starts[d][k];
-        Result<RunOutcome> run = feed(
-            Map(data.map), preset_config(options.preset, options.seed + k), data.log,
-            data.odometry_deltas, begin, begin + real_scans,
-            [&](size_t i) -> std::optional<Pose2> {
-              if (!reference_trusted(data, i, real_tolerance)) return std::nullopt;
-              return data.reference[i];
-            },
-            std::nullopt, real_wrong, false);
-        if (run.ok()) {
-          real_out[d][k] = std::move(run).value();
-        } else {
-          real_out[d][k].error = run.error();
-        }
-        tick();
-      });
+      tasks.push_back(real_task(d, k, real_starts[d][k], real_scans, &real_out[d][k]));
     }
   }
   run_parallel(tasks, options.jobs);
@@ -370,9 +431,11 @@ Result<IntegrityBenchSummary> run_integrity_bench(const IntegrityBenchOptions& o
   for (const RunOutcome& o : sim_out) {
     if (!o.error.empty()) return make_error(o.error);
   }
-  for (const auto& outs : real_out) {
-    for (const RunOutcome& o : outs) {
-      if (!o.error.empty()) return make_error(o.error);
+  for (const auto* outs_of_log : {&real_out, &window_out, &whole_out}) {
+    for (const auto& outs : *outs_of_log) {
+      for (const RunOutcome& o : outs) {
+        if (!o.error.empty()) return make_error(o.error);
+      }
     }
   }
 
@@ -440,6 +503,66 @@ Result<IntegrityBenchSummary> run_integrity_bench(const IntegrityBenchOptions& o
     summary.real_wrong += row.total.wrong;
     rows.push_back(std::move(row));
   }
+  // The global-start windows: one row per log, and every window.
+  ReportTable windows_table{"integrity_windows", kWindowHeaders, {}};
+  ReportTable window_runs{
+      "integrity_window_runs",
+      {"log", "start scan", "scans", "judged", "verified", "wrong verified", "scans to first fix",
+       "coverage after first fix [%]", "localized and stayed right"},
+      {}};
+  for (size_t d = 0; d < datasets.size(); ++d) {
+    if (window_out[d].empty()) continue;
+    RunScore total;
+    std::vector<size_t> to_fix;
+    size_t right = 0;
+    double cpu_ms = 0.0;
+    for (size_t k = 0; k < window_out[d].size(); ++k) {
+      const RunOutcome& o = window_out[d][k];
+      accumulate(total, o.score);
+      cpu_ms += o.cpu_ms;
+      if (o.score.scans_to_fix) to_fix.push_back(*o.score.scans_to_fix);
+      const bool ok = stayed_right(o.score);
+      if (ok) ++right;
+      window_runs.rows.push_back(
+          {datasets[d].name, std::to_string(window_starts[d][k]), std::to_string(o.score.scans),
+           std::to_string(o.score.judged), std::to_string(o.score.verified),
+           std::to_string(o.score.wrong),
+           o.score.scans_to_fix ? std::to_string(*o.score.scans_to_fix) : "none",
+           percent(o.score.verified_after_fix, o.score.after_fix), ok ? "yes" : "no"});
+    }
+    summary.windows += window_out[d].size();
+    summary.windows_right += right;
+    summary.window_wrong += total.wrong;
+    windows_table.rows.push_back(
+        {datasets[d].name, std::to_string(window_out[d].size()),
+         std::to_string(right) + " of " + std::to_string(window_out[d].size()),
+         std::to_string(total.verified), std::to_string(total.wrong),
+         median_scans_to_fix(to_fix, window_out[d].size()),
+         percent(total.verified_after_fix, total.after_fix),
+         total.verified > total.wrong
+             ? fixed(100.0 * total.error_sum_m / static_cast<double>(total.verified - total.wrong),
+                     1)
+             : "n/a",
+         total.scans == 0 ? "n/a" : fixed(cpu_ms / static_cast<double>(total.scans), 2)});
+  }
+  // Each whole log from its first scan.
+  ReportTable whole_table{"integrity_whole_logs", kWholeLogHeaders, {}};
+  for (size_t d = 0; d < datasets.size(); ++d) {
+    if (whole_out[d].empty()) continue;
+    const RunOutcome& o = whole_out[d].front();
+    const RunScore& t = o.score;
+    whole_table.rows.push_back(
+        {datasets[d].name, std::to_string(t.scans), std::to_string(t.judged),
+         std::to_string(t.verified), std::to_string(t.wrong),
+         t.scans_to_fix ? std::to_string(*t.scans_to_fix) : "none", percent(t.verified, t.judged),
+         percent(t.verified_after_fix, t.after_fix),
+         t.verified > t.wrong
+             ? fixed(100.0 * t.error_sum_m / static_cast<double>(t.verified - t.wrong), 1)
+             : "n/a",
+         t.scans == 0 ? "n/a" : fixed(o.cpu_ms / static_cast<double>(t.scans), 2)});
+    summary.real_verified += t.verified;
+    summary.real_wrong += t.wrong;
+  }
   summary.wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
 
@@ -481,6 +604,29 @@ Result<IntegrityBenchSummary> run_integrity_bench(const IntegrityBenchOptions& o
       "reference, odometry blend between its scans) only where it is trusted; wrong beyond "
       "0.5 m or 10 deg. " +
       real_note);
+  if (!windows_table.rows.empty()) {
+    report.heading(2, "Global starts on the real logs: " + std::to_string(windows) +
+                          " windows of " + std::to_string(window_scans) + " scans per log");
+    report.table(windows_table);
+    report.paragraph(
+        "Each window is the raw log cut at an evenly spaced start (the first at scan 0, the "
+        "last ending at the log's end), fed to a fresh localizer with no initial pose. A window "
+        "localized and stayed right when it got a LOCALIZED pose and none of its verified poses "
+        "was wrong (beyond 0.5 m or 10 deg of the trusted reference). Coverage after the first "
+        "fix: verified scans among the judged scans from the first fix on. Mean error: "
+        "translation error of the correct verified poses against the reference (the "
+        "reference's own error included). The map of each log is `psoloc map build` from its "
+        "GMapping-corrected log (fr079: freiburg-079-corrected), as tools/lab/real does.");
+  }
+  if (!whole_table.rows.empty()) {
+    report.heading(2, "Whole logs from scan 0");
+    report.table(whole_table);
+    report.paragraph(
+        "Each raw log from its first scan to its last through one fresh localizer (what "
+        "`psoloc localize` with no flags does on the raw log). Coverage: verified scans among "
+        "the judged ones (trusted reference); after the first fix: from the first LOCALIZED "
+        "scan on.");
+  }
   report.paragraph(
       "NEES: e^T P^-1 e of each verified pose's covariance P against the truth (3 is right for "
       "x, y, theta; the issue's target is a mean in [2, 4.5]). The first NEES column averages "
@@ -501,6 +647,10 @@ Result<IntegrityBenchSummary> run_integrity_bench(const IntegrityBenchOptions& o
   }
   report.heading(2, "Every run");
   report.table(runs_table);
+  if (!window_runs.rows.empty()) {
+    report.heading(2, "Every global-start window");
+    report.table(window_runs);
+  }
   if (Status s = report.finish(); !s.ok()) return make_error(s.error());
   summary.report_path = options.out_dir / "report.md";
   return summary;

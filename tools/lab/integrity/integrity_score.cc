@@ -30,15 +30,19 @@ RunScore score_run(const std::vector<JudgedScan>& scans, std::optional<size_t> u
     const bool verified = r.status == LocalizationStatus::kLocalized && r.has_pose;
     if (verified && !score.scans_to_fix) score.scans_to_fix = i + 1;
     if (!s.judged) continue;
+    ++score.judged;
+    if (score.scans_to_fix) ++score.after_fix;
     const bool after_unique = unique_from.has_value() && i >= *unique_from;
     if (after_unique) ++score.after_unique;
     if (!verified) continue;
     ++score.verified;
+    ++score.verified_after_fix;
     if (after_unique) ++score.verified_after_unique;
     const double dt = std::hypot(r.pose.x - s.truth.x, r.pose.y - s.truth.y);
     const double dr = std::abs(angle_diff(r.pose.theta, s.truth.theta));
     const bool wrong = dt > tolerance.translation_m || dr > tolerance.rotation_rad;
     if (wrong) ++score.wrong;
+    if (!wrong) score.error_sum_m += dt;
     if (!r.covariance) continue;
     const double value = nees(r.pose, *r.covariance, s.truth);
     if (!std::isfinite(value)) continue;
@@ -54,11 +58,15 @@ RunScore score_run(const std::vector<JudgedScan>& scans, std::optional<size_t> u
 
 void accumulate(RunScore& total, const RunScore& run) {
   total.scans += run.scans;
+  total.judged += run.judged;
   total.verified += run.verified;
   total.wrong += run.wrong;
   total.ambiguous += run.ambiguous;
   total.after_unique += run.after_unique;
   total.verified_after_unique += run.verified_after_unique;
+  total.after_fix += run.after_fix;
+  total.verified_after_fix += run.verified_after_fix;
+  total.error_sum_m += run.error_sum_m;
   total.nees_sum += run.nees_sum;
   total.nees_count += run.nees_count;
   total.nees_sum_all += run.nees_sum_all;

@@ -30,13 +30,17 @@ struct JudgedScan {
 
 struct RunScore {
   size_t scans = 0;
+  size_t judged = 0;        // scans with a trustworthy truth
   size_t verified = 0;      // LOCALIZED on a judged scan
   size_t wrong = 0;         // of those, out of tolerance
   size_t ambiguous = 0;     // AMBIGUOUS scans (judged or not)
   size_t after_unique = 0;  // judged scans from the first unique observation on
   size_t verified_after_unique = 0;
   std::optional<size_t> scans_to_fix;  // scans fed up to and including the first LOCALIZED
-  double nees_sum = 0.0;               // over verified, correct poses with a covariance
+  size_t after_fix = 0;                // judged scans from the first LOCALIZED one on
+  size_t verified_after_fix = 0;
+  double error_sum_m = 0.0;  // translation error over verified, correct poses
+  double nees_sum = 0.0;     // over verified, correct poses with a covariance
   size_t nees_count = 0;
   double nees_sum_all = 0.0;  // over every verified pose with a covariance
   size_t nees_count_all = 0;

@@ -12,7 +12,11 @@ namespace psoloc {
 RealDatasetSpec real_dataset_spec(const std::filesystem::path& data_dir, const std::string& name) {
   RealDatasetSpec spec;
   spec.name = name;
-  spec.corrected = data_dir / "stachniss_gfs_corrected" / (name + "-corrected.log.gz");
+  // The GMapping-corrected logs name two of the benchmark's logs differently.
+  std::string corrected = name;
+  if (name == "fr079") corrected = "freiburg-079";
+  if (name == "mit-csail") corrected = "csail";
+  spec.corrected = data_dir / "stachniss_gfs_corrected" / (corrected + "-corrected.log.gz");
   spec.raw = data_dir / "kuemmerle_slam_benchmark" / (name + ".clf.xz");
   spec.reference = data_dir / "reference_poses" / (name + ".gfs_reference.txt");
   spec.relations = data_dir / "kuemmerle_slam_benchmark" / (name + ".relations");

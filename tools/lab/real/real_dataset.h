@@ -29,7 +29,7 @@ struct PoseTolerance {
 };
 
 struct RealDatasetSpec {
-  std::string name;                 // "intel", "aces"
+  std::string name;                 // "intel", "aces", "fr079", "mit-csail"
   std::filesystem::path corrected;  // stachniss_gfs_corrected/<name>-corrected.log.gz
   std::filesystem::path raw;        // kuemmerle_slam_benchmark/<name>.clf.xz
   std::filesystem::path reference;  // reference_poses/<name>.gfs_reference.txt

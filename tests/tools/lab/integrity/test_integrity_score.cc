@@ -38,6 +38,7 @@ TEST(ScoreRun, CountsVerifiedWrongCoverageAndTheFirstFix) {
   scans[5].judged = false;  // e.g. no trusted reference there
   const RunScore s = score_run(scans, 2, WrongPoseTolerance{});
   EXPECT_EQ(s.scans, 6U);
+  EXPECT_EQ(s.judged, 5U);
   EXPECT_EQ(s.verified, 3U);
   EXPECT_EQ(s.wrong, 2U);
   EXPECT_EQ(s.ambiguous, 1U);
@@ -45,6 +46,9 @@ TEST(ScoreRun, CountsVerifiedWrongCoverageAndTheFirstFix) {
   EXPECT_EQ(*s.scans_to_fix, 3U);
   EXPECT_EQ(s.after_unique, 3U);  // scans 2..4; scan 5 is not judged
   EXPECT_EQ(s.verified_after_unique, 3U);
+  EXPECT_EQ(s.after_fix, 3U);  // scans 2..4 again: the fix is scan 2, scan 5 is not judged
+  EXPECT_EQ(s.verified_after_fix, 3U);
+  EXPECT_NEAR(s.error_sum_m, 0.05, 1e-9);  // the one right verified pose
   EXPECT_EQ(s.nees_count, 1U);
   EXPECT_NEAR(s.nees_sum, 0.05 * 0.05 / 0.01, 1e-9);
   EXPECT_EQ(s.nees_count_all, 3U);
@@ -62,6 +66,7 @@ TEST(ScoreRun, NoFixAndNoUniqueObservation) {
   const RunScore s = score_run(scans, std::nullopt, WrongPoseTolerance{});
   EXPECT_FALSE(s.scans_to_fix.has_value());
   EXPECT_EQ(s.after_unique, 0U);
+  EXPECT_EQ(s.after_fix, 0U);
   EXPECT_EQ(s.ambiguous, 2U);
 }
 
