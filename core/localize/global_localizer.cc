@@ -140,6 +140,15 @@ LocalizationResult GlobalLocalizer::process(const Scan& scan, const Pose2& odome
       scans_since_search_ = 0;
     } else {
       watch(scan, delta, novelty, &result);
+      // A verified pose explains its scan at least as well as a fix had to
+      // (max_fix_fitness_m). A track that stops doing so is followed on, but is no
+      // promise until it does again: fr079, the default verified episodes of tens
+      // of scans 0.5-1.2 m and up to 32 deg off at fits of 0.15-0.27 m, where Intel
+      // and ACES tracks stay below 0.15 on 99.9 % of scans.
+      if (tracking_ && result.status == LocalizationStatus::kLocalized &&
+          result.fitness > config_.global.max_fix_fitness_m) {
+        result.status = LocalizationStatus::kUnverified;
+      }
     }
   } else {
     acquire(scan, delta, novelty, &result);

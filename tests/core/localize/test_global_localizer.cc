@@ -84,6 +84,42 @@ TEST(GlobalLocalizer, AKnownInitialPoseSkipsAcquisition) {
   EXPECT_TRUE(static_cast<GlobalLocalizer*>(made->get())->localized());
 }
 
+TEST(GlobalLocalizer, ATrackThatStopsExplainingTheScanIsNoPromise) {
+  // Tracked at the right place, then a scan that the map does not explain (every
+  // other range shortened by a fifth, as if through clutter): not LOCALIZED. Once
+  // the scans fit again, it is, at the right place.
+  const WallMap map = multi_room_building();
+  const RayWorld world = RayWorld::from_walls(map);
+  const LidarLayout layout = flaser180_lidar_layout();
+  LocalizerConfig config = default_preset();
+  config.seed = 5;
+  Result<std::unique_ptr<Localizer>> made = make_localizer(Map(map), config);
+  ASSERT_TRUE(made.ok()) << made.error();
+  auto* global = static_cast<GlobalLocalizer*>(made->get());
+  const Pose2 step(0.1, 0.0, 0.01);
+  Pose2 truth(3.0, 3.0, 0.2);
+  global->start_tracking(truth);
+  constexpr int kCorrupted = 4;
+  LocalizationResult r;
+  for (int i = 1; i <= 20; ++i) {
+    truth = truth * step;
+    Scan scan = simulate_scan(world, truth, layout, 0.2 * i);
+    if (i == kCorrupted) {
+      for (Laser& laser : scan.lasers) {
+        for (size_t k = 0; k < laser.ranges_m.size(); k += 2) laser.ranges_m[k] *= 0.8f;
+      }
+    }
+    r = global->process(scan, step);
+    if (i < kCorrupted) {
+      EXPECT_EQ(r.status, LocalizationStatus::kLocalized) << "scan " << i;
+    } else if (i == kCorrupted) {
+      EXPECT_NE(r.status, LocalizationStatus::kLocalized) << "fit " << r.fitness;
+    }
+  }
+  EXPECT_EQ(r.status, LocalizationStatus::kLocalized);
+  EXPECT_THAT(r.pose, PoseNear(truth, 0.05, 0.05));
+}
+
 TEST(GlobalLocalizer, AKidnappedTrackIsDowngradedWithinAFewScansThenFoundAgain) {
   // Failure detection with the default: tracked in one room, the robot is carried
   // to another while the odometry goes on as if nothing happened.
