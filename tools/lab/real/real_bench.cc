@@ -433,9 +433,10 @@ Result<RealBenchSummary> run_real_bench(const RealBenchOptions& options) {
         "time: the machine is shared) summed over the scans up to the fix. PSO-ALM and hybrid: "
         "`building_preset()` global search (free-space seeding, 300-particle ring PSO on the best "
         "seeds, multi-hypothesis ALM over successive scans, restarts every 4 scans; the fix needs "
-        "6 scans, 1 m or 60 deg of odometry, 2 restarts and no rival within 1.6x its score). MCL: "
-        "uniform "
-        "free-space initialization with amcl's 2000 particles and recovery.");
+        "3 independent observations (new viewpoints), a pose pinned down by the scans, 2 searches "
+        "after the one that found it and a 1000:1 lead over every rival: "
+        "core/localize/global_config.h). MCL: uniform free-space initialization with amcl's 2000 "
+        "particles and recovery.");
     report.table(global_table(logs));
     const std::filesystem::path trials = options.out_dir / kAssetDir / "global_trials.csv";
     if (Status s = write_trials_csv(trials, logs); !s.ok()) return make_error(s.error());
