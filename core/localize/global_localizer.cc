@@ -78,10 +78,20 @@ void GlobalLocalizer::reset() {
   hypotheses_.clear();
   track_id_ = 0;
   pending_start_.reset();
+  hint_.reset();
   history_.clear();
   tracker_ = nullptr;
   mcl_tracker_.reset();
   if (alm_tracker_) alm_tracker_->reset();
+}
+
+Status GlobalLocalizer::set_pose_hint(const Pose2& pose, const PoseCovariance& covariance) {
+  Result<PoseHint> hint = PoseHint::create(pose, covariance, *space_);
+  if (!hint.ok()) return make_error(hint.error());
+  // The robot may have been carried: the old pose, hypotheses and scan history go.
+  reset();
+  hint_ = std::move(hint).value();
+  return Status::Ok();
 }
 
 void GlobalLocalizer::start_tracking(const Pose2& pose) {
@@ -109,7 +119,9 @@ LocalizationResult GlobalLocalizer::process(const Scan& scan, const Pose2& odome
   const auto start = std::chrono::steady_clock::now();
   const bool first = first_scan_;
   // A known start pose (amcl's initial pose) skips acquisition, as in AlmLocalizer.
-  if (first && config_.tracking.start_from_initial_pose) start_tracking(config_.initial_pose);
+  if (first && config_.tracking.start_from_initial_pose && !hint_) {
+    start_tracking(config_.initial_pose);
+  }
   const Pose2 delta = first ? Pose2() : odometry_delta;
   first_scan_ = false;
   LocalizationResult result;
@@ -145,7 +157,7 @@ LocalizationResult GlobalLocalizer::process(const Scan& scan, const Pose2& odome
 }
 
 GlobalSearchResult GlobalLocalizer::search(const Scan& scan, const ScanFitness& fitness,
-                                           int seed_samples) {
+                                           int seed_samples, const PoseSampler& sampler) {
   const GlobalSearchConfig& global = config_.global;
   FitnessConfig search_config = config_.fitness;
   search_config.truncate_m = global.search_truncate_m;
@@ -156,7 +168,18 @@ GlobalSearchResult GlobalLocalizer::search(const Scan& scan, const ScanFitness& 
   GlobalSearchConfig sized = global;
   sized.seed_samples = seed_samples;
   sized.seeds = std::min(global.seeds, seed_samples);
-  return global_search(search_fitness, fitness, *space_, *swarm_, sized, rng_.derive_seed());
+  return global_search(search_fitness, fitness, *space_, *swarm_, sized, rng_.derive_seed(),
+                       sampler);
+}
+
+GlobalSearchResult GlobalLocalizer::search_hint(const Scan& scan, const ScanFitness& fitness) {
+  const GlobalSearchConfig& global = config_.global;
+  const double share = hint_->area_m2() / std::max(space_->area_m2(), 1e-9);
+  const int samples =
+      std::clamp(static_cast<int>(std::lround(global.seed_samples * std::min(share, 1.0))),
+                 std::min(global.seeds, global.seed_samples), global.seed_samples);
+  const PoseHint hint = *hint_;
+  return search(scan, fitness, samples, [hint](Rng& rng) { return hint.sample(rng); });
 }
 
 double GlobalLocalizer::past_evidence(const Hypothesis& newcomer, const Pose2& delta,
@@ -217,6 +240,7 @@ void GlobalLocalizer::acquire(const Scan& scan, const Pose2& delta, Localization
   const GlobalSearchConfig& global = config_.global;
   ScanFitness fitness(*distance_, space_, config_.fitness);
   fitness.set_points(select_wall_points(scan, config_.beams));
+  if (hint_) hint_->move(delta);
   if (fitness.point_count() < kMinWallPoints) {
     hypotheses_.move(delta);  // nothing to check against
   } else {
@@ -229,11 +253,20 @@ void GlobalLocalizer::acquire(const Scan& scan, const Pose2& delta, Localization
       hypotheses_.add(found.hypotheses, 0.0, [&](const Hypothesis& h) {
         return past_evidence(h, delta, &result->evaluations);
       });
+      if (hint_) {
+        const GlobalSearchResult hinted = search_hint(scan, fitness);
+        result->evaluations += hinted.evaluations;
+        hypotheses_.add(hinted.hypotheses, 0.0, [&](const Hypothesis& h) {
+          return past_evidence(h, delta, &result->evaluations);
+        });
+      }
       scans_since_search_ = 0;
     }
   }
   result->hypotheses = hypotheses_.report();
-  if (const TrackedHypothesis* fix = fix_candidate()) {
+  const TrackedHypothesis* fix = fix_candidate();
+  if (fix == nullptr) fix = hinted_fix_candidate();
+  if (fix != nullptr) {
     const Pose2 pose = fix->pose;
     const double fit = fix->fitness_m;
     if (Status s = start_tracker(pose, scan); !s.ok()) {
@@ -244,6 +277,7 @@ void GlobalLocalizer::acquire(const Scan& scan, const Pose2& delta, Localization
       return;
     }
     begin_watch(pose, fit);
+    hint_.reset();  // used up: a later loss searches the whole map again
     result->status = LocalizationStatus::kLocalized;
     result->has_pose = true;
     result->pose = pose;
@@ -345,6 +379,22 @@ const TrackedHypothesis* GlobalLocalizer::fix_candidate() const {
   if (best->searches_survived < global.min_searches) return nullptr;
   if (best->fitness_m > global.max_fix_fitness_m) return nullptr;
   return best;
+}
+
+const TrackedHypothesis* GlobalLocalizer::hinted_fix_candidate() const {
+  if (!hint_ || hypotheses_.empty()) return nullptr;
+  const GlobalSearchConfig& global = config_.global;
+  // Best first: a place outside the region that explains the scans better wins.
+  const TrackedHypothesis& best = hypotheses_.hypotheses().front();
+  if (!hint_->contains(best.pose)) return nullptr;
+  for (const TrackedHypothesis& other : hypotheses_.hypotheses()) {
+    if (other.id == best.id || !hint_->contains(other.pose)) continue;
+    if (other.evidence > best.evidence - global.dominance_nats) return nullptr;
+  }
+  if (best.age_scans < global.min_scans) return nullptr;
+  if (best.searches_survived < global.min_searches) return nullptr;
+  if (best.fitness_m > global.max_fix_fitness_m) return nullptr;
+  return &best;
 }
 
 Status GlobalLocalizer::start_tracker(const Pose2& pose, const Scan& scan) {

@@ -25,6 +25,17 @@
 //    least as well, behind the track by drop_nats. They are followed like acquisition
 //    hypotheses; once the track no longer dominates, it is downgraded (kAmbiguous)
 //    and acquisition goes on from the set as it stands.
+//  - A pose hint (set_pose_hint, AMCL's /initialpose) restarts acquisition with a
+//    second search at every restart, seeded in the hint's region (pose_hint.h), next
+//    to the whole-map one. The hint replaces the motion that disambiguates, never
+//    the evidence: a hypothesis inside the hint's 99 % region is fixed without
+//    min_travel_m once it is the best of the whole set, leads every other one inside
+//    the region by dominance_nats, has min_scans scans and min_searches whole-map
+//    searches behind it and fits (max_fix_fitness_m). A twin outside the region does
+//    not block it (the operator's knowledge rules it out, as the hint does for
+//    AMCL's particles); a place outside that explains the scans better does. A
+//    wrong hint therefore gives no fix at all, and the ordinary rule still finds the
+//    true place.
 
 #include <deque>
 #include <memory>
@@ -38,6 +49,7 @@
 #include "core/localize/hypothesis_set.h"
 #include "core/localize/localizer.h"
 #include "core/localize/localizer_config.h"
+#include "core/localize/pose_hint.h"
 #include "core/localize/prepared_map.h"
 #include "core/map/map.h"
 #include "core/map/search_space.h"
@@ -55,6 +67,7 @@ class GlobalLocalizer final : public Localizer {
 
   LocalizationResult process(const Scan& scan, const Pose2& odometry_delta) override;
   void reset() override;
+  Status set_pose_hint(const Pose2& pose, const PoseCovariance& covariance) override;
 
   // Skips acquisition: the next scan is tracked from this (verified) pose, e.g. a
   // known start pose for a tracking benchmark.
@@ -76,13 +89,18 @@ class GlobalLocalizer final : public Localizer {
   // at `track`); drops those failing the ALM check.
   void update_hypotheses(const ScanFitness& fitness, const Pose2& delta, int64_t* evaluations,
                          uint64_t track_id = 0, const Pose2& track = Pose2());
-  GlobalSearchResult search(const Scan& scan, const ScanFitness& fitness, int seed_samples);
+  GlobalSearchResult search(const Scan& scan, const ScanFitness& fitness, int seed_samples,
+                            const PoseSampler& sampler = nullptr);
+  // The hinted search of a restart, with the whole-map search's sample density.
+  GlobalSearchResult search_hint(const Scan& scan, const ScanFitness& fitness);
   // A newcomer found on the latest scan (reached by `delta`), scored on the earlier
   // scans in history_: HypothesisSet::past_evidence().
   double past_evidence(const Hypothesis& newcomer, const Pose2& delta, int64_t* evaluations) const;
   // Keeps the latest scan for past_evidence(), with the set's best fit on it.
   void remember(const Scan& scan, const Pose2& delta);
   const TrackedHypothesis* fix_candidate() const;
+  // The fix the pose hint allows (see the class comment), or nullptr.
+  const TrackedHypothesis* hinted_fix_candidate() const;
   void begin_watch(const Pose2& pose, double fitness_m);
   // Hands a verified pose of `scan` to the tracker.
   Status start_tracker(const Pose2& pose, const Scan& scan);
@@ -105,6 +123,7 @@ class GlobalLocalizer final : public Localizer {
   HypothesisSet hypotheses_;
   uint64_t track_id_ = 0;               // the tracker's hypothesis in hypotheses_ while tracking_
   std::optional<Pose2> pending_start_;  // start_tracking() with the MCL tracker
+  std::optional<PoseHint> hint_;        // until the next fix or reset()
   // The latest scans, newest last (at most hypotheses_.history_scans()).
   struct PastScan {
     std::vector<Eigen::Vector2f> points;  // robot frame, config.beams

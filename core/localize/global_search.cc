@@ -28,15 +28,25 @@ int64_t seed_bin(const Pose2& p) {
 
 // Step 1: the best distinct free-space poses.
 std::vector<Seed> free_space_seeds(const ScanFitness& fitness, const SearchSpace& space,
-                                   const GlobalSearchConfig& config, Rng& rng,
-                                   int64_t* evaluations) {
-  std::vector<Seed> samples(static_cast<size_t>(config.seed_samples));
-  for (Seed& s : samples) {
-    const Eigen::Vector2d p = space.sample(rng);
-    s.pose = Pose2(p.x(), p.y(), rng.uniform(-kPi, kPi));
+                                   const GlobalSearchConfig& config, const PoseSampler& sampler,
+                                   Rng& rng, int64_t* evaluations) {
+  std::vector<Seed> samples;
+  samples.reserve(static_cast<size_t>(config.seed_samples));
+  // A sampler's region may reach out of the free space: a bounded number of draws.
+  const int draws = sampler ? 4 * config.seed_samples : config.seed_samples;
+  for (int i = 0; i < draws && static_cast<int>(samples.size()) < config.seed_samples; ++i) {
+    Seed s;
+    if (sampler) {
+      s.pose = sampler(rng);
+      if (!space.contains(s.pose.translation())) continue;
+    } else {
+      const Eigen::Vector2d p = space.sample(rng);
+      s.pose = Pose2(p.x(), p.y(), rng.uniform(-kPi, kPi));
+    }
     s.fitness = fitness.evaluate(s.pose);
+    samples.push_back(s);
   }
-  *evaluations += config.seed_samples;
+  *evaluations += static_cast<int64_t>(samples.size());
   std::sort(samples.begin(), samples.end(),
             [](const Seed& a, const Seed& b) { return a.fitness < b.fitness; });
   std::vector<Seed> kept;
@@ -54,12 +64,12 @@ std::vector<Seed> free_space_seeds(const ScanFitness& fitness, const SearchSpace
 GlobalSearchResult global_search(const ScanFitness& search_fitness,
                                  const ScanFitness& refine_fitness, const SearchSpace& space,
                                  const Optimizer& pso, const GlobalSearchConfig& config,
-                                 uint64_t seed) {
+                                 uint64_t seed, const PoseSampler& sampler) {
   GlobalSearchResult result;
   if (search_fitness.point_count() == 0 || refine_fitness.point_count() == 0) return result;
   Rng rng(seed);
   const std::vector<Seed> seeds =
-      free_space_seeds(search_fitness, space, config, rng, &result.evaluations);
+      free_space_seeds(search_fitness, space, config, sampler, rng, &result.evaluations);
   if (seeds.empty()) return result;
 
   // Step 2: the swarm starts on the seeds, copies_per_seed adjacent particles each.

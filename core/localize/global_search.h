@@ -12,6 +12,7 @@
 // Cost: seed_samples + seeds * copies * (iterations + 1) + refinement evaluations.
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -29,13 +30,18 @@ struct GlobalSearchResult {
   int64_t evaluations = 0;
 };
 
+// Draws one candidate pose of step 1.
+using PoseSampler = std::function<Pose2(Rng&)>;
+
 // `search_fitness` scores the search (wide truncation, few beams); `refine_fitness`
 // the final hypotheses. `pso` must be a ParticleSwarm-like optimizer whose population
-// equals seeds * copies_per_seed (make_global_optimizer builds one).
+// equals seeds * copies_per_seed (make_global_optimizer builds one). `sampler`, when
+// given, replaces step 1's uniform free-space draws (a pose hint's region); its
+// samples outside `space` are discarded.
 GlobalSearchResult global_search(const ScanFitness& search_fitness,
                                  const ScanFitness& refine_fitness, const SearchSpace& space,
                                  const Optimizer& pso, const GlobalSearchConfig& config,
-                                 uint64_t seed);
+                                 uint64_t seed, const PoseSampler& sampler = nullptr);
 
 // The swarm of step 2: `base`'s PSO coefficients with population seeds *
 // copies_per_seed, `iterations` iterations, no early stopping and the velocity clamp

@@ -18,4 +18,10 @@ std::string to_string(LocalizationStatus status) {
   return "UNKNOWN";
 }
 
+Status Localizer::set_pose_hint(const Pose2&, const PoseCovariance&) {
+  return make_error(
+      "pose hints need the global localizer (global.enabled true, optimizer pso, ga or geo: the "
+      "default); this session's localizer has no hinted search");
+}
+
 }  // namespace psoloc

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "core/common/result.h"
 #include "core/geometry/pose2.h"
 #include "core/scan/scan.h"
 
@@ -78,6 +79,13 @@ class Localizer {
   virtual LocalizationResult process(const Scan& scan, const Pose2& odometry_delta) = 0;
   // Forgets everything: the next scan starts a new global localization.
   virtual void reset() = 0;
+  // A pose hint (AMCL's /initialpose): the robot is about at `pose` (map frame, at
+  // the next scan) with this covariance. Forgets the current pose and searches
+  // around the hint; the hint is never reported as verified unless the scans
+  // confirm it (see the implementation). An error names the field for a bad hint;
+  // localizers without a hinted search (the paper's pair localizer, the baselines)
+  // refuse with an error saying so, and keep their state.
+  virtual Status set_pose_hint(const Pose2& pose, const PoseCovariance& covariance);
 };
 
 }  // namespace psoloc

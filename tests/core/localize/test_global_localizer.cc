@@ -216,5 +216,144 @@ TEST(GlobalLocalizer, ConfigYamlRoundTripsTheGlobalKeys) {
   EXPECT_THAT(bad.error(), ::testing::HasSubstr("global.tracker"));
 }
 
+// A pose hint's covariance: sigma_m in x and y, sigma_rad in heading.
+PoseCovariance hint_covariance(double sigma_m, double sigma_rad) {
+  PoseCovariance c = PoseCovariance::Zero();
+  c(0, 0) = c(1, 1) = sigma_m * sigma_m;
+  c(2, 2) = sigma_rad * sigma_rad;
+  return c;
+}
+
+// Feeds `scans` scans of a robot standing still at `truth`.
+std::vector<LocalizationResult> stand_still(Localizer& localizer, const WallMap& map,
+                                            const Pose2& truth, int scans) {
+  const RayWorld world = RayWorld::from_walls(map);
+  const LidarLayout layout = flaser180_lidar_layout();
+  std::vector<LocalizationResult> out;
+  for (int i = 0; i < scans; ++i) {
+    out.push_back(localizer.process(simulate_scan(world, truth, layout, 0.2 * i), Pose2()));
+  }
+  return out;
+}
+
+TEST(GlobalLocalizer, ARightPoseHintGivesAFixWithoutMotion) {
+  // A robot at rest: without motion no fix is ever allowed (min_travel_m); with an
+  // operator's hint near it, the scans confirm the place within a few restarts.
+  const WallMap map = multi_room_building();
+  const Pose2 truth(14.0, 4.0, 1.0);
+  const int scans = 20;
+  for (uint64_t seed : {1u, 2u}) {
+    Result<std::unique_ptr<Localizer>> without = make_localizer(Map(map), building_config(seed));
+    ASSERT_TRUE(without.ok()) << without.error();
+    for (const LocalizationResult& r : stand_still(**without, map, truth, scans)) {
+      EXPECT_NE(r.status, LocalizationStatus::kLocalized) << "seed " << seed;
+    }
+
+    Result<std::unique_ptr<Localizer>> made = make_localizer(Map(map), building_config(seed));
+    ASSERT_TRUE(made.ok()) << made.error();
+    // RViz's default 2D Pose Estimate spread (0.5 m, 15 deg), clicked 0.3 m and 6 deg off.
+    const Status hinted = (*made)->set_pose_hint(Pose2(14.2, 4.2, 1.1), hint_covariance(0.5, 0.26));
+    ASSERT_TRUE(hinted.ok()) << hinted.error();
+    int first_fix = -1;
+    const std::vector<LocalizationResult> results = stand_still(**made, map, truth, scans);
+    for (int i = 0; i < scans; ++i) {
+      if (results[static_cast<size_t>(i)].status != LocalizationStatus::kLocalized) continue;
+      if (first_fix < 0) first_fix = i;
+      EXPECT_THAT(results[static_cast<size_t>(i)].pose, PoseNear(truth, 0.05, 0.02))
+          << "seed " << seed << " scan " << i;
+    }
+    EXPECT_GE(first_fix, 0) << "seed " << seed << ": the hint was never confirmed";
+  }
+}
+
+TEST(GlobalLocalizer, AWrongPoseHintGivesNoWrongFix) {
+  // The hint points at another room. Standing still, nothing is verified; driving,
+  // the whole-map search finds the true place and only that one is verified.
+  const WallMap map = multi_room_building();
+  const Pose2 start(3.0, 3.0, 0.2);
+  const Pose2 wrong(14.0, 4.0, 1.0);
+  for (uint64_t seed : {1u, 2u}) {
+    Result<std::unique_ptr<Localizer>> made = make_localizer(Map(map), building_config(seed));
+    ASSERT_TRUE(made.ok()) << made.error();
+    ASSERT_TRUE((*made)->set_pose_hint(wrong, hint_covariance(0.5, 0.26)).ok());
+    for (const LocalizationResult& r : stand_still(**made, map, start, 20)) {
+      EXPECT_NE(r.status, LocalizationStatus::kLocalized)
+          << "seed " << seed << ": verified (" << r.pose.x << ", " << r.pose.y << ")";
+    }
+    ASSERT_TRUE((*made)->set_pose_hint(wrong, hint_covariance(0.5, 0.26)).ok());
+    int verified = 0;
+    for (const Step& s : drive(**made, map, start, Pose2(0.1, 0.0, 0.01), 45)) {
+      if (s.result.status != LocalizationStatus::kLocalized) continue;
+      ++verified;
+      EXPECT_THAT(s.result.pose, PoseNear(s.truth, 0.15, 0.05)) << "seed " << seed;
+    }
+    EXPECT_GT(verified, 0) << "seed " << seed << ": the true place was never found";
+  }
+}
+
+TEST(GlobalLocalizer, AWrongPoseHintOnANearTwinGivesNoFix) {
+  // The symmetric room with one pillar: the 180-deg twin of the robot's pose explains
+  // every beam but the few on the pillar. A hint there (trusting it, as AMCL does,
+  // would track the twin at a good fit) must not be verified: the true place, found
+  // by the whole-map search, explains the scans better.
+  WallMap map = symmetric_room();
+  map.polygons.push_back({{9.0, 4.2}, {9.6, 4.2}, {9.6, 4.8}, {9.0, 4.8}});
+  const Pose2 truth(8.0, 3.0, 0.6);
+  const Pose2 twin(12.0 - truth.x, 6.0 - truth.y, truth.theta + M_PI);
+  for (uint64_t seed : {1u, 2u}) {
+    Result<std::unique_ptr<Localizer>> made = make_localizer(Map(map), building_config(seed));
+    ASSERT_TRUE(made.ok()) << made.error();
+    ASSERT_TRUE((*made)->set_pose_hint(twin, hint_covariance(0.3, 0.15)).ok());
+    for (const LocalizationResult& r : stand_still(**made, map, truth, 20)) {
+      EXPECT_FALSE(r.status == LocalizationStatus::kLocalized &&
+                   std::hypot(r.pose.x - truth.x, r.pose.y - truth.y) > 0.15)
+          << "seed " << seed << ": verified the twin (" << r.pose.x << ", " << r.pose.y << ")";
+    }
+  }
+}
+
+TEST(GlobalLocalizer, APoseHintBreaksASymmetricTieOnlyInsideItsRegion) {
+  // The symmetric room: without a hint never a fix (NeverVerifiesAPoseInASymmetricRoom).
+  // The operator's hint rules the 180-deg twin out, and the fix is the hinted one.
+  const WallMap map = symmetric_room();
+  const Pose2 start(3.0, 2.0, 0.3);
+  Result<std::unique_ptr<Localizer>> made = make_localizer(Map(map), building_config(1));
+  ASSERT_TRUE(made.ok()) << made.error();
+  ASSERT_TRUE((*made)->set_pose_hint(Pose2(3.2, 2.1, 0.25), hint_covariance(0.5, 0.26)).ok());
+  int verified = 0;
+  for (const Step& s : drive(**made, map, start, Pose2(0.1, 0.0, 0.02), 30)) {
+    if (s.result.status != LocalizationStatus::kLocalized) continue;
+    ++verified;
+    EXPECT_THAT(s.result.pose, PoseNear(s.truth, 0.15, 0.05));
+  }
+  EXPECT_GT(verified, 0);
+}
+
+TEST(GlobalLocalizer, RejectsABadPoseHintNamingTheField) {
+  Result<std::unique_ptr<Localizer>> made =
+      make_localizer(Map(multi_room_building()), building_config(1));
+  ASSERT_TRUE(made.ok()) << made.error();
+  Status s = (*made)->set_pose_hint(Pose2(3.0, 3.0, 0.0), PoseCovariance::Zero());
+  ASSERT_FALSE(s.ok());
+  EXPECT_THAT(s.error(), ::testing::HasSubstr("pose_hint.covariance is not positive definite"));
+  s = (*made)->set_pose_hint(Pose2(-40.0, 3.0, 0.0), hint_covariance(0.5, 0.2));
+  ASSERT_FALSE(s.ok());
+  EXPECT_THAT(s.error(), ::testing::HasSubstr("outside the map's free space"));
+  PoseCovariance skew = hint_covariance(0.5, 0.2);
+  skew(0, 1) = 0.1;
+  s = (*made)->set_pose_hint(Pose2(3.0, 3.0, 0.0), skew);
+  ASSERT_FALSE(s.ok());
+  EXPECT_THAT(s.error(), ::testing::HasSubstr("not symmetric"));
+}
+
+TEST(Localizer, ThePaperPairLocalizerRefusesAPoseHintSayingWhy) {
+  LocalizerConfig config = paper_preset();
+  Result<std::unique_ptr<Localizer>> made = make_localizer(Map(symmetric_room()), config);
+  ASSERT_TRUE(made.ok()) << made.error();
+  const Status s = (*made)->set_pose_hint(Pose2(3.0, 2.0, 0.0), hint_covariance(0.5, 0.2));
+  ASSERT_FALSE(s.ok());
+  EXPECT_THAT(s.error(), ::testing::HasSubstr("global localizer"));
+}
+
 }  // namespace
 }  // namespace psoloc
