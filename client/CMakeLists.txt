@@ -1,5 +1,6 @@
 # psoloc::client: the thin robot-side SDK. It depends only on gRPC and the generated
-# proto code (no Eigen, no psoloc core), so a robot program can link it alone.
+# proto code (no Eigen, no psoloc core), so a robot program can link it alone. Its
+# public headers use plain C++ types only: the generated code stays inside.
 #
 # Two ways to build it:
 #  - as part of the top-level psoloc build: it links the shared psoloc::proto target
@@ -75,8 +76,9 @@ if(psoloc_client_standalone)
   install(TARGETS psoloc_client EXPORT psolocTargets
     ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
     LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  # The public headers only: the generated code is compiled into the library and
+  # never appears in its API (tests/client/no_generated_includes.cmake checks).
   install(FILES ${client_headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/psoloc/client)
-  install(FILES ${gen_headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/psoloc/v1)
   install(FILES ${proto_files} DESTINATION ${CMAKE_INSTALL_DATADIR}/psoloc/proto/psoloc/v1)
   set(config_dir ${CMAKE_INSTALL_LIBDIR}/cmake/psoloc)
   install(EXPORT psolocTargets NAMESPACE psoloc:: DESTINATION ${config_dir})
@@ -99,6 +101,11 @@ else()
   # gRPC/protobuf code from scratch, so it is labelled slow.
   if(PSOLOC_BUILD_TESTS)
     enable_testing()
+    # Fast: the headers `cmake --install` copies include no generated code.
+    add_test(NAME client_public_headers_have_no_generated_types
+      COMMAND ${CMAKE_COMMAND} -DPSOLOC_HEADERS_DIR=${CMAKE_CURRENT_SOURCE_DIR}/include
+        -P ${PROJECT_SOURCE_DIR}/tests/client/no_generated_includes.cmake)
+    set_tests_properties(client_public_headers_have_no_generated_types PROPERTIES LABELS unit)
     add_test(NAME client_install_package
       COMMAND ${CMAKE_COMMAND}
         -DPSOLOC_CLIENT_SOURCE=${CMAKE_CURRENT_SOURCE_DIR}

@@ -15,8 +15,10 @@
 // pose_at line so the output can be checked; a real robot has no such column.
 //
 //   psoloc_robot_loop --write-map room.yaml
-//   psoloc map put --server 127.0.0.1:50051 room room.yaml
-//   psoloc_robot_loop --server 127.0.0.1:50051 --map room --seconds 30 [--seed 1] [--token T]
+//   psoloc_robot_loop --server 127.0.0.1:50051 --map room --map-file room.yaml --seconds 30
+//                     [--seed 1] [--token T]
+// --map-file uploads the file as --map first (Client::put_map_file: the server reads it
+// with `psoloc map put`'s reader); without it the map must be on the server already.
 //
 // Output, one line each (whitespace-separated, angles in rad, times in the scans' clock):
 //   state <state> [why]
@@ -199,7 +201,8 @@ int main(int argc, char** argv) {
   const uint64_t seed = std::strtoull(arg_value(argc, argv, "--seed", "1"), &end, 10);
   if (map == nullptr || !seconds_ok || *end != '\0') {
     std::fprintf(stderr,
-                 "usage: %s --map NAME [--server ADDR] [--seconds N > 0] [--seed S] [--token T]\n"
+                 "usage: %s --map NAME [--map-file YAML] [--server ADDR] [--seconds N > 0] "
+                 "[--seed S] [--token T]\n"
                  "       %s --write-map FILE\n",
                  argv[0], argv[0]);
     return 2;
@@ -213,6 +216,15 @@ int main(int argc, char** argv) {
   if (!client.ok()) {
     std::fprintf(stderr, "%s\n", client.status().to_string().c_str());
     return 1;
+  }
+
+  if (const char* map_file = arg_value(argc, argv, "--map-file", nullptr)) {
+    const pc::StatusOr<pc::PutMapResult> put = (*client)->put_map_file(map, map_file);
+    if (!put.ok()) {
+      std::fprintf(stderr, "%s\n", put.status().to_string().c_str());
+      return 1;
+    }
+    std::printf("map %s %s\n", map, put->replaced ? "replaced" : "created");
   }
 
   RobotState robot;

@@ -2,6 +2,9 @@
 
 #include <grpcpp/grpcpp.h>
 
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <utility>
 
 #include "client/src/connection.h"
@@ -106,18 +109,70 @@ Client::~Client() = default;
 
 const ClientOptions& Client::options() const { return impl_->options_; }
 
-StatusOr<v1::PutMapResponse> Client::put_map(const v1::Map& map) {
+namespace {
+
+// A file's bytes; NOT_FOUND naming it and what it was expected to be.
+StatusOr<std::string> read_map_file(const std::filesystem::path& path, const std::string& what) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    return make_status(StatusCode::kNotFound,
+                       path.string() + ": cannot open (expected " + what + ")");
+  }
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  return bytes.str();
+}
+
+}  // namespace
+
+StatusOr<PutMapResult> Client::put_map_file(const std::string& name, const std::string& path) {
+  StatusOr<std::string> yaml = read_map_file(path, "a wall-map YAML or a ROS map_server YAML");
+  if (!yaml.ok()) return yaml.status();
+  v1::PutMapFileRequest request;
+  request.set_name(name);
+  request.mutable_yaml()->set_path(path);
+  request.mutable_yaml()->set_content(std::move(*yaml));
+  // The server parses; a map_server YAML's image is asked for by the YAML's own
+  // `image:` value, so the SDK never reads YAML itself. Two rounds at most.
+  for (int round = 0; round < 2; ++round) {
+    v1::PutMapFileResponse response;
+    if (Status s =
+            impl_->call(impl_->maps_.get(), &v1::MapService::Stub::PutMapFile, request, &response);
+        !s.ok()) {
+      return s;
+    }
+    if (response.needs_images().empty()) {
+      return PutMapResult{from_proto(response.info()), response.replaced()};
+    }
+    if (round > 0) break;
+    const std::filesystem::path base = std::filesystem::path(path).parent_path();
+    for (const std::string& image : response.needs_images()) {
+      const std::filesystem::path file =
+          std::filesystem::path(image).is_absolute() ? std::filesystem::path(image) : base / image;
+      StatusOr<std::string> bytes =
+          read_map_file(file, "the PGM or PNG image " + path + " names in 'image: " + image + "'");
+      if (!bytes.ok()) return bytes.status();
+      v1::MapFile* sent = request.add_images();
+      sent->set_path(image);
+      sent->set_content(std::move(*bytes));
+    }
+  }
+  return make_status(StatusCode::kInternal,
+                     path + ": the server asked for the image again after it was sent");
+}
+
+StatusOr<PutMapResult> Client::put_map(const Map& map) {
   v1::PutMapRequest request;
-  *request.mutable_map() = map;
+  to_proto(map, request.mutable_map());
   v1::PutMapResponse response;
   if (Status s = impl_->call(impl_->maps_.get(), &v1::MapService::Stub::PutMap, request, &response);
       !s.ok()) {
     return s;
   }
-  return response;
+  return PutMapResult{from_proto(response.info()), response.replaced()};
 }
 
-StatusOr<v1::Map> Client::get_map(const std::string& name) {
+StatusOr<Map> Client::get_map(const std::string& name) {
   v1::GetMapRequest request;
   request.set_name(name);
   v1::GetMapResponse response;
@@ -125,17 +180,19 @@ StatusOr<v1::Map> Client::get_map(const std::string& name) {
       !s.ok()) {
     return s;
   }
-  return std::move(*response.mutable_map());
+  return from_proto(response.map());
 }
 
-StatusOr<std::vector<v1::MapInfo>> Client::list_maps() {
+StatusOr<std::vector<MapInfo>> Client::list_maps() {
   v1::ListMapsResponse response;
   if (Status s = impl_->call(impl_->maps_.get(), &v1::MapService::Stub::ListMaps,
                              v1::ListMapsRequest(), &response);
       !s.ok()) {
     return s;
   }
-  return std::vector<v1::MapInfo>(response.maps().begin(), response.maps().end());
+  std::vector<MapInfo> maps;
+  for (const v1::MapInfo& info : response.maps()) maps.push_back(from_proto(info));
+  return maps;
 }
 
 Status Client::delete_map(const std::string& name) {
@@ -145,8 +202,8 @@ Status Client::delete_map(const std::string& name) {
   return impl_->call(impl_->maps_.get(), &v1::MapService::Stub::DeleteMap, request, &response);
 }
 
-StatusOr<v1::SessionInfo> Client::create_session(const std::string& map_name,
-                                                 const SessionConfig& config) {
+StatusOr<SessionInfo> Client::create_session(const std::string& map_name,
+                                             const SessionConfig& config) {
   v1::CreateSessionRequest request;
   request.set_map_name(map_name);
   to_proto(config, request.mutable_config());
@@ -156,10 +213,10 @@ StatusOr<v1::SessionInfo> Client::create_session(const std::string& map_name,
       !s.ok()) {
     return s;
   }
-  return std::move(*response.mutable_session());
+  return from_proto(response.session());
 }
 
-StatusOr<v1::SessionInfo> Client::get_session(const std::string& id) {
+StatusOr<SessionInfo> Client::get_session(const std::string& id) {
   v1::GetSessionRequest request;
   request.set_id(id);
   v1::GetSessionResponse response;
@@ -168,20 +225,22 @@ StatusOr<v1::SessionInfo> Client::get_session(const std::string& id) {
       !s.ok()) {
     return s;
   }
-  return std::move(*response.mutable_session());
+  return from_proto(response.session());
 }
 
-StatusOr<std::vector<v1::SessionInfo>> Client::list_sessions() {
+StatusOr<std::vector<SessionInfo>> Client::list_sessions() {
   v1::ListSessionsResponse response;
   if (Status s = impl_->call(impl_->sessions_.get(), &v1::SessionService::Stub::ListSessions,
                              v1::ListSessionsRequest(), &response);
       !s.ok()) {
     return s;
   }
-  return std::vector<v1::SessionInfo>(response.sessions().begin(), response.sessions().end());
+  std::vector<SessionInfo> sessions;
+  for (const v1::SessionInfo& info : response.sessions()) sessions.push_back(from_proto(info));
+  return sessions;
 }
 
-StatusOr<v1::SessionInfo> Client::close_session(const std::string& id) {
+StatusOr<SessionInfo> Client::close_session(const std::string& id) {
   v1::CloseSessionRequest request;
   request.set_id(id);
   v1::CloseSessionResponse response;
@@ -190,17 +249,50 @@ StatusOr<v1::SessionInfo> Client::close_session(const std::string& id) {
       !s.ok()) {
     return s;
   }
-  return std::move(*response.mutable_session());
+  return from_proto(response.session());
 }
 
-StatusOr<v1::LocalizeOnceResponse> Client::localize_once(const v1::LocalizeOnceRequest& request) {
+Status Client::set_pose_hint(const std::string& id, const Pose2& pose,
+                             const PoseCovariance& covariance) {
+  v1::SetPoseHintRequest request;
+  request.set_session_id(id);
+  request.mutable_pose()->set_x(pose.x);
+  request.mutable_pose()->set_y(pose.y);
+  request.mutable_pose()->set_theta(pose.theta);
+  for (const double c : covariance) request.add_covariance(c);
+  v1::SetPoseHintResponse response;
+  return impl_->call(impl_->sessions_.get(), &v1::SessionService::Stub::SetPoseHint, request,
+                     &response);
+}
+
+Status Client::relocalize(const std::string& id) {
+  v1::RelocalizeRequest request;
+  request.set_session_id(id);
+  v1::RelocalizeResponse response;
+  return impl_->call(impl_->sessions_.get(), &v1::SessionService::Stub::Relocalize, request,
+                     &response);
+}
+
+StatusOr<LocalizeOnceResult> Client::localize_once(const std::string& map_name,
+                                                   const SessionConfig& config, const Scan& first,
+                                                   const Scan& second,
+                                                   const OdometryDelta& odometry) {
+  if (Status s = validate(first); !s.ok()) return s;
+  if (Status s = validate(second); !s.ok()) return s;
+  if (Status s = validate(odometry); !s.ok()) return s;
+  v1::LocalizeOnceRequest request;
+  request.set_map_name(map_name);
+  to_proto(config, request.mutable_config());
+  to_proto(first, request.mutable_first());
+  to_proto(second, request.mutable_second());
+  to_proto(odometry, request.mutable_odometry());
   v1::LocalizeOnceResponse response;
   if (Status s = impl_->call(impl_->sessions_.get(), &v1::SessionService::Stub::LocalizeOnce,
                              request, &response);
       !s.ok()) {
     return s;
   }
-  return response;
+  return from_proto(response);
 }
 
 StatusOr<std::unique_ptr<Session>> Client::attach_session(const std::string& id,
@@ -215,9 +307,9 @@ StatusOr<std::unique_ptr<Session>> Client::attach_session(const std::string& id,
 StatusOr<std::unique_ptr<Session>> Client::start_session(const std::string& map_name,
                                                          const SessionConfig& config,
                                                          SessionOptions options) {
-  StatusOr<v1::SessionInfo> info = create_session(map_name, config);
+  StatusOr<SessionInfo> info = create_session(map_name, config);
   if (!info.ok()) return info.status();
-  return attach_session(info->id(), std::move(options));
+  return attach_session(info->id, std::move(options));
 }
 
 }  // namespace psoloc::client

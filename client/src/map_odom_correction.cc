@@ -30,6 +30,11 @@ bool MapOdomCorrection::on_estimate(const PoseEstimate& estimate) {
   return true;
 }
 
+void MapOdomCorrection::forget(uint64_t through_sequence) {
+  current_.reset();
+  while (!pending_.empty() && pending_.front().sequence <= through_sequence) pending_.pop_front();
+}
+
 std::optional<Pose2> MapOdomCorrection::map_pose(const Pose2& odom_pose) const {
   if (!current_) return std::nullopt;
   return compose(current_->map_from_odom, odom_pose);

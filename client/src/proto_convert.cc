@@ -76,6 +76,8 @@ void to_proto(const OdometryDelta& delta, v1::OdometryDelta* out) {
 
 void to_proto(const SessionConfig& config, v1::SessionConfig* out) {
   out->set_preset(config.preset());
+  out->set_yaml(config.yaml());
+  out->set_yaml_name(config.yaml_name());
   out->set_optimizer(config.optimizer());
   if (config.seed()) out->set_seed(*config.seed());
   if (const std::optional<Pose2>& pose = config.initial_pose()) {
@@ -121,6 +123,134 @@ PoseEstimate from_proto(const v1::PoseEstimate& estimate) {
                               wire.evidence(), wire.share()});
   }
   return out;
+}
+
+SessionConfig from_proto(const v1::SessionConfig& p) {
+  SessionConfig config(p.preset());
+  if (!p.yaml().empty()) config.yaml(p.yaml(), p.yaml_name());
+  if (!p.optimizer().empty()) config.optimizer(p.optimizer());
+  if (p.has_seed()) config.seed(p.seed());
+  if (p.has_initial_pose()) config.initial_pose(from_proto(p.initial_pose()));
+  for (const v1::ConfigOverride& o : p.overrides()) {
+    switch (o.value_case()) {
+      case v1::ConfigOverride::kNumber:
+        config.number(o.key(), o.number());
+        break;
+      case v1::ConfigOverride::kInteger:
+        config.integer(o.key(), o.integer());
+        break;
+      case v1::ConfigOverride::kFlag:
+        config.flag(o.key(), o.flag());
+        break;
+      case v1::ConfigOverride::kChoice:
+        config.choice(o.key(), o.choice());
+        break;
+      default:
+        break;  // no value: the server refuses such an override, so it never stores one
+    }
+  }
+  return config;
+}
+
+SessionInfo from_proto(const v1::SessionInfo& p) {
+  SessionInfo info;
+  info.id = p.id();
+  info.map_name = p.map_name();
+  info.config = from_proto(p.config());
+  switch (p.state()) {
+    case v1::SESSION_OPEN:
+      info.state = ServerSessionState::kOpen;
+      break;
+    case v1::SESSION_STREAMING:
+      info.state = ServerSessionState::kStreaming;
+      break;
+    default:
+      info.state = ServerSessionState::kUnspecified;
+  }
+  const v1::SessionCounters& c = p.counters();
+  info.counters = {c.scans(),      c.answered(),  c.dropped(),   c.repeats(),
+                   c.unverified(), c.localized(), c.compute_ms()};
+  info.idle_seconds = p.idle_seconds();
+  info.last_status = from_proto(p.last_status());
+  if (p.has_last_pose()) info.last_pose = from_proto(p.last_pose());
+  return info;
+}
+
+LocalizeOnceResult from_proto(const v1::LocalizeOnceResponse& p) {
+  LocalizeOnceResult r;
+  r.status = from_proto(p.status());
+  r.first_pose = from_proto(p.first_pose());
+  r.second_pose = from_proto(p.second_pose());
+  r.fitness_m = p.fitness();
+  r.repeats = p.repeats();
+  r.evaluations = p.evaluations();
+  r.compute_ms = p.compute_ms();
+  return r;
+}
+
+void to_proto(const Map& map, v1::Map* out) {
+  out->Clear();
+  out->set_name(map.name);
+  const auto point = [](const Point2& p, v1::Point2* o) {
+    o->set_x(p.x);
+    o->set_y(p.y);
+  };
+  if (const WallMap* walls = std::get_if<WallMap>(&map.content)) {
+    v1::WallMap* w = out->mutable_walls();
+    for (const std::vector<Point2>& polygon : walls->polygons) {
+      v1::Polygon* poly = w->add_polygons();
+      for (const Point2& corner : polygon) point(corner, poly->add_corners());
+    }
+    for (const WallSegment& segment : walls->segments) {
+      v1::WallSegment* seg = w->add_segments();
+      point(segment.a, seg->mutable_a());
+      point(segment.b, seg->mutable_b());
+    }
+    return;
+  }
+  const OccupancyGrid& grid = std::get<OccupancyGrid>(map.content);
+  v1::OccupancyGrid* g = out->mutable_grid();
+  g->set_width(grid.width);
+  g->set_height(grid.height);
+  g->set_resolution(grid.resolution_m);
+  to_proto(grid.origin, g->mutable_origin());
+  g->set_cells(std::string(grid.cells.begin(), grid.cells.end()));
+  g->set_occupied_threshold(grid.occupied_threshold_pct);
+  g->set_free_threshold(grid.free_threshold_pct);
+}
+
+Map from_proto(const v1::Map& p) {
+  Map map;
+  map.name = p.name();
+  const auto point = [](const v1::Point2& o) { return Point2{o.x(), o.y()}; };
+  if (p.has_grid()) {
+    const v1::OccupancyGrid& g = p.grid();
+    OccupancyGrid grid;
+    grid.width = g.width();
+    grid.height = g.height();
+    grid.resolution_m = g.resolution();
+    grid.origin = from_proto(g.origin());
+    grid.cells.reserve(g.cells().size());
+    for (const char c : g.cells()) grid.cells.push_back(static_cast<int8_t>(c));
+    grid.occupied_threshold_pct = g.occupied_threshold();
+    grid.free_threshold_pct = g.free_threshold();
+    map.content = std::move(grid);
+    return map;
+  }
+  WallMap walls;
+  for (const v1::Polygon& poly : p.walls().polygons()) {
+    std::vector<Point2>& corners = walls.polygons.emplace_back();
+    for (const v1::Point2& corner : poly.corners()) corners.push_back(point(corner));
+  }
+  for (const v1::WallSegment& seg : p.walls().segments()) {
+    walls.segments.push_back({point(seg.a()), point(seg.b())});
+  }
+  map.content = std::move(walls);
+  return map;
+}
+
+MapInfo from_proto(const v1::MapInfo& p) {
+  return {p.name(), p.kind(), p.size_bytes(), p.walls(), p.width(), p.height(), p.resolution()};
 }
 
 Status from_grpc(const grpc::Status& status) {

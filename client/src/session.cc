@@ -304,6 +304,11 @@ void Session::Impl::run() {
   std::unique_lock lock(mu_);
   while (!closing_) {
     answered_on_stream_ = false;
+    // The session's backoff paces the retries, not the channel's own: without this a
+    // retry found the channel in TRANSIENT_FAILURE, waiting out its separate backoff,
+    // and failed at once (a restarted server was found only after ~9 s, robot_loop).
+    if (opened_streams_ > 0)
+      grpc::experimental::ChannelResetConnectionBackoff(connection_->channel.get());
     Status why = prepare_locked(lock);
     if (why.ok() && !closing_) why = stream_once(lock, &changes);
     if (closing_) break;
@@ -340,6 +345,35 @@ void Session::Impl::run() {
   notify(&changes);
 }
 
+void Session::Impl::forget_pose() {
+  std::lock_guard lock(mu_);
+  correction_.forget(next_sequence_ - 1);
+}
+
+Status Session::Impl::set_pose_hint(const Pose2& pose, const PoseCovariance& covariance) {
+  v1::SetPoseHintRequest request;
+  request.set_session_id(id_);
+  request.mutable_pose()->set_x(pose.x);
+  request.mutable_pose()->set_y(pose.y);
+  request.mutable_pose()->set_theta(pose.theta);
+  for (const double c : covariance) request.add_covariance(c);
+  v1::SetPoseHintResponse response;
+  std::unique_ptr<grpc::ClientContext> context = make_context(*connection_, CallKind::kUnary);
+  Status s = unary_status(*connection_, stub_->SetPoseHint(context.get(), request, &response));
+  if (s.ok()) forget_pose();
+  return s;
+}
+
+Status Session::Impl::relocalize() {
+  v1::RelocalizeRequest request;
+  request.set_session_id(id_);
+  v1::RelocalizeResponse response;
+  std::unique_ptr<grpc::ClientContext> context = make_context(*connection_, CallKind::kUnary);
+  Status s = unary_status(*connection_, stub_->Relocalize(context.get(), request, &response));
+  if (s.ok()) forget_pose();
+  return s;
+}
+
 Session::Session(std::shared_ptr<Impl> impl) : impl_(std::move(impl)) {}
 Session::~Session() { close(); }
 const std::string& Session::id() const { return impl_->id(); }
@@ -366,6 +400,10 @@ StatusOr<PoseEstimate> Session::next_pose(std::chrono::milliseconds timeout) {
   return impl_->next_pose(timeout);
 }
 Status Session::drain(std::chrono::milliseconds timeout) { return impl_->drain(timeout); }
+Status Session::set_pose_hint(const Pose2& pose, const PoseCovariance& covariance) {
+  return impl_->set_pose_hint(pose, covariance);
+}
+Status Session::relocalize() { return impl_->relocalize(); }
 SessionState Session::state() const { return impl_->state(); }
 Status Session::failure() const { return impl_->failure(); }
 SessionStats Session::stats() const { return impl_->stats(); }

@@ -33,6 +33,8 @@ class Session::Impl {
   StatusOr<PoseEstimate> next_pose(std::chrono::milliseconds timeout);
   Status drain(std::chrono::milliseconds timeout);
   std::optional<PoseNow> pose_at(const OdometryDelta& since_last_send) const;
+  Status set_pose_hint(const Pose2& pose, const PoseCovariance& covariance);
+  Status relocalize();
   SessionState state() const;
   Status failure() const;
   SessionStats stats() const;
@@ -61,6 +63,9 @@ class Session::Impl {
   StatusOr<uint64_t> fetch_received_scans();  // GetSession counters.scans
   void read_loop(Stream* stream);             // reader thread of one stream
   void coalesce_oldest_locked();
+  // After a hint or relocalization the server accepted: no pose_at() until the
+  // next verified pose of a later scan.
+  void forget_pose();
   void set_state_locked(SessionState state, const Status& why, std::vector<StateChange>* changes);
   void notify(std::vector<StateChange>* changes);  // without mu_
 

@@ -1,5 +1,6 @@
 #include "psoloc/client/types.h"
 #include "psoloc/client/session.h"
+#include "psoloc/client/session_info.h"
 
 namespace psoloc::client {
 
@@ -35,6 +36,18 @@ std::string_view to_string(SessionState state) {
       return "closed";
   }
   return "unknown";
+}
+
+std::string_view to_string(ServerSessionState state) {
+  switch (state) {
+    case ServerSessionState::kOpen:
+      return "open";
+    case ServerSessionState::kStreaming:
+      return "streaming";
+    case ServerSessionState::kUnspecified:
+      break;
+  }
+  return "unspecified";
 }
 
 }  // namespace psoloc::client

@@ -193,25 +193,35 @@ Result<Image8> parse_map_image(std::string_view bytes, const std::string& name) 
   return make_error("'" + name + "' is not a PGM (P2/P5) or PNG image");
 }
 
-Result<OccupancyGrid> load_map_server_map(const std::filesystem::path& yaml_path) {
-  std::ifstream in(yaml_path);
-  if (!in) return make_error(yaml_path.string() + ": cannot open");
-  std::ostringstream text;
-  text << in.rdbuf();
-  auto meta = parse_map_server_yaml(text.str(), yaml_path.string(), yaml_path.parent_path());
+std::optional<std::string> read_file_bytes(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return std::nullopt;
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  return bytes.str();
+}
+
+Result<OccupancyGrid> parse_map_server_map(const std::string& text, const std::string& name,
+                                           const std::filesystem::path& base_dir,
+                                           const MapImageReader& read_image) {
+  auto meta = parse_map_server_yaml(text, name, base_dir);
   if (!meta.ok()) return make_error(meta.error());
   for (const std::string& warning : meta->warnings) spdlog::warn("{}", warning);
 
-  const std::string where = yaml_path.string() + ": image: ";
-  std::ifstream image_in(meta->image, std::ios::binary);
-  if (!image_in) return make_error(where + "cannot open '" + meta->image.string() + "'");
-  std::ostringstream bytes;
-  bytes << image_in.rdbuf();
-  Result<Image8> image = parse_map_image(bytes.str(), meta->image.string());
+  const std::string where = name + ": image: ";
+  const std::optional<std::string> bytes = read_image(meta->image);
+  if (!bytes) return make_error(where + "cannot open '" + meta->image.string() + "'");
+  Result<Image8> image = parse_map_image(*bytes, meta->image.string());
   if (!image.ok()) return make_error(where + image.error());
   auto grid = occupancy_grid_from_image(*image, *meta);
   if (!grid.ok()) return make_error(where + grid.error());
   return grid;
+}
+
+Result<OccupancyGrid> load_map_server_map(const std::filesystem::path& yaml_path) {
+  const std::optional<std::string> text = read_file_bytes(yaml_path);
+  if (!text) return make_error(yaml_path.string() + ": cannot open");
+  return parse_map_server_map(*text, yaml_path.string(), yaml_path.parent_path(), read_file_bytes);
 }
 
 Status save_map_server_map(const std::filesystem::path& yaml_path, const OccupancyGrid& grid) {

@@ -15,6 +15,8 @@
 // the colour by accident), and a PNG gAMA chunk may be applied by libpng.
 
 #include <filesystem>
+#include <functional>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -54,8 +56,22 @@ Result<OccupancyGrid> occupancy_grid_from_image(const Image8& image,
 // `name` (the image file) names it in errors.
 Result<Image8> parse_map_image(std::string_view bytes, const std::string& name);
 
+// The bytes of the image a map_server YAML names (its `image:` resolved against the
+// base folder), or nothing when there is no such file.
+using MapImageReader =
+    std::function<std::optional<std::string>(const std::filesystem::path& image)>;
+
+// The grid of a map_server YAML's text and its image, fetched by `read_image` (from
+// disk, or from what a client sent). `name` (the YAML) prefixes errors.
+Result<OccupancyGrid> parse_map_server_map(const std::string& text, const std::string& name,
+                                           const std::filesystem::path& base_dir,
+                                           const MapImageReader& read_image);
+
 // Reads the YAML and its image (PGM P2/P5 or PNG, detected from the file's bytes).
 Result<OccupancyGrid> load_map_server_map(const std::filesystem::path& yaml_path);
+
+// Reads a file's bytes; nothing when it cannot be opened.
+std::optional<std::string> read_file_bytes(const std::filesystem::path& path);
 
 // Writes yaml_path and an image beside it (same stem, .pgm), as map_saver does:
 // P5, free 254, occupied 0, unknown 205, occupied_thresh 0.65, free_thresh 0.196.

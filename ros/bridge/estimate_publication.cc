@@ -34,6 +34,14 @@ RosCovariance to_ros_covariance(const client::PoseCovariance& covariance) {
   return out;
 }
 
+client::PoseCovariance from_ros_covariance(const RosCovariance& covariance) {
+  client::PoseCovariance out{};
+  for (size_t r = 0; r < 3; ++r) {
+    for (size_t c = 0; c < 3; ++c) out[r * 3 + c] = covariance[kRosIndex[r] * 6 + kRosIndex[c]];
+  }
+  return out;
+}
+
 DiagnosticLevel diagnostic_level(client::LocalizationStatus status) {
   using S = client::LocalizationStatus;
   switch (status) {

@@ -25,6 +25,8 @@ using RosCovariance = std::array<double, 36>;
 // psoloc's (x, y, theta) covariance placed into the x, y and yaw rows/columns; the
 // z/roll/pitch entries stay 0, as AMCL leaves them.
 RosCovariance to_ros_covariance(const client::PoseCovariance& covariance);
+// The inverse, for /initialpose: the x, y and yaw rows/columns of a 6x6 covariance.
+client::PoseCovariance from_ros_covariance(const RosCovariance& covariance);
 
 // Used when an estimate carries no covariance (ROS params of the node).
 struct FallbackCovariance {

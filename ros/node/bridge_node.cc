@@ -350,22 +350,50 @@ void BridgeNode::on_watchdog(const ros::WallTimerEvent&) {
 }
 
 bool BridgeNode::on_global_localization(std_srvs::Empty::Request&, std_srvs::Empty::Response&) {
-  ROS_INFO("psoloc_ros_node: global_localization: a new session searches the whole map");
+  ROS_INFO("psoloc_ros_node: global_localization: the session searches the whole map again");
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    correction_.forget();  // the old pose is not trusted any more: no map->odom until verified
+    // The old pose is not trusted any more: no map->odom until verified, and not from
+    // the answers to scans sent before.
+    correction_.forget(in_flight_.empty() ? 0 : in_flight_.rbegin()->first);
   }
-  open_session();
+  const client::Status done = link_->relocalize();  // not under mutex_: one unary call
+  if (!done.ok()) {
+    // No session (the server is down or forgot it): a new one searches globally too.
+    ROS_WARN("psoloc_ros_node: relocalize failed (%s); opening a new session",
+             done.to_string().c_str());
+    open_session();
+  }
   return true;
 }
 
-void BridgeNode::on_initial_pose(const geometry_msgs::PoseWithCovarianceStamped::ConstPtr&) {
+void BridgeNode::on_initial_pose(
+    const geometry_msgs::PoseWithCovarianceStamped::ConstPtr& message) {
+  if (!message->header.frame_id.empty() && message->header.frame_id != params_.global_frame_id) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    ++bad_messages_;
+    ROS_WARN("psoloc_ros_node: initialpose in frame '%s' ignored: expected '%s' (the map frame)",
+             message->header.frame_id.c_str(), params_.global_frame_id.c_str());
+    return;
+  }
+  bridge::RosCovariance ros_covariance{};
+  std::copy(message->pose.covariance.begin(), message->pose.covariance.end(),
+            ros_covariance.begin());
+  const client::Pose2 pose = to_pose2(message->pose.pose);
+  const client::PoseCovariance covariance = bridge::from_ros_covariance(ros_covariance);
+  const client::Status hinted = link_->set_pose_hint(pose, covariance);  // not under mutex_
+  if (!hinted.ok()) {
+    ROS_WARN("psoloc_ros_node: initialpose (%.3f, %.3f, %.3f) refused: %s", pose.x, pose.y,
+             pose.theta, hinted.to_string().c_str());
+    return;
+  }
   std::lock_guard<std::mutex> lock(mutex_);
-  if (warned_initial_pose_) return;
-  warned_initial_pose_ = true;
-  ROS_WARN(
-      "psoloc_ros_node: initialpose ignored: psoloc-server has no pose-hint RPC yet; psoloc "
-      "localizes globally without one (call global_localization to restart the search)");
+  // Like AMCL, the operator's word replaces the old pose; unlike AMCL, no map->odom is
+  // published from it until the scans confirm it. Scans sent before may still be
+  // answered from the old pose: their estimates do not count.
+  correction_.forget(in_flight_.empty() ? 0 : in_flight_.rbegin()->first);
+  ROS_INFO("psoloc_ros_node: initialpose (%.3f, %.3f, %.3f): the server verifies it", pose.x,
+           pose.y, pose.theta);
 }
 
 }  // namespace psoloc::ros_node

@@ -4,10 +4,11 @@
 // calls the bridge core (ros/bridge) and the server link (psoloc_link.h); the logic
 // lives in those. Topics, relative to the node's namespace:
 //   in:  <scan_topics> (sensor_msgs/LaserScan, one per laser), odometry from TF
-//        odom->base or <odom_topic> (nav_msgs/Odometry), initialpose
+//        odom->base or <odom_topic> (nav_msgs/Odometry), initialpose (a pose hint
+//        the server verifies: Session::set_pose_hint)
 //   out: amcl_pose (verified poses only), particlecloud (the hypotheses),
 //        psoloc/status (diagnostic_msgs/DiagnosticStatus), TF map->odom
-//   service: global_localization (std_srvs/Empty)
+//   service: global_localization (std_srvs/Empty: Session::relocalize)
 // Threads: ROS callbacks on the spinner, estimates on the SDK's reader thread; one
 // mutex guards the bridge state, and no SDK call that joins SDK threads runs under it.
 
@@ -96,8 +97,7 @@ class BridgeNode {
   std::map<uint64_t, Clock::time_point> in_flight_;  // sequence -> scan received
   std::optional<double> latest_scan_stamp_s_;
   ros::Time last_broadcast_;  // map->odom stamps must increase (tf2 drops repeats)
-  bool warned_initial_pose_ = false;
-  ros::Time last_now_;  // ros::Time::now() at the last scan message
+  ros::Time last_now_;        // ros::Time::now() at the last scan message
   std::string session_state_ = "CONNECTING";
   std::string session_why_;
   bool restart_session_ = false;

@@ -1,17 +1,14 @@
-// The node's only use of the SDK's Client/Session API and of a generated type
-// (v1::Map: maps are loaded with the CLI's rules and sent as the wire message until
-// the SDK loads map files itself; then only this file changes).
+// The node's only use of the SDK's Client/Session API. Map and config files go to
+// the server as they are (Client::put_map_file, SessionConfig::yaml): the server
+// reads them with the CLI's readers, so the node applies no rules of its own.
 #include "ros/node/psoloc_link.h"
 
+#include <fstream>
 #include <mutex>
 #include <utility>
 
-#include "core/io/map_file.h"
 #include "psoloc/client/client.h"
-#include "remote/client_config.h"
-#include "server/convert/map_convert.h"
 #include "tools/psoloc/run/command_error.h"
-#include "tools/psoloc/run/config_options.h"
 #include "tools/psoloc/run/server_options.h"
 
 namespace psoloc::ros_node {
@@ -44,7 +41,6 @@ class PsolocLink::Impl {
   LinkCallbacks callbacks;
   std::unique_ptr<client::Client> client;
   client::SessionConfig config;
-  std::optional<v1::Map> map;  // from map_file, uploaded on every start_session
 
   mutable std::mutex mutex;  // guards session
   std::unique_ptr<client::Session> session;
@@ -63,18 +59,20 @@ client::StatusOr<std::unique_ptr<PsolocLink>> PsolocLink::create(const LinkSetti
     connection.token_file = settings.token_file;
     connection.tls_ca = settings.tls_ca;
     impl->client = connect_client(connection);
-    ConfigOptions config;
-    config.preset = settings.preset;
-    config.config_path = settings.config_file;
-    config.seed = settings.seed;
-    impl->config = to_client(resolve_config(config));
   } catch (const CommandError& error) {
     return invalid(with_param_names(error.what()));
   }
-  if (!settings.map_file.empty()) {
-    Result<Map> map = load_map(settings.map_file);
-    if (!map.ok()) return invalid("~map_file: " + map.error());
-    impl->map = to_proto(*map, settings.map_name);
+  // The server checks the preset and the file's keys; here only what it cannot see.
+  impl->config = client::SessionConfig(settings.preset);
+  if (!settings.config_file.empty()) {
+    client::StatusOr<client::SessionConfig> config =
+        client::SessionConfig::from_yaml_file(settings.config_file, settings.preset);
+    if (!config.ok()) return invalid("~config_file: " + config.status().message);
+    impl->config = std::move(*config);
+  }
+  if (settings.seed) impl->config.seed(*settings.seed);
+  if (!settings.map_file.empty() && !std::ifstream(settings.map_file)) {
+    return invalid("~map_file: " + settings.map_file + ": cannot open (expected a map YAML)");
   }
   return std::unique_ptr<PsolocLink>(new PsolocLink(std::move(impl)));
 }
@@ -85,8 +83,9 @@ PsolocLink::~PsolocLink() { close_session(); }
 
 client::Status PsolocLink::start_session() {
   close_session();
-  if (impl_->map) {
-    client::StatusOr<v1::PutMapResponse> put = impl_->client->put_map(*impl_->map);
+  if (!impl_->settings.map_file.empty()) {
+    client::StatusOr<client::PutMapResult> put =
+        impl_->client->put_map_file(impl_->settings.map_name, impl_->settings.map_file);
     if (!put.ok()) return put.status();
   }
   client::SessionOptions options;
@@ -113,6 +112,25 @@ client::StatusOr<uint64_t> PsolocLink::send(const client::Scan& scan,
                                "no psoloc session is open");
   }
   return impl_->session->send(scan, delta);
+}
+
+client::Status PsolocLink::set_pose_hint(const client::Pose2& pose,
+                                         const client::PoseCovariance& covariance) {
+  const std::string id = session_id();
+  if (id.empty()) {
+    return client::make_status(client::StatusCode::kFailedPrecondition,
+                               "no psoloc session is open");
+  }
+  return impl_->client->set_pose_hint(id, pose, covariance);
+}
+
+client::Status PsolocLink::relocalize() {
+  const std::string id = session_id();
+  if (id.empty()) {
+    return client::make_status(client::StatusCode::kFailedPrecondition,
+                               "no psoloc session is open");
+  }
+  return impl_->client->relocalize(id);
 }
 
 std::optional<client::SessionState> PsolocLink::session_state() const {

@@ -2,9 +2,10 @@
 
 // PsolocLink: everything the node asks of psoloc-server, in one place, so the node
 // depends on the SDK through this small interface only (plain SDK types in, plain
-// SDK types out). Connection settings, map upload and config resolution follow the
-// `psoloc` CLI exactly (its connect_client and resolve_config, core's map loader):
-// the node's preset + config_file + seed give the session `psoloc localize` would run.
+// SDK types out). Connection settings follow the `psoloc` CLI (its connect_client);
+// the map file and the config file go to the server as they are, which reads them
+// with the CLI's readers: the node's preset + config_file + seed give the session
+// `psoloc localize --preset P --config F --seed S` would run.
 
 #include <cstdint>
 #include <functional>
@@ -50,6 +51,10 @@ class PsolocLink {
   // Session::send(); FAILED_PRECONDITION when no session is open.
   client::StatusOr<uint64_t> send(const client::Scan& scan, const client::OdometryDelta& delta);
   // kFailed included: the SDK gave up (e.g. a restarted server forgot the session).
+  // Session::set_pose_hint / relocalize of the open session (the server verifies a
+  // hint); FAILED_PRECONDITION when none is open. One unary call each.
+  client::Status set_pose_hint(const client::Pose2& pose, const client::PoseCovariance& covariance);
+  client::Status relocalize();
   std::optional<client::SessionState> session_state() const;
   std::string session_id() const;
   std::string server() const;

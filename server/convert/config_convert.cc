@@ -6,6 +6,7 @@
 #include "core/config/config_presets.h"
 #include "core/config/config_schema.h"
 #include "core/config/config_validation.h"
+#include "core/io/localizer_config_yaml.h"
 
 namespace psoloc {
 
@@ -61,6 +62,13 @@ Result<LocalizerConfig> from_proto(const v1::SessionConfig& p) {
   Result<LocalizerConfig> preset = preset_config(p.preset());
   if (!preset.ok()) return make_error("config.preset: " + preset.error());
   LocalizerConfig c = *preset;
+  if (!p.yaml().empty()) {
+    // The CLI's --config file, read by the same reader over the same preset.
+    const std::string name = p.yaml_name().empty() ? "config.yaml" : p.yaml_name();
+    Result<LocalizerConfig> parsed = parse_localizer_config(p.yaml(), name, c);
+    if (!parsed.ok()) return make_error("config.yaml: " + parsed.error());
+    c = *parsed;
+  }
   if (!p.optimizer().empty()) {
     if (Status s = find_config_row("optimizer.kind")->set(c, ConfigValue{p.optimizer()}); !s.ok()) {
       return make_error("config.optimizer: " + s.error());

@@ -18,6 +18,8 @@ namespace psoloc {
 // server never records swarms).
 v1::SessionConfig to_proto(const LocalizerConfig& config);
 
+// The wire's yaml (a config file's text) is read over the preset by the YAML reader
+// of `psoloc localize --config`, before the typed fields and overrides.
 // Errors name the field or key: "config.preset: unknown preset 'fast' (...)",
 // "config.overrides[2]: unknown key 'optimizer.pso.populaton'; did you mean ...",
 // "config: optimizer.pso.population is 1, must be in [2, 100000]".

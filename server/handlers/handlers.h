@@ -45,6 +45,17 @@ grpc::ServerUnaryReactor* handle_localize_once(ServiceContext& ctx,
                                                grpc::CallbackServerContext* call,
                                                const v1::LocalizeOnceRequest* request,
                                                v1::LocalizeOnceResponse* response);
+grpc::ServerUnaryReactor* handle_put_map_file(ServiceContext& ctx,
+                                              grpc::CallbackServerContext* call,
+                                              const v1::PutMapFileRequest* request,
+                                              v1::PutMapFileResponse* response);
+grpc::ServerUnaryReactor* handle_set_pose_hint(ServiceContext& ctx,
+                                               grpc::CallbackServerContext* call,
+                                               const v1::SetPoseHintRequest* request,
+                                               v1::SetPoseHintResponse* response);
+grpc::ServerUnaryReactor* handle_relocalize(ServiceContext& ctx, grpc::CallbackServerContext* call,
+                                            const v1::RelocalizeRequest* request,
+                                            v1::RelocalizeResponse* response);
 // The Localize stream's reactor (localize_reactor.cc).
 LocalizeStreamReactor* handle_localize(ServiceContext& ctx, grpc::CallbackServerContext* call);
 // A stream refused before it starts (e.g. UNAUTHENTICATED).

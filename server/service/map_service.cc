@@ -19,6 +19,13 @@ grpc::ServerUnaryReactor* MapServiceImpl::PutMap(grpc::CallbackServerContext* ca
   return handle_put_map(ctx_, call, request, response);
 }
 
+grpc::ServerUnaryReactor* MapServiceImpl::PutMapFile(grpc::CallbackServerContext* call,
+                                                     const v1::PutMapFileRequest* request,
+                                                     v1::PutMapFileResponse* response) {
+  PSOLOC_REQUIRE_AUTH(call);
+  return handle_put_map_file(ctx_, call, request, response);
+}
+
 grpc::ServerUnaryReactor* MapServiceImpl::GetMap(grpc::CallbackServerContext* call,
                                                  const v1::GetMapRequest* request,
                                                  v1::GetMapResponse* response) {

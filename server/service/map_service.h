@@ -15,10 +15,14 @@ class MapServiceImpl final : public v1::MapService::CallbackService {
   using v1::MapService::CallbackService::GetMap;
   using v1::MapService::CallbackService::ListMaps;
   using v1::MapService::CallbackService::PutMap;
+  using v1::MapService::CallbackService::PutMapFile;
 
   grpc::ServerUnaryReactor* PutMap(grpc::CallbackServerContext* call,
                                    const v1::PutMapRequest* request,
                                    v1::PutMapResponse* response) override;
+  grpc::ServerUnaryReactor* PutMapFile(grpc::CallbackServerContext* call,
+                                       const v1::PutMapFileRequest* request,
+                                       v1::PutMapFileResponse* response) override;
   grpc::ServerUnaryReactor* GetMap(grpc::CallbackServerContext* call,
                                    const v1::GetMapRequest* request,
                                    v1::GetMapResponse* response) override;

@@ -53,4 +53,18 @@ grpc::ServerUnaryReactor* SessionServiceImpl::LocalizeOnce(grpc::CallbackServerC
   return handle_localize_once(ctx_, call, request, response);
 }
 
+grpc::ServerUnaryReactor* SessionServiceImpl::SetPoseHint(grpc::CallbackServerContext* call,
+                                                          const v1::SetPoseHintRequest* request,
+                                                          v1::SetPoseHintResponse* response) {
+  PSOLOC_REQUIRE_AUTH(call);
+  return handle_set_pose_hint(ctx_, call, request, response);
+}
+
+grpc::ServerUnaryReactor* SessionServiceImpl::Relocalize(grpc::CallbackServerContext* call,
+                                                         const v1::RelocalizeRequest* request,
+                                                         v1::RelocalizeResponse* response) {
+  PSOLOC_REQUIRE_AUTH(call);
+  return handle_relocalize(ctx_, call, request, response);
+}
+
 }  // namespace psoloc

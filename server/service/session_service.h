@@ -19,6 +19,8 @@ class SessionServiceImpl final : public v1::SessionService::CallbackService {
   using v1::SessionService::CallbackService::ListSessions;
   using v1::SessionService::CallbackService::Localize;
   using v1::SessionService::CallbackService::LocalizeOnce;
+  using v1::SessionService::CallbackService::Relocalize;
+  using v1::SessionService::CallbackService::SetPoseHint;
 
   grpc::ServerUnaryReactor* CreateSession(grpc::CallbackServerContext* call,
                                           const v1::CreateSessionRequest* request,
@@ -37,6 +39,13 @@ class SessionServiceImpl final : public v1::SessionService::CallbackService {
   grpc::ServerUnaryReactor* LocalizeOnce(grpc::CallbackServerContext* call,
                                          const v1::LocalizeOnceRequest* request,
                                          v1::LocalizeOnceResponse* response) override;
+
+  grpc::ServerUnaryReactor* SetPoseHint(grpc::CallbackServerContext* call,
+                                        const v1::SetPoseHintRequest* request,
+                                        v1::SetPoseHintResponse* response) override;
+  grpc::ServerUnaryReactor* Relocalize(grpc::CallbackServerContext* call,
+                                       const v1::RelocalizeRequest* request,
+                                       v1::RelocalizeResponse* response) override;
 
  private:
   ServiceContext& ctx_;

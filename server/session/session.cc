@@ -170,6 +170,19 @@ void Session::when_idle(std::function<void()> callback) {
   callback();
 }
 
+void Session::change_localizer(std::function<Status(Localizer&)> change,
+                               std::function<void(const grpc::Status&)> done) {
+  boost::asio::post(strand_, [self = shared_from_this(), change = std::move(change),
+                              done = std::move(done)] {
+    if (self->closed() || self->localizer_ == nullptr) {
+      done({grpc::StatusCode::NOT_FOUND, "session " + self->id_ + " is closed"});
+      return;
+    }
+    const Status s = change(*self->localizer_);
+    done(s.ok() ? grpc::Status::OK : grpc::Status(grpc::StatusCode::INVALID_ARGUMENT, s.error()));
+  });
+}
+
 void Session::close(const grpc::Status& reason) {
   std::shared_ptr<EstimateSink> sink;
   {

@@ -66,6 +66,12 @@ class Session : public std::enable_shared_from_this<Session> {
   // Runs `callback` once nothing is pending, computing or being sent (maybe now).
   void when_idle(std::function<void()> callback);
 
+  // Runs `change` on the localizer on the session's strand, between two scans (a
+  // pose hint, a relocalization: it applies from the next scan computed), then
+  // `done` with its status (NOT_FOUND once closed). Never blocks the caller.
+  void change_localizer(std::function<Status(Localizer&)> change,
+                        std::function<void(const grpc::Status&)> done);
+
   // Ends the session: the stream is finished with `reason`, pending work dropped, and
   // the localizer released (after a computation in progress ends).
   void close(const grpc::Status& reason);

@@ -24,6 +24,13 @@ inline std::unique_ptr<client::Client> make_client(const std::string& address,
   return c.ok() ? std::move(*c) : nullptr;
 }
 
+// The server tests' room_map as the SDK's type: a 4 x 3 m room.
+inline client::Map sdk_room_map(const std::string& name = "room") {
+  client::WallMap walls;
+  walls.polygons.push_back({{0, 0}, {4, 0}, {4, 3}, {0, 3}});
+  return {name, walls};
+}
+
 // One laser, `beams` beams over 180 deg, all reading `range_m`.
 inline client::Scan sdk_scan(double timestamp_s, int beams = 8, float range_m = 1.5F) {
   client::Scan scan;

@@ -22,12 +22,18 @@ run_step("configure client" ${CMAKE_COMMAND} -S ${PSOLOC_CLIENT_SOURCE} -B ${bui
          -G ${PSOLOC_GENERATOR} -DCMAKE_BUILD_TYPE=Release)
 run_step("build client" ${CMAKE_COMMAND} --build ${build} -j2)
 run_step("install client" ${CMAKE_COMMAND} --install ${build} --prefix ${prefix})
-foreach(f lib/cmake/psoloc/psolocConfig.cmake include/psoloc/client/client.h
-          include/psoloc/v1/session_service.grpc.pb.h)
+foreach(f lib/cmake/psoloc/psolocConfig.cmake include/psoloc/client/client.h)
   if(NOT EXISTS ${prefix}/${f})
     message(FATAL_ERROR "install is missing ${f}")
   endif()
 endforeach()
+# The SDK's public API has no generated types: no generated header is installed, and
+# no installed header includes one.
+if(EXISTS ${prefix}/include/psoloc/v1)
+  message(FATAL_ERROR "install has generated headers in ${prefix}/include/psoloc/v1")
+endif()
+include(${CMAKE_CURRENT_LIST_DIR}/no_generated_includes.cmake)
+psoloc_check_no_generated_includes(${prefix}/include)
 run_step("configure consumer" ${CMAKE_COMMAND} -S ${PSOLOC_CONSUMER_SOURCE} -B ${consumer}
          -G ${PSOLOC_GENERATOR} -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release
          -DPSOLOC_ROBOT_LOOP_SOURCE=${PSOLOC_CLIENT_SOURCE}/examples/robot_loop.cc)

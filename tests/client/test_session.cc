@@ -9,8 +9,11 @@
 #include <mutex>
 #include <vector>
 
+#include "core/sim/lidar_layout.h"
+#include "core/sim/lidar_simulator.h"
 #include "psoloc/client/se2.h"
 #include "tests/client/client_test_support.h"
+#include "tests/support/building_maps.h"
 
 namespace psoloc::client {
 namespace {
@@ -19,7 +22,7 @@ using psoloc::testing::eventually;
 using psoloc::testing::fake_factory;
 using psoloc::testing::FakeLog;
 using psoloc::testing::make_client;
-using psoloc::testing::room_map;
+using psoloc::testing::sdk_room_map;
 using psoloc::testing::sdk_scan;
 using std::chrono::milliseconds;
 using std::chrono::seconds;
@@ -52,7 +55,7 @@ class SessionTest : public ::testing::Test {
     ASSERT_TRUE(port.ok()) << port.error();
     address_ = server_->address();
     if (client_ == nullptr) client_ = make_client(address_);
-    ASSERT_TRUE(client_->put_map(room_map("lab")).ok());
+    ASSERT_TRUE(client_->put_map(sdk_room_map("lab")).ok());
   }
 
   std::unique_ptr<Session> start(SessionOptions options = psoloc::testing::fast_backoff_options()) {
@@ -286,6 +289,80 @@ TEST_F(SessionTest, DestructorStopsCleanlyWhileReconnecting) {
   EXPECT_EQ(session->stats().coalesced, 1U);
   session.reset();  // must not wait out the 60 s backoff (ctest would time out)
   EXPECT_TRUE(states_.saw(SessionState::kClosed));
+}
+
+// The multi-room building of the core tests, as the SDK sends it.
+Map sdk_building_map(const std::string& name) {
+  WallMap walls;
+  for (const psoloc::Polygon& polygon : psoloc::testing::multi_room_building().polygons) {
+    std::vector<Point2>& corners = walls.polygons.emplace_back();
+    for (const Eigen::Vector2d& c : polygon) corners.push_back({c.x(), c.y()});
+  }
+  for (const psoloc::Segment& s : psoloc::testing::multi_room_building().segments) {
+    walls.segments.push_back({{s.a.x(), s.a.y()}, {s.b.x(), s.b.y()}});
+  }
+  return {name, walls};
+}
+
+// A FLASER-like scan of the building from `pose`, as the SDK takes it.
+Scan simulated_scan(const Pose2& pose, double timestamp_s) {
+  static const psoloc::RayWorld world =
+      psoloc::RayWorld::from_walls(psoloc::testing::multi_room_building());
+  const psoloc::Scan core = psoloc::simulate_scan(world, psoloc::Pose2(pose.x, pose.y, pose.theta),
+                                                  psoloc::flaser180_lidar_layout(), timestamp_s);
+  Scan scan;
+  scan.timestamp_s = core.timestamp_s;
+  for (const psoloc::Laser& l : core.lasers) {
+    scan.lasers.push_back({{l.mount.x, l.mount.y, l.mount.theta},
+                           l.angle_min_rad,
+                           l.angle_increment_rad,
+                           l.range_min_m,
+                           l.range_max_m,
+                           l.ranges_m});
+  }
+  return scan;
+}
+
+// Set pose over the wire, with the server's real default localizer: a robot at rest
+// is never verified without a hint (it has not moved); with a right hint the scans
+// confirm it, and only then does pose_at() have a pose. Relocalize forgets it.
+TEST(SessionPoseHint, ARightHintIsConfirmedByTheScansAndRelocalizeForgetsIt) {
+  psoloc::testing::ServerHarness harness;
+  ASSERT_TRUE(harness.ok()) << harness.error();
+  auto client = make_client(harness.server().address());
+  ASSERT_TRUE(client->put_map(sdk_building_map("building")).ok());
+  StatusOr<std::unique_ptr<Session>> session = client->start_session(
+      "building", SessionConfig().seed(1), psoloc::testing::fast_backoff_options());
+  ASSERT_TRUE(session.ok()) << session.status().to_string();
+  const Pose2 truth{14.0, 4.0, 1.0};
+  double t = 0.0;
+  // Runs n scans at rest; returns how many were LOCALIZED and checks each is right.
+  const auto stand = [&](int n) {
+    int localized = 0;
+    for (int i = 0; i < n; ++i) {
+      t += 0.16;
+      EXPECT_TRUE((*session)->send(simulated_scan(truth, t), OdometryDelta{}).ok());
+      StatusOr<PoseEstimate> e = (*session)->next_pose(seconds(60));
+      EXPECT_TRUE(e.ok()) << e.status().to_string();
+      if (!e.ok() || e->status != LocalizationStatus::kLocalized) continue;
+      ++localized;
+      EXPECT_LT(std::hypot(e->pose.x - truth.x, e->pose.y - truth.y), 0.05);
+    }
+    return localized;
+  };
+  EXPECT_EQ(stand(10), 0);
+  EXPECT_FALSE((*session)->pose_at().has_value());
+
+  const PoseCovariance rviz{0.25, 0, 0, 0, 0.25, 0, 0, 0, 0.0685};
+  ASSERT_TRUE((*session)->set_pose_hint({14.2, 4.2, 1.1}, rviz).ok());
+  EXPECT_GT(stand(20), 0) << "the hint was never confirmed";
+  std::optional<PoseNow> now = (*session)->pose_at();
+  ASSERT_TRUE(now.has_value());
+  EXPECT_LT(std::hypot(now->pose.x - truth.x, now->pose.y - truth.y), 0.05);
+
+  ASSERT_TRUE((*session)->relocalize().ok());
+  EXPECT_FALSE((*session)->pose_at().has_value());
+  EXPECT_EQ(stand(8), 0);  // at rest, a whole-map search cannot verify
 }
 
 }  // namespace

@@ -111,8 +111,18 @@ class RobotLoop : public ::testing::Test {
 
   void start_loop(double seconds) {
     ChildOptions child;
-    child.argv = {loop_binary(),           "--server", address_, "--map", "room", "--seconds",
-                  std::to_string(seconds), "--seed",   "3"};
+    // --map-file: the example uploads the room itself as well (Client::put_map_file).
+    child.argv = {loop_binary(),
+                  "--server",
+                  address_,
+                  "--map",
+                  "room",
+                  "--map-file",
+                  (dir_ / "room.yaml").string(),
+                  "--seconds",
+                  std::to_string(seconds),
+                  "--seed",
+                  "3"};
     child.output_file = dir_ / "loop.out";
     Result<std::unique_ptr<ChildProcess>> process = ChildProcess::spawn(child);
     ASSERT_TRUE(process.ok()) << process.error();

@@ -32,6 +32,20 @@ TEST(EstimatePublication, CovarianceGoesToTheXYAndYawEntriesOfTheRosMatrix) {
   EXPECT_EQ(sum, 45);  // nothing else set
 }
 
+TEST(EstimatePublication, AnInitialPoseCovarianceComesBackFromTheXYAndYawEntries) {
+  // RViz's 2D Pose Estimate: 0.25 m^2 in x and y, 0.0685 rad^2 in yaw.
+  RosCovariance r{};
+  r[0] = 0.25;
+  r[7] = 0.25;
+  r[35] = 0.06853891945200942;
+  r[14] = r[21] = r[28] = 99.0;  // z, roll, pitch: not psoloc's
+  r[1] = r[6] = 0.01;
+  const client::PoseCovariance c = from_ros_covariance(r);
+  EXPECT_EQ(c, (client::PoseCovariance{0.25, 0.01, 0, 0.01, 0.25, 0, 0, 0, 0.06853891945200942}));
+  EXPECT_EQ(from_ros_covariance(to_ros_covariance({1, 2, 3, 4, 5, 6, 7, 8, 9})),
+            (client::PoseCovariance{1, 2, 3, 4, 5, 6, 7, 8, 9}));
+}
+
 TEST(EstimatePublication, OnlyAVerifiedPoseIsPublished) {
   client::PoseEstimate e;
   e.has_pose = true;

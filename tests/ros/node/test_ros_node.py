@@ -8,7 +8,9 @@ a bag that ros/scripts/log2bag made from a `psoloc simulate` log. Checked:
     the LaserScan fields), so also its accuracy against the truth;
   - amcl_pose only for verified scans; map->odom composed with odom->base at that scan
     is the verified pose, and every map->odom comes from a verified pose (held between);
-  - a malformed LaserScan is logged and skipped; global_localization opens a new search;
+  - a malformed LaserScan is logged and skipped; initialpose goes to the server as a pose
+    hint (a wrong frame or a zero covariance refused, naming why); global_localization
+    makes the same session search the whole map again;
   - a psoloc-server restart: the nodes open a new session on their own.
 Prints the bridge's latency (scan message in -> amcl_pose out, p50/p99) on loopback.
 Exits 77 (SKIP) when ROS 1 or the node is missing.
@@ -294,7 +296,6 @@ def check(procs):
     for ns in namespaces:
         wait_for(lambda ns=ns: (recorder.last_status(ns) is not None
                                 and recorder.last_status(ns).hardware_id), "a session of " + (ns or "/"))
-    first_sessions = {ns: recorder.last_status(ns).hardware_id for ns in namespaces}
 
     # Every subscriber of each bag topic: the two nodes (scans, their TF listeners), the
     # /odom node and the recorder.
@@ -484,13 +485,46 @@ def check(procs):
                  "the bad scan counted by " + (ns or "/"))
     assert "refused" in text("node_tf") and "angle_increment" in text("node_tf"), text("node_tf")
 
-    # --- global_localization: a new search (a new session) --------------------------------
+    # --- initialpose: a pose hint the server verifies (Session::set_pose_hint) ------------
+    session_now = recorder.last_status("").hardware_id
+    hint_pub = rospy.Publisher("/initialpose", PoseWithCovarianceStamped, queue_size=3)
+    wait_for(lambda: hint_pub.get_num_connections() >= 1, "the node's initialpose subscription")
+    with recorder.lock:
+        x, y, theta = recorder.poses[""][-1][2]  # a verified pose: in the map's free space
+    bad_before = int(values(recorder.last_status("")).get("bad_messages", "0"))
+
+    def hint(frame, covariance):
+        m = PoseWithCovarianceStamped()
+        m.header.frame_id = frame
+        m.pose.pose.position.x, m.pose.pose.position.y = x + 0.1, y - 0.1
+        m.pose.pose.orientation.z, m.pose.pose.orientation.w = (math.sin(theta / 2),
+                                                                math.cos(theta / 2))
+        m.pose.covariance = covariance
+        hint_pub.publish(m)
+
+    rviz = [0.0] * 36
+    rviz[0], rviz[7], rviz[35] = 0.25, 0.25, 0.06853891945200942
+    hint("odom", rviz)  # not the map frame: ignored, counted
+    wait_for(lambda: int(values(recorder.last_status("")).get("bad_messages", "0")) > bad_before,
+             "the initialpose in the odom frame counted as bad")
+    hint("map", [0.0] * 36)  # no covariance: the server refuses it, naming the field
+    wait_for(lambda: "pose_hint.covariance is not positive definite" in text("node_tf"),
+             "the zero-covariance initialpose refused by the server")
+    hint("map", rviz)
+    wait_for(lambda: "the server verifies it" in text("node_tf"), "the initialpose accepted")
+    wait_for(lambda: values(recorder.last_status("")).get("map_odom_age_s") == "none",
+             "the correction forgotten after initialpose")
+    assert recorder.last_status("").hardware_id == session_now, "initialpose opened a new session"
+
+    # --- global_localization: the same session searches the whole map again ---------------
     rospy.wait_for_service("/global_localization", timeout=10)
     rospy.ServiceProxy("/global_localization", Empty)()
-    wait_for(lambda: recorder.last_status("").hardware_id not in ("", first_sessions[""]),
-             "a new session after global_localization")
+    wait_for(lambda: "searches the whole map again" in text("node_tf"),
+             "global_localization relocalizes the session")
+    assert "relocalize failed" not in text("node_tf"), text("node_tf")
     wait_for(lambda: values(recorder.last_status("")).get("map_odom_age_s") == "none",
              "the correction forgotten")
+    assert recorder.last_status("").hardware_id == session_now, "global_localization opened a new session"
 
     # --- psoloc-server restart: each node opens a new session by itself --------------------
     before = {ns: recorder.last_status(ns).hardware_id for ns in namespaces}

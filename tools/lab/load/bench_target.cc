@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <thread>
 
-#include "server/convert/map_convert.h"
+#include "remote/client_map.h"
 #include "server/psoloc_server.h"
 
 namespace psoloc {
@@ -58,7 +58,7 @@ BenchTarget::~BenchTarget() {
 }
 
 Status BenchTarget::upload_map(const Map& map) {
-  client::StatusOr<v1::PutMapResponse> put = client_->put_map(to_proto(map, map_name_));
+  client::StatusOr<client::PutMapResult> put = client_->put_map(to_client(map, map_name_));
   if (!put.ok()) {
     return make_error("put map '" + map_name_ + "' on " + address_ + ": " +
                       put.status().to_string());

@@ -300,14 +300,14 @@ Result<LoadReport> run_load(client::Client& client, const LoadRunParams& params,
     // can be a moment after the client has read it: poll briefly before comparing.
     for (int attempt = 0; attempt < 40 && !tally.counters_match; ++attempt) {
       if (attempt > 0) std::this_thread::sleep_for(std::chrono::milliseconds(50));
-      client::StatusOr<v1::SessionInfo> info = client.get_session(robot->id);
+      client::StatusOr<client::SessionInfo> info = client.get_session(robot->id);
       if (!info.ok()) {
         errors.add("GetSession " + robot->id + ": " + info.status().to_string());
         break;
       }
-      tally.server_scans = info->counters().scans();
-      tally.server_answered = info->counters().answered();
-      tally.server_dropped = info->counters().dropped();
+      tally.server_scans = info->counters.scans;
+      tally.server_answered = info->counters.answered;
+      tally.server_dropped = info->counters.dropped;
       tally.counters_match = tally.server_scans == tally.sent - tally.coalesced &&
                              tally.server_answered == tally.answered &&
                              tally.server_dropped == tally.dropped;

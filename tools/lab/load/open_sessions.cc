@@ -45,7 +45,7 @@ Result<OpenSessionsReport> run_open_sessions(client::Client& client,
     client::SessionConfig config = params.config;
     config.seed(params.seed + i);
     const Clock::time_point start = Clock::now();
-    client::StatusOr<v1::SessionInfo> info = client.create_session(params.map_name, config);
+    client::StatusOr<client::SessionInfo> info = client.create_session(params.map_name, config);
     const double elapsed_ms = ms_since(start);
     if (!info.ok()) {
       close_all();
@@ -53,7 +53,7 @@ Result<OpenSessionsReport> run_open_sessions(client::Client& client,
                         std::to_string(params.sessions) + " on map '" + params.map_name +
                         "': " + info.status().to_string());
     }
-    ids.push_back(info->id());
+    ids.push_back(info->id);
     if (i == 0) {
       report.first_create_ms = elapsed_ms;
       if (Status s = rss(&report.rss_after_first_kib); !s.ok()) {

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "core/io/map_file.h"
-#include "server/convert/map_convert.h"
+#include "remote/client_map.h"
 #include "tools/psoloc/commands/commands.h"
 #include "tools/psoloc/run/command_error.h"
 #include "tools/psoloc/run/server_options.h"
@@ -22,37 +22,47 @@ struct MapOptions {
 };
 
 // "walls, 13 walls" / "grid, 384 x 384 cells at 0.05 m".
-std::string describe(const v1::MapInfo& info) {
-  if (info.kind() == "grid") {
-    return "grid, " + std::to_string(info.width()) + " x " + std::to_string(info.height()) +
-           " cells at " + std::to_string(info.resolution()) + " m";
+std::string describe(const client::MapInfo& info) {
+  if (info.kind == "grid") {
+    return "grid, " + std::to_string(info.width) + " x " + std::to_string(info.height) +
+           " cells at " + std::to_string(info.resolution_m) + " m";
   }
-  return info.kind() + ", " + std::to_string(info.walls()) + " walls";
+  return info.kind + ", " + std::to_string(info.walls) + " walls";
 }
 
 void run_put(const MapOptions& options) {
-  Result<Map> map = load_map(options.path);
-  if (!map.ok()) throw CommandError(map.error());
-  const v1::Map proto = to_proto(*map, options.name);
+  // The server reads the file(s) with core/io's reader: the rules of every map upload.
   std::unique_ptr<client::Client> client = connect_client(options.server);
-  client::StatusOr<v1::PutMapResponse> response = client->put_map(proto);
-  if (!response.ok()) throw_status("put map '" + options.name + "'", response.status());
-  std::printf("%s map '%s' (%s, %llu bytes)\n", response->replaced() ? "replaced" : "created",
-              options.name.c_str(), describe(response->info()).c_str(),
-              static_cast<unsigned long long>(response->info().size_bytes()));
+  client::StatusOr<client::PutMapResult> put = client->put_map_file(options.name, options.path);
+  if (!put.ok()) {
+    // A file that is not a map: the reader's one line names the file and what it expected.
+    if (put.status().code == client::StatusCode::kInvalidArgument ||
+        put.status().code == client::StatusCode::kNotFound) {
+      throw CommandError(put.status().message);
+    }
+    throw_status("put map '" + options.name + "'", put.status());
+  }
+  std::printf("%s map '%s' (%s, %llu bytes)\n", put->replaced ? "replaced" : "created",
+              options.name.c_str(), describe(put->info).c_str(),
+              static_cast<unsigned long long>(put->info.size_bytes));
 }
 
 void run_get(const MapOptions& options) {
   std::unique_ptr<client::Client> client = connect_client(options.server);
-  client::StatusOr<v1::Map> proto = client->get_map(options.name);
-  if (!proto.ok()) throw_status("get map '" + options.name + "'", proto.status());
+  client::StatusOr<client::Map> fetched = client->get_map(options.name);
+  if (!fetched.ok()) throw_status("get map '" + options.name + "'", fetched.status());
   if (options.path.empty()) {
-    const v1::MapInfo info = map_info(*proto);
-    std::printf("map '%s': %s, %llu bytes\n", options.name.c_str(), describe(info).c_str(),
-                static_cast<unsigned long long>(info.size_bytes()));
-    return;
+    client::StatusOr<std::vector<client::MapInfo>> maps = client->list_maps();
+    if (!maps.ok()) throw_status("list maps", maps.status());
+    for (const client::MapInfo& info : *maps) {
+      if (info.name != options.name) continue;
+      std::printf("map '%s': %s, %llu bytes\n", options.name.c_str(), describe(info).c_str(),
+                  static_cast<unsigned long long>(info.size_bytes));
+      return;
+    }
+    throw CommandError("map '" + options.name + "' was deleted meanwhile");
   }
-  Result<Map> map = from_proto(*proto);
+  Result<Map> map = from_client(*fetched);
   if (!map.ok()) throw CommandError("map '" + options.name + "' from the server: " + map.error());
   if (Status s = save_map(options.path, *map); !s.ok()) throw CommandError(s.error());
   std::printf("wrote map '%s' to %s\n", options.name.c_str(), options.path.c_str());
@@ -60,16 +70,16 @@ void run_get(const MapOptions& options) {
 
 void run_ls(const MapOptions& options) {
   std::unique_ptr<client::Client> client = connect_client(options.server);
-  client::StatusOr<std::vector<v1::MapInfo>> maps = client->list_maps();
+  client::StatusOr<std::vector<client::MapInfo>> maps = client->list_maps();
   if (!maps.ok()) throw_status("list maps", maps.status());
   if (maps->empty()) {
     std::printf("no maps\n");
     return;
   }
   std::printf("%-32s %12s  %s\n", "NAME", "BYTES", "KIND");
-  for (const v1::MapInfo& info : *maps) {
-    std::printf("%-32s %12llu  %s\n", info.name().c_str(),
-                static_cast<unsigned long long>(info.size_bytes()), describe(info).c_str());
+  for (const client::MapInfo& info : *maps) {
+    std::printf("%-32s %12llu  %s\n", info.name.c_str(),
+                static_cast<unsigned long long>(info.size_bytes), describe(info).c_str());
   }
 }
 

@@ -22,45 +22,26 @@ struct SessionCommandOptions {
   ConfigOptions config;
 };
 
-const char* state_name(v1::SessionState state) {
-  switch (state) {
-    case v1::SESSION_OPEN:
-      return "open";
-    case v1::SESSION_STREAMING:
-      return "streaming";
-    default:
-      return "unspecified";
-  }
+std::string status_name(client::LocalizationStatus status) {
+  if (status == client::LocalizationStatus::kUnspecified) return "-";
+  return std::string(client::to_string(status));
 }
 
-const char* status_name(v1::LocalizationStatus status) {
-  switch (status) {
-    case v1::STATUS_NEED_MORE_DATA:
-      return "need_more_data";
-    case v1::STATUS_LOCALIZED:
-      return "localized";
-    case v1::STATUS_UNVERIFIED:
-      return "unverified";
-    case v1::STATUS_LOST:
-      return "lost";
-    case v1::STATUS_AMBIGUOUS:
-      return "ambiguous";
-    default:
-      return "-";
-  }
+std::string state_name(client::ServerSessionState state) {
+  return std::string(client::to_string(state));
 }
 
 void run_create(const SessionCommandOptions& options) {
   const client::SessionConfig config = to_client(resolve_config(options.config));
   std::unique_ptr<client::Client> client = connect_client(options.server);
-  client::StatusOr<v1::SessionInfo> info = client->create_session(options.map, config);
+  client::StatusOr<client::SessionInfo> info = client->create_session(options.map, config);
   if (!info.ok()) throw_status("create session on map '" + options.map + "'", info.status());
-  std::printf("%s\n", info->id().c_str());
+  std::printf("%s\n", info->id.c_str());
 }
 
 void run_ls(const SessionCommandOptions& options) {
   std::unique_ptr<client::Client> client = connect_client(options.server);
-  client::StatusOr<std::vector<v1::SessionInfo>> sessions = client->list_sessions();
+  client::StatusOr<std::vector<client::SessionInfo>> sessions = client->list_sessions();
   if (!sessions.ok()) throw_status("list sessions", sessions.status());
   if (sessions->empty()) {
     std::printf("no sessions\n");
@@ -68,45 +49,45 @@ void run_ls(const SessionCommandOptions& options) {
   }
   std::printf("%-36s %-20s %-10s %8s %8s %-15s %8s\n", "ID", "MAP", "STATE", "SCANS", "ANSWERED",
               "LAST", "IDLE_S");
-  for (const v1::SessionInfo& s : *sessions) {
-    std::printf("%-36s %-20s %-10s %8llu %8llu %-15s %8.1f\n", s.id().c_str(), s.map_name().c_str(),
-                state_name(s.state()), static_cast<unsigned long long>(s.counters().scans()),
-                static_cast<unsigned long long>(s.counters().answered()),
-                status_name(s.last_status()), s.idle_seconds());
+  for (const client::SessionInfo& s : *sessions) {
+    std::printf("%-36s %-20s %-10s %8llu %8llu %-15s %8.1f\n", s.id.c_str(), s.map_name.c_str(),
+                state_name(s.state).c_str(), static_cast<unsigned long long>(s.counters.scans),
+                static_cast<unsigned long long>(s.counters.answered),
+                status_name(s.last_status).c_str(), s.idle_seconds);
   }
 }
 
-void print_info(const v1::SessionInfo& s) {
-  const v1::SessionCounters& c = s.counters();
-  std::printf("id:          %s\n", s.id().c_str());
-  std::printf("map:         %s\n", s.map_name().c_str());
-  std::printf("state:       %s\n", state_name(s.state()));
-  std::printf("idle:        %.1f s\n", s.idle_seconds());
-  std::printf("last status: %s\n", status_name(s.last_status()));
-  std::printf("last pose:   %.4f %.4f %.4f\n", s.last_pose().x(), s.last_pose().y(),
-              s.last_pose().theta());
-  std::printf("scans:       %llu\n", static_cast<unsigned long long>(c.scans()));
-  std::printf("answered:    %llu\n", static_cast<unsigned long long>(c.answered()));
-  std::printf("dropped:     %llu\n", static_cast<unsigned long long>(c.dropped()));
-  std::printf("localized:   %llu\n", static_cast<unsigned long long>(c.localized()));
-  std::printf("unverified:  %llu\n", static_cast<unsigned long long>(c.unverified()));
-  std::printf("repeats:     %llu\n", static_cast<unsigned long long>(c.repeats()));
-  std::printf("compute:     %.1f ms\n", c.compute_ms());
+void print_info(const client::SessionInfo& s) {
+  const client::SessionCounters& c = s.counters;
+  const client::Pose2 pose = s.last_pose.value_or(client::Pose2{});
+  std::printf("id:          %s\n", s.id.c_str());
+  std::printf("map:         %s\n", s.map_name.c_str());
+  std::printf("state:       %s\n", state_name(s.state).c_str());
+  std::printf("idle:        %.1f s\n", s.idle_seconds);
+  std::printf("last status: %s\n", status_name(s.last_status).c_str());
+  std::printf("last pose:   %.4f %.4f %.4f\n", pose.x, pose.y, pose.theta);
+  std::printf("scans:       %llu\n", static_cast<unsigned long long>(c.scans));
+  std::printf("answered:    %llu\n", static_cast<unsigned long long>(c.answered));
+  std::printf("dropped:     %llu\n", static_cast<unsigned long long>(c.dropped));
+  std::printf("localized:   %llu\n", static_cast<unsigned long long>(c.localized));
+  std::printf("unverified:  %llu\n", static_cast<unsigned long long>(c.unverified));
+  std::printf("repeats:     %llu\n", static_cast<unsigned long long>(c.repeats));
+  std::printf("compute:     %.1f ms\n", c.compute_ms);
 }
 
 void run_show(const SessionCommandOptions& options) {
   std::unique_ptr<client::Client> client = connect_client(options.server);
-  client::StatusOr<v1::SessionInfo> info = client->get_session(options.id);
+  client::StatusOr<client::SessionInfo> info = client->get_session(options.id);
   if (!info.ok()) throw_status("get session " + options.id, info.status());
   print_info(*info);
 }
 
 void run_close(const SessionCommandOptions& options) {
   std::unique_ptr<client::Client> client = connect_client(options.server);
-  client::StatusOr<v1::SessionInfo> info = client->close_session(options.id);
+  client::StatusOr<client::SessionInfo> info = client->close_session(options.id);
   if (!info.ok()) throw_status("close session " + options.id, info.status());
-  std::printf("closed session %s after %llu scans\n", info->id().c_str(),
-              static_cast<unsigned long long>(info->counters().scans()));
+  std::printf("closed session %s after %llu scans\n", info->id.c_str(),
+              static_cast<unsigned long long>(info->counters.scans));
 }
 
 }  // namespace

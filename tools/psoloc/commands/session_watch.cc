@@ -19,8 +19,9 @@
 #include <thread>
 #include <vector>
 
-#include "core/localize/localizer.h"
-#include "server/convert/estimate_convert.h"
+#include <algorithm>
+#include <cctype>
+
 #include "tools/psoloc/commands/commands.h"
 #include "tools/psoloc/run/command_error.h"
 #include "tools/psoloc/run/server_options.h"
@@ -39,52 +40,51 @@ struct WatchOptions {
 // One session at one refresh, and what it did since the previous one.
 struct Sample {
   std::chrono::steady_clock::time_point at;
-  v1::SessionInfo info;
+  client::SessionInfo info;
 };
 
-std::string state_text(v1::SessionState state) {
-  switch (state) {
-    case v1::SESSION_OPEN:
-      return "open";
-    case v1::SESSION_STREAMING:
-      return "streaming";
-    default:
-      return "-";
-  }
+std::string state_text(client::ServerSessionState state) {
+  if (state == client::ServerSessionState::kUnspecified) return "-";
+  return std::string(client::to_string(state));
+}
+
+// "LOCALIZED", as the server's logs and `psoloc localize` write it.
+std::string status_text(client::LocalizationStatus status) {
+  if (status == client::LocalizationStatus::kUnspecified) return "-";
+  std::string text(client::to_string(status));
+  std::transform(text.begin(), text.end(), text.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::toupper(c)); });
+  return text;
 }
 
 std::string row(const Sample& now, const Sample* before) {
-  const v1::SessionInfo& s = now.info;
-  const v1::SessionCounters& c = s.counters();
-  const std::string status = s.last_status() == v1::STATUS_UNSPECIFIED
-                                 ? std::string("-")
-                                 : to_string(from_proto(s.last_status()));
+  const client::SessionInfo& s = now.info;
+  const client::SessionCounters& c = s.counters;
+  const std::string status = status_text(s.last_status);
   char pose[64] = "        -        -       -";
-  if (s.has_last_pose()) {
-    std::snprintf(pose, sizeof(pose), "%8.3f %8.3f %7.1f", s.last_pose().x(), s.last_pose().y(),
-                  s.last_pose().theta() * 180.0 / M_PI);
+  if (s.last_pose) {
+    std::snprintf(pose, sizeof(pose), "%8.3f %8.3f %7.1f", s.last_pose->x, s.last_pose->y,
+                  s.last_pose->theta * 180.0 / M_PI);
   }
   double rate = 0.0;
   double compute_ms = 0.0;
   if (before != nullptr) {
     const double dt = std::chrono::duration<double>(now.at - before->at).count();
-    const v1::SessionCounters& b = before->info.counters();
-    if (dt > 0.0) rate = static_cast<double>(c.scans() - b.scans()) / dt;
-    const uint64_t answered = c.answered() - b.answered();
-    if (answered > 0)
-      compute_ms = (c.compute_ms() - b.compute_ms()) / static_cast<double>(answered);
-  } else if (c.answered() > 0) {
-    compute_ms = c.compute_ms() / static_cast<double>(c.answered());
+    const client::SessionCounters& b = before->info.counters;
+    if (dt > 0.0) rate = static_cast<double>(c.scans - b.scans) / dt;
+    const uint64_t answered = c.answered - b.answered;
+    if (answered > 0) compute_ms = (c.compute_ms - b.compute_ms) / static_cast<double>(answered);
+  } else if (c.answered > 0) {
+    compute_ms = c.compute_ms / static_cast<double>(c.answered);
   }
   // Of the estimates the robot received.
-  const double localized_pct = c.answered() > 0 ? 100.0 * static_cast<double>(c.localized()) /
-                                                      static_cast<double>(c.answered())
-                                                : 0.0;
+  const double localized_pct =
+      c.answered > 0 ? 100.0 * static_cast<double>(c.localized) / static_cast<double>(c.answered)
+                     : 0.0;
   char line[256];
   std::snprintf(line, sizeof(line), "%-8.8s %-14.14s %-9s %-14s %s %8.1f %9.2f %8llu %7.1f %%",
-                s.id().c_str(), s.map_name().c_str(), state_text(s.state()).c_str(), status.c_str(),
-                pose, rate, compute_ms, static_cast<unsigned long long>(c.dropped()),
-                localized_pct);
+                s.id.c_str(), s.map_name.c_str(), state_text(s.state).c_str(), status.c_str(), pose,
+                rate, compute_ms, static_cast<unsigned long long>(c.dropped), localized_pct);
   return line;
 }
 
@@ -103,13 +103,13 @@ void run_watch(const WatchOptions& options) {
     if (refresh > 0) {
       std::this_thread::sleep_for(std::chrono::duration<double>(options.interval_s));
     }
-    std::vector<v1::SessionInfo> sessions;
+    std::vector<client::SessionInfo> sessions;
     if (options.all) {
-      client::StatusOr<std::vector<v1::SessionInfo>> listed = client->list_sessions();
+      client::StatusOr<std::vector<client::SessionInfo>> listed = client->list_sessions();
       if (!listed.ok()) throw_status("list sessions", listed.status());
       sessions = std::move(listed).value();
     } else {
-      client::StatusOr<v1::SessionInfo> info = client->get_session(options.id);
+      client::StatusOr<client::SessionInfo> info = client->get_session(options.id);
       if (!info.ok()) {
         // A session that was watched and then closed ends the watch normally.
         if (seen && info.status().code == client::StatusCode::kNotFound) {
@@ -132,11 +132,11 @@ void run_watch(const WatchOptions& options) {
         "ID       MAP            STATE     STATUS                X        Y   THETA  SCANS/S "
         "COMPUTE_MS  DROPPED LOCALIZED\n";
     std::map<std::string, Sample> current;
-    for (v1::SessionInfo& info : sessions) {
+    for (client::SessionInfo& info : sessions) {
       Sample sample{now, std::move(info)};
-      auto before = previous.find(sample.info.id());
+      auto before = previous.find(sample.info.id);
       screen += row(sample, before == previous.end() ? nullptr : &before->second) + "\n";
-      current.emplace(sample.info.id(), std::move(sample));
+      current.emplace(sample.info.id, std::move(sample));
     }
     if (sessions.empty()) screen += "no sessions\n";
     std::fputs(screen.c_str(), stdout);

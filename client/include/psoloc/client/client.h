@@ -11,11 +11,12 @@
 #include <vector>
 
 #include "psoloc/client/backoff.h"
+#include "psoloc/client/maps.h"
 #include "psoloc/client/session.h"
 #include "psoloc/client/session_config.h"
+#include "psoloc/client/session_info.h"
 #include "psoloc/client/status.h"
-#include "psoloc/v1/map_service.pb.h"
-#include "psoloc/v1/session_service.pb.h"
+#include "psoloc/client/types.h"
 
 namespace psoloc::client {
 
@@ -44,18 +45,33 @@ class Client {
   const ClientOptions& options() const;
 
   // MapService.
-  StatusOr<v1::PutMapResponse> put_map(const v1::Map& map);
-  StatusOr<v1::Map> get_map(const std::string& name);
-  StatusOr<std::vector<v1::MapInfo>> list_maps();
+  // Uploads a map file as `name`: a wall-map YAML or a ROS map_server YAML with its
+  // image (PGM or PNG; a relative `image:` is taken from the YAML's folder). The
+  // server parses the files with the reader of `psoloc map put` (one parser, one set
+  // of rules); errors name the file and what was expected, e.g. INVALID_ARGUMENT
+  // "map.yaml: resolution: expected a number > 0, got '-1'", NOT_FOUND "map.yaml:
+  // cannot open" for a file the SDK cannot read.
+  StatusOr<PutMapResult> put_map_file(const std::string& name, const std::string& path);
+  // Uploads a map built in memory.
+  StatusOr<PutMapResult> put_map(const Map& map);
+  StatusOr<Map> get_map(const std::string& name);
+  StatusOr<std::vector<MapInfo>> list_maps();
   Status delete_map(const std::string& name);
 
   // SessionService, unary.
-  StatusOr<v1::SessionInfo> create_session(const std::string& map_name,
-                                           const SessionConfig& config = {});
-  StatusOr<v1::SessionInfo> get_session(const std::string& id);
-  StatusOr<std::vector<v1::SessionInfo>> list_sessions();
-  StatusOr<v1::SessionInfo> close_session(const std::string& id);
-  StatusOr<v1::LocalizeOnceResponse> localize_once(const v1::LocalizeOnceRequest& request);
+  StatusOr<SessionInfo> create_session(const std::string& map_name,
+                                       const SessionConfig& config = {});
+  StatusOr<SessionInfo> get_session(const std::string& id);
+  StatusOr<std::vector<SessionInfo>> list_sessions();
+  StatusOr<SessionInfo> close_session(const std::string& id);
+  // Session::set_pose_hint / Session::relocalize by session id.
+  Status set_pose_hint(const std::string& id, const Pose2& pose, const PoseCovariance& covariance);
+  Status relocalize(const std::string& id);
+  // Two scans and the motion between them (in the robot frame at `first`): both
+  // verified poses of an Algorithm 4 pair, no session needed.
+  StatusOr<LocalizeOnceResult> localize_once(const std::string& map_name,
+                                             const SessionConfig& config, const Scan& first,
+                                             const Scan& second, const OdometryDelta& odometry);
 
   // Opens the Localize stream of an existing session. The stream is opened in the
   // background; connection problems show in Session::state(), not here.

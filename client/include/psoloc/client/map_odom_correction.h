@@ -39,8 +39,10 @@ class MapOdomCorrection {
   // The robot's map pose from the correction and an odometry pose: C * O.
   std::optional<Pose2> map_pose(const Pose2& odom_pose) const;
 
-  // Forget the correction (global_localization: the old pose is not trusted).
-  void forget() { current_.reset(); }
+  // Forget the correction (global_localization: the old pose is not trusted), and
+  // distrust the estimates of the scans up to `through_sequence`: sent before a pose
+  // hint or a relocalization, the server may still answer them from the old pose.
+  void forget(uint64_t through_sequence = 0);
 
  private:
   struct Pending {

@@ -110,6 +110,22 @@ class Session {
   // a pose has been verified. Thread-safe, never blocks on the network.
   std::optional<PoseNow> pose_at(const OdometryDelta& since_last_send = {}) const;
 
+  // A pose hint (AMCL's /initialpose; the ROS node's `initialpose`): the robot is
+  // about at `pose` (map frame) with this covariance of (x, y, theta), row-major,
+  // m^2, m*rad, rad^2, e.g. {0.25, 0, 0, 0, 0.25, 0, 0, 0, 0.0685} (RViz's 0.5 m,
+  // 15 deg). The server forgets the pose and searches around the hint next to its
+  // whole-map search: the hint is reported kLocalized only once the scans confirm
+  // a place in its region, and a wrong hint gives no fix (the whole-map search goes
+  // on). pose_at() is empty again until then. One unary call, waiting up to the
+  // client's call deadline: INVALID_ARGUMENT naming the field for a bad hint (a
+  // covariance that is not positive definite, a pose off the map), or for a session
+  // whose localizer takes no hints (optimizer mcl, the paper preset).
+  Status set_pose_hint(const Pose2& pose, const PoseCovariance& covariance);
+  // Forgets the pose and searches the whole map again (AMCL's global_localization):
+  // the kidnapped robot an operator knows about. pose_at() is empty again until the
+  // next verified pose.
+  Status relocalize();
+
   SessionState state() const;
   // Why the session is kFailed (OK otherwise).
   Status failure() const;

@@ -7,9 +7,16 @@
 //   SessionConfig config("building");
 //   config.integer("optimizer.pso.population", 60).number("alm.max_rotation_error_deg", 10);
 //
+// A psoloc config YAML (what `psoloc localize --config FILE` reads) can ride along
+// as text: the server reads it with the CLI's reader over the preset, before the
+// typed fields and key overrides, so a robot uses the same file as the lab:
+//
+//   StatusOr<SessionConfig> config = SessionConfig::from_yaml_file("robot.yaml", "default");
+//
 // The SDK does not check keys or ranges (it does not link the server's core): the
 // server validates them and refuses an unknown key or a bad value with
-// INVALID_ARGUMENT naming it, e.g. "config.overrides[0]: unknown key ...".
+// INVALID_ARGUMENT naming it, e.g. "config.overrides[0]: unknown key ...", or
+// "config.yaml: robot.yaml: optimizer.pso.population: expected an integer".
 
 #include <cstdint>
 #include <optional>
@@ -17,6 +24,7 @@
 #include <variant>
 #include <vector>
 
+#include "psoloc/client/status.h"
 #include "psoloc/client/types.h"
 
 namespace psoloc::client {
@@ -55,7 +63,18 @@ class SessionConfig {
     return *this;
   }
 
+  // A config YAML's text; `name` (its file) names it in the server's errors.
+  SessionConfig& yaml(std::string text, std::string name = "config.yaml") {
+    yaml_ = std::move(text);
+    yaml_name_ = std::move(name);
+    return *this;
+  }
+  // The preset plus the file's text. NOT_FOUND naming the file when it cannot be read.
+  static StatusOr<SessionConfig> from_yaml_file(const std::string& path, std::string preset = "");
+
   const std::string& preset() const { return preset_; }
+  const std::string& yaml() const { return yaml_; }
+  const std::string& yaml_name() const { return yaml_name_; }
   const std::string& optimizer() const { return optimizer_; }
   const std::optional<uint64_t>& seed() const { return seed_; }
   const std::optional<Pose2>& initial_pose() const { return initial_pose_; }
@@ -74,6 +93,8 @@ class SessionConfig {
   }
 
   std::string preset_;
+  std::string yaml_;
+  std::string yaml_name_;
   std::string optimizer_;
   std::optional<uint64_t> seed_;
   std::optional<Pose2> initial_pose_;

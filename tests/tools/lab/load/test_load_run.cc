@@ -67,7 +67,7 @@ TEST_F(LoadRunTest, ThreeRobotsForTwoSecondsAreAllAccountedFor) {
   EXPECT_EQ(ticks.back().sent, report->sent);
   EXPECT_EQ(ticks.back().answered, report->answered);
   // The sessions are closed afterwards.
-  client::StatusOr<std::vector<v1::SessionInfo>> open = target_->client().list_sessions();
+  client::StatusOr<std::vector<client::SessionInfo>> open = target_->client().list_sessions();
   ASSERT_TRUE(open.ok());
   EXPECT_TRUE(open->empty());
 }

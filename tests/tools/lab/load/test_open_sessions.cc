@@ -45,7 +45,7 @@ TEST_F(OpenSessionsTest, CreatesTimesAndClosesEverySession) {
   EXPECT_GT(report->first_create_ms, 0.0);
   EXPECT_TRUE(report->rss_measured);
   EXPECT_GT(report->rss_after_all_kib, 0U);
-  client::StatusOr<std::vector<v1::SessionInfo>> open = target_->client().list_sessions();
+  client::StatusOr<std::vector<client::SessionInfo>> open = target_->client().list_sessions();
   ASSERT_TRUE(open.ok());
   EXPECT_TRUE(open->empty());
   EXPECT_THAT(summary_line(*report), ::testing::HasSubstr("4 sessions"));

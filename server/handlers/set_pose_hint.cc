@@ -1,0 +1,45 @@
+#include "server/convert/field_check.h"
+#include "server/convert/pose_convert.h"
+#include "server/handlers/handlers.h"
+#include "server/handlers/unary.h"
+#include "server/session/session_id.h"
+
+namespace psoloc {
+
+grpc::ServerUnaryReactor* handle_set_pose_hint(ServiceContext& ctx,
+                                               grpc::CallbackServerContext* call,
+                                               const v1::SetPoseHintRequest* request,
+                                               v1::SetPoseHintResponse* /*response*/) {
+  if (Status s = validate_session_id(request->session_id()); !s.ok()) {
+    return finish_now(call, invalid_argument("session_id: " + s.error()));
+  }
+  Result<Pose2> pose = from_proto(request->pose(), "pose");
+  if (!pose.ok()) return finish_now(call, invalid_argument(pose.error()));
+  if (request->covariance_size() != 9) {
+    return finish_now(
+        call, invalid_argument("covariance has " + std::to_string(request->covariance_size()) +
+                               " values, must be 9 (3x3 row-major)"));
+  }
+  PoseCovariance covariance;
+  for (int i = 0; i < 9; ++i) {
+    const std::string path = convert::indexed("covariance", static_cast<size_t>(i));
+    if (Status s = convert::check_finite(request->covariance(i), path); !s.ok()) {
+      return finish_now(call, invalid_argument(s.error()));
+    }
+    covariance(i / 3, i % 3) = request->covariance(i);
+  }
+  std::shared_ptr<Session> session = ctx.sessions.get(request->session_id());
+  if (session == nullptr) {
+    return finish_now(call, {grpc::StatusCode::NOT_FOUND, "no session " + request->session_id()});
+  }
+  grpc::ServerUnaryReactor* reactor = call->DefaultReactor();
+  const Pose2 hint = *pose;
+  session->change_localizer(
+      [hint, covariance](Localizer& localizer) {
+        return localizer.set_pose_hint(hint, covariance);
+      },
+      [reactor](const grpc::Status& status) { reactor->Finish(status); });
+  return reactor;
+}
+
+}  // namespace psoloc
