@@ -510,20 +510,21 @@ def check(procs):
     hint("map", [0.0] * 36)  # no covariance: the server refuses it, naming the field
     wait_for(lambda: "pose_hint.covariance is not positive definite" in text("node_tf"),
              "the zero-covariance initialpose refused by the server")
+    # Refused hints leave the held map->odom alone; the accepted one forgets it (the hint
+    # is not a verified pose). The node's INFO lines reach its log only at exit.
+    assert values(recorder.last_status("")).get("map_odom_age_s") != "none"
     hint("map", rviz)
-    wait_for(lambda: "the server verifies it" in text("node_tf"), "the initialpose accepted")
     wait_for(lambda: values(recorder.last_status("")).get("map_odom_age_s") == "none",
-             "the correction forgotten after initialpose")
+             "the correction forgotten after an accepted initialpose")
     assert recorder.last_status("").hardware_id == session_now, "initialpose opened a new session"
 
     # --- global_localization: the same session searches the whole map again ---------------
     rospy.wait_for_service("/global_localization", timeout=10)
     rospy.ServiceProxy("/global_localization", Empty)()
-    wait_for(lambda: "searches the whole map again" in text("node_tf"),
-             "global_localization relocalizes the session")
-    assert "relocalize failed" not in text("node_tf"), text("node_tf")
     wait_for(lambda: values(recorder.last_status("")).get("map_odom_age_s") == "none",
              "the correction forgotten")
+    time.sleep(1.5)  # a status round of the watchdog: a new session would show by now
+    assert "relocalize failed" not in text("node_tf"), text("node_tf")
     assert recorder.last_status("").hardware_id == session_now, "global_localization opened a new session"
 
     # --- psoloc-server restart: each node opens a new session by itself --------------------
