@@ -92,8 +92,11 @@ StatusOr<std::unique_ptr<Client>> Client::create(const ClientOptions& options) {
   };
   args.SetInt(GRPC_ARG_INITIAL_RECONNECT_BACKOFF_MS,
               std::max(1, to_int(options.reconnect.initial_delay)));
-  args.SetInt(GRPC_ARG_MIN_RECONNECT_BACKOFF_MS,
-              std::max(1, to_int(options.reconnect.initial_delay)));
+  // GRPC_ARG_MIN_RECONNECT_BACKOFF_MS is also the floor of every connection attempt's
+  // timeout: set to the 100 ms initial delay, each attempt on a restarted server that
+  // took longer to handshake was cut off ("tcp handshaker shutdown") and the SDK found
+  // the server only seconds later. A connection gets the call deadline instead.
+  args.SetInt(GRPC_ARG_MIN_RECONNECT_BACKOFF_MS, std::max(1, to_int(options.call_deadline)));
   args.SetInt(GRPC_ARG_MAX_RECONNECT_BACKOFF_MS, std::max(1, to_int(options.reconnect.max_delay)));
   auto connection = std::make_shared<Connection>();
   connection->channel = grpc::CreateCustomChannel(options.address, credentials, args);

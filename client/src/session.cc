@@ -17,6 +17,9 @@
 namespace psoloc::client {
 namespace {
 
+// How long close() may wait for a manager thread that is waiting out a backoff.
+constexpr std::chrono::milliseconds kCloseCheckInterval{50};
+
 // Errors after which re-attaching can help. NOT_FOUND (session gone),
 // INVALID_ARGUMENT, UNAUTHENTICATED, PERMISSION_DENIED, ... are final.
 // FAILED_PRECONDITION is retried (bounded by the backoff): a server answers it while
@@ -333,8 +336,8 @@ void Session::Impl::run() {
     ++failed_attempts;
     lock.unlock();
     notify(&changes);
+    wait_for_server(delay);
     lock.lock();
-    cv_.wait_for(lock, delay, [&] { return closing_; });
   }
   if (state_ != SessionState::kFailed) {
     set_state_locked(SessionState::kClosed, Status::Ok(), &changes);
@@ -343,6 +346,28 @@ void Session::Impl::run() {
   pose_cv_.notify_all();
   lock.unlock();
   notify(&changes);
+}
+
+void Session::Impl::wait_for_server(std::chrono::milliseconds delay) {
+  // The sync API polls a channel only inside a call: between calls a connection
+  // attempt to a server that is back completes when gRPC's backup poller next runs,
+  // every 5 s (measured: the SDK found a restarted server 4.4 s after it listened).
+  // WaitForStateChange polls meanwhile, so the channel is READY as soon as the server
+  // answers, and the retry goes at once instead of after the whole delay.
+  const auto until = std::chrono::system_clock::now() + delay;
+  grpc::Channel& channel = *connection_->channel;
+  grpc_connectivity_state state = channel.GetState(/*try_to_connect=*/true);
+  while (state != GRPC_CHANNEL_READY) {
+    {
+      std::lock_guard lock(mu_);
+      if (closing_) return;
+    }
+    const auto now = std::chrono::system_clock::now();
+    if (now >= until) return;
+    // close() cannot interrupt WaitForStateChange: it looks at closing_ this often.
+    channel.WaitForStateChange(state, std::min(until, now + kCloseCheckInterval));
+    state = channel.GetState(/*try_to_connect=*/true);
+  }
 }
 
 void Session::Impl::forget_pose() {

@@ -62,6 +62,9 @@ class Session::Impl {
   Status stream_once(std::unique_lock<std::mutex>& lock, std::vector<StateChange>* changes);
   StatusOr<uint64_t> fetch_received_scans();  // GetSession counters.scans
   void read_loop(Stream* stream);             // reader thread of one stream
+  // The backoff between reconnect attempts: up to `delay`, over as soon as the
+  // channel is READY (a server that is back) or close() is called. Without mu_.
+  void wait_for_server(std::chrono::milliseconds delay);
   void coalesce_oldest_locked();
   // After a hint or relocalization the server accepted: no pose_at() until the
   // next verified pose of a later scan.
