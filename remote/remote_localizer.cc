@@ -152,6 +152,17 @@ void RemoteLocalizer::reset() {
   if (Status s = open(); !s.ok()) error_ = s;
 }
 
+Status RemoteLocalizer::set_pose_hint(const Pose2& pose, const PoseCovariance& covariance) {
+  if (session_ == nullptr) return make_error("no session: " + error_.error());
+  client::PoseCovariance c{};
+  for (int r = 0; r < 3; ++r) {
+    for (int k = 0; k < 3; ++k) c[static_cast<size_t>(r * 3 + k)] = covariance(r, k);
+  }
+  const client::Status s = session_->set_pose_hint({pose.x, pose.y, pose.theta}, c);
+  if (!s.ok()) return make_error(s.message);
+  return Status::Ok();
+}
+
 client::SessionStats RemoteLocalizer::stats() const {
   return session_ == nullptr ? client::SessionStats{} : session_->stats();
 }

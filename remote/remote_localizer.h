@@ -44,6 +44,9 @@ class RemoteLocalizer : public Localizer {
   LocalizationResult process(const Scan& scan, const Pose2& odometry_delta) override;
   // Closes the server session and opens a fresh one with the same map and config.
   void reset() override;
+  // Session::set_pose_hint: the server's localizer takes the hint before the next
+  // scan (lockstep: nothing is in flight), so it is the offline one's.
+  Status set_pose_hint(const Pose2& pose, const PoseCovariance& covariance) override;
 
   const std::string& session_id() const { return session_id_; }
   // OK until the first failure; then the one-line cause.

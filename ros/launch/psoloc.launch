@@ -1,5 +1,6 @@
 <!-- psoloc in amcl's place: include this instead of amcl.launch. It publishes what amcl
-     does (amcl_pose, particlecloud, map->odom) and serves global_localization; the map
+     does (amcl_pose, particlecloud, map->odom), takes initialpose as a pose hint the
+     server verifies, and serves global_localization; the map
      comes from psoloc-server (map_name), uploaded from map_file when given. Start a
      psoloc-server first (it listens on 127.0.0.1:50051 by default). -->
 <launch>

@@ -6,10 +6,11 @@
 
 #include <memory>
 
+#include "core/io/carmen_log.h"
 #include "core/localize/make_localizer.h"
 #include "core/sim/simulation.h"
+#include "remote/client_map.h"
 #include "server/convert/config_convert.h"
-#include "server/convert/map_convert.h"
 #include "server/psoloc_server.h"
 #include "tests/support/pose_matchers.h"
 #include "tools/psoloc/run/log_run.h"
@@ -33,7 +34,7 @@ class RemoteLocalizerTest : public ::testing::Test {
     ASSERT_TRUE(c.ok()) << c.status().to_string();
     client_ = std::move(*c);
     const Map map = bundled_workspace();
-    ASSERT_TRUE(client_->put_map(to_proto(map, "lab")).ok());
+    ASSERT_TRUE(client_->put_map(to_client(map, "lab")).ok());
   }
 
   // The paper's path with interpolated steps, LIDAR and corner noise: scans where
@@ -107,6 +108,52 @@ TEST_F(RemoteLocalizerTest, StreamedLogGivesTheSamePosesAsOffline) {
   // Lockstep: one scan in flight at a time, so neither side coalesced anything.
   EXPECT_EQ((*remote)->stats().coalesced, 0U);
   EXPECT_EQ((*remote)->stats().answered, log.scans.size());
+}
+
+TEST_F(RemoteLocalizerTest, APoseHintGivesTheSamePosesAsOffline) {
+  // set_pose_hint through the server (SetPoseHint) is the core's: the same hint at
+  // the same scan gives the same estimates after it.
+  SimulationConfig sim;
+  sim.steps_between = 4;  // ~40 scans: enough on both sides of the hint
+  sim.pcl_percent = 1.0;
+  sim.seed = 11;
+  Result<SimulationResult> simulated = run_simulation(sim);
+  ASSERT_TRUE(simulated.ok()) << simulated.error();
+  const CarmenLog& log = simulated->log;
+  ASSERT_GE(log.scans.size(), 20U);
+  const LocalizerConfig config = test_config();
+  Result<std::unique_ptr<Localizer>> offline = make_localizer(Map(bundled_workspace()), config);
+  ASSERT_TRUE(offline.ok()) << offline.error();
+  Result<std::unique_ptr<RemoteLocalizer>> remote =
+      RemoteLocalizer::create(*client_, "lab", config);
+  ASSERT_TRUE(remote.ok()) << remote.error();
+  const std::vector<Pose2> deltas = odometry_deltas(log);
+  const size_t hint_at = log.scans.size() / 2;
+  PoseCovariance covariance = PoseCovariance::Zero();
+  covariance.diagonal() << 0.25, 0.25, 0.0685;
+  int localized_after = 0;
+  for (size_t i = 0; i < log.scans.size(); ++i) {
+    SCOPED_TRACE("scan " + std::to_string(i));
+    if (i == hint_at) {
+      const Pose2 hint = log.scans[i].true_pose.value_or(Pose2(1.0, 1.0, 0.0));
+      ASSERT_TRUE((*offline)->set_pose_hint(hint, covariance).ok());
+      const Status s = (*remote)->set_pose_hint(hint, covariance);
+      ASSERT_TRUE(s.ok()) << s.error();
+    }
+    const LocalizationResult e = (*offline)->process(log.scans[i].scan, deltas[i]);
+    const LocalizationResult a = (*remote)->process(log.scans[i].scan, deltas[i]);
+    EXPECT_EQ(a.status, e.status);
+    if (e.has_pose) {
+      EXPECT_THAT(a.pose, PoseNear(e.pose, 1e-9, 1e-9));
+    }
+    if (i >= hint_at && e.status == LocalizationStatus::kLocalized) ++localized_after;
+  }
+  ASSERT_TRUE((*remote)->error().ok()) << (*remote)->error().error();
+  EXPECT_GT(localized_after, 0);
+  // A bad hint is refused with the core's message.
+  const Status bad = (*remote)->set_pose_hint(Pose2(1.0, 1.0, 0.0), PoseCovariance::Zero());
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.error().find("pose_hint.covariance"), std::string::npos) << bad.error();
 }
 
 TEST_F(RemoteLocalizerTest, UnknownMapIsAnErrorNamingIt) {
