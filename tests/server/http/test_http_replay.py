@@ -86,7 +86,9 @@ def main():
         assert value("psoloc_maps") == 1
         assert value("psoloc_sessions", state="open") == 0  # the replay closed its session
         assert value("psoloc_rpcs_total", method=localize, code="OK") == 1
-        assert value("psoloc_rpcs_total", method="/psoloc.v1.MapService/PutMap", code="OK") == 1
+        # `psoloc map put` sends the file for the server to parse (PutMapFile).
+        assert value("psoloc_rpcs_total", method="/psoloc.v1.MapService/PutMapFile",
+                     code="OK") == 1
         assert value("psoloc_http_viewer_messages_total") >= len(messages) - 1
         assert families["psoloc_build_info"].samples[0].labels["version"]
         print(f"ok: {len(estimates)} estimate messages of {scans} scans, "
