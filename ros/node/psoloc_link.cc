@@ -114,23 +114,37 @@ client::StatusOr<uint64_t> PsolocLink::send(const client::Scan& scan,
   return impl_->session->send(scan, delta);
 }
 
-client::Status PsolocLink::set_pose_hint(const client::Pose2& pose,
-                                         const client::PoseCovariance& covariance) {
-  const std::string id = session_id();
-  if (id.empty()) {
+namespace {
+
+// The session's id when its stream is connected. A call runs on a ROS callback
+// thread: with the server away it would block that thread for the call deadline.
+client::StatusOr<std::string> connected_session(const std::string& id,
+                                                std::optional<client::SessionState> state) {
+  if (id.empty() || !state) {
     return client::make_status(client::StatusCode::kFailedPrecondition,
                                "no psoloc session is open");
   }
-  return impl_->client->set_pose_hint(id, pose, covariance);
+  if (*state != client::SessionState::kConnected) {
+    return client::make_status(client::StatusCode::kFailedPrecondition,
+                               "the session is " + std::string(client::to_string(*state)) +
+                                   ", not connected to the server; send it again later");
+  }
+  return id;
+}
+
+}  // namespace
+
+client::Status PsolocLink::set_pose_hint(const client::Pose2& pose,
+                                         const client::PoseCovariance& covariance) {
+  client::StatusOr<std::string> id = connected_session(session_id(), session_state());
+  if (!id.ok()) return id.status();
+  return impl_->client->set_pose_hint(*id, pose, covariance);
 }
 
 client::Status PsolocLink::relocalize() {
-  const std::string id = session_id();
-  if (id.empty()) {
-    return client::make_status(client::StatusCode::kFailedPrecondition,
-                               "no psoloc session is open");
-  }
-  return impl_->client->relocalize(id);
+  client::StatusOr<std::string> id = connected_session(session_id(), session_state());
+  if (!id.ok()) return id.status();
+  return impl_->client->relocalize(*id);
 }
 
 std::optional<client::SessionState> PsolocLink::session_state() const {

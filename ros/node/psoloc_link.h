@@ -52,7 +52,8 @@ class PsolocLink {
   client::StatusOr<uint64_t> send(const client::Scan& scan, const client::OdometryDelta& delta);
   // kFailed included: the SDK gave up (e.g. a restarted server forgot the session).
   // Session::set_pose_hint / relocalize of the open session (the server verifies a
-  // hint); FAILED_PRECONDITION when none is open. One unary call each.
+  // hint); FAILED_PRECONDITION at once when none is open or its stream is not
+  // connected (never a wait for an absent server). One unary call each.
   client::Status set_pose_hint(const client::Pose2& pose, const client::PoseCovariance& covariance);
   client::Status relocalize();
   std::optional<client::SessionState> session_state() const;
