@@ -17,6 +17,9 @@
 namespace psoloc::client {
 namespace {
 
+// How long close() may wait for a manager thread that is waiting out a backoff.
+constexpr std::chrono::milliseconds kCloseCheckInterval{50};
+
 // Errors after which re-attaching can help. NOT_FOUND (session gone),
 // INVALID_ARGUMENT, UNAUTHENTICATED, PERMISSION_DENIED, ... are final.
 // FAILED_PRECONDITION is retried (bounded by the backoff): a server answers it while
@@ -316,6 +319,11 @@ void Session::Impl::run() {
   std::unique_lock lock(mu_);
   while (!closing_) {
     answered_on_stream_ = false;
+    // The session's backoff paces the retries, not the channel's own: without this a
+    // retry found the channel in TRANSIENT_FAILURE, waiting out its separate backoff,
+    // and failed at once (a restarted server was found only after ~9 s, robot_loop).
+    if (opened_streams_ > 0)
+      grpc::experimental::ChannelResetConnectionBackoff(connection_->channel.get());
     Status why = prepare_locked(lock);
     if (why.ok() && !closing_) why = stream_once(lock, &changes);
     if (closing_) break;
@@ -340,8 +348,8 @@ void Session::Impl::run() {
     ++failed_attempts;
     lock.unlock();
     notify(&changes);
+    wait_for_server(delay);
     lock.lock();
-    cv_.wait_for(lock, delay, [&] { return closing_; });
   }
   if (state_ != SessionState::kFailed) {
     set_state_locked(SessionState::kClosed, Status::Ok(), &changes);
@@ -350,6 +358,57 @@ void Session::Impl::run() {
   pose_cv_.notify_all();
   lock.unlock();
   notify(&changes);
+}
+
+void Session::Impl::wait_for_server(std::chrono::milliseconds delay) {
+  // The sync API polls a channel only inside a call: between calls a connection
+  // attempt to a server that is back completes when gRPC's backup poller next runs,
+  // every 5 s (measured: the SDK found a restarted server 4.4 s after it listened).
+  // WaitForStateChange polls meanwhile, so the channel is READY as soon as the server
+  // answers, and the retry goes at once instead of after the whole delay.
+  const auto until = std::chrono::system_clock::now() + delay;
+  grpc::Channel& channel = *connection_->channel;
+  grpc_connectivity_state state = channel.GetState(/*try_to_connect=*/true);
+  while (state != GRPC_CHANNEL_READY) {
+    {
+      std::lock_guard lock(mu_);
+      if (closing_) return;
+    }
+    const auto now = std::chrono::system_clock::now();
+    if (now >= until) return;
+    // close() cannot interrupt WaitForStateChange: it looks at closing_ this often.
+    channel.WaitForStateChange(state, std::min(until, now + kCloseCheckInterval));
+    state = channel.GetState(/*try_to_connect=*/true);
+  }
+}
+
+void Session::Impl::forget_pose() {
+  std::lock_guard lock(mu_);
+  correction_.forget(next_sequence_ - 1);
+}
+
+Status Session::Impl::set_pose_hint(const Pose2& pose, const PoseCovariance& covariance) {
+  v1::SetPoseHintRequest request;
+  request.set_session_id(id_);
+  request.mutable_pose()->set_x(pose.x);
+  request.mutable_pose()->set_y(pose.y);
+  request.mutable_pose()->set_theta(pose.theta);
+  for (const double c : covariance) request.add_covariance(c);
+  v1::SetPoseHintResponse response;
+  std::unique_ptr<grpc::ClientContext> context = make_context(*connection_, CallKind::kUnary);
+  Status s = unary_status(*connection_, stub_->SetPoseHint(context.get(), request, &response));
+  if (s.ok()) forget_pose();
+  return s;
+}
+
+Status Session::Impl::relocalize() {
+  v1::RelocalizeRequest request;
+  request.set_session_id(id_);
+  v1::RelocalizeResponse response;
+  std::unique_ptr<grpc::ClientContext> context = make_context(*connection_, CallKind::kUnary);
+  Status s = unary_status(*connection_, stub_->Relocalize(context.get(), request, &response));
+  if (s.ok()) forget_pose();
+  return s;
 }
 
 Session::Session(std::shared_ptr<Impl> impl) : impl_(std::move(impl)) {}
@@ -378,6 +437,10 @@ StatusOr<PoseEstimate> Session::next_pose(std::chrono::milliseconds timeout) {
   return impl_->next_pose(timeout);
 }
 Status Session::drain(std::chrono::milliseconds timeout) { return impl_->drain(timeout); }
+Status Session::set_pose_hint(const Pose2& pose, const PoseCovariance& covariance) {
+  return impl_->set_pose_hint(pose, covariance);
+}
+Status Session::relocalize() { return impl_->relocalize(); }
 SessionState Session::state() const { return impl_->state(); }
 Status Session::failure() const { return impl_->failure(); }
 SessionStats Session::stats() const { return impl_->stats(); }

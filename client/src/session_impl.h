@@ -33,6 +33,8 @@ class Session::Impl {
   StatusOr<PoseEstimate> next_pose(std::chrono::milliseconds timeout);
   Status drain(std::chrono::milliseconds timeout);
   std::optional<PoseNow> pose_at(const OdometryDelta& since_last_send) const;
+  Status set_pose_hint(const Pose2& pose, const PoseCovariance& covariance);
+  Status relocalize();
   SessionState state() const;
   Status failure() const;
   SessionStats stats() const;
@@ -60,7 +62,13 @@ class Session::Impl {
   Status stream_once(std::unique_lock<std::mutex>& lock, std::vector<StateChange>* changes);
   StatusOr<uint64_t> fetch_received_scans();  // GetSession counters.scans
   void read_loop(Stream* stream);             // reader thread of one stream
+  // The backoff between reconnect attempts: up to `delay`, over as soon as the
+  // channel is READY (a server that is back) or close() is called. Without mu_.
+  void wait_for_server(std::chrono::milliseconds delay);
   void coalesce_oldest_locked();
+  // After a hint or relocalization the server accepted: no pose_at() until the
+  // next verified pose of a later scan.
+  void forget_pose();
   void set_state_locked(SessionState state, const Status& why, std::vector<StateChange>* changes);
   void notify(std::vector<StateChange>* changes);  // without mu_
 

@@ -84,10 +84,20 @@ void GlobalLocalizer::reset() {
   pinned_scans_ = 0;
   track_id_ = 0;
   pending_start_.reset();
+  hint_.reset();
   history_.clear();
   tracker_ = nullptr;
   mcl_tracker_.reset();
   if (alm_tracker_) alm_tracker_->reset();
+}
+
+Status GlobalLocalizer::set_pose_hint(const Pose2& pose, const PoseCovariance& covariance) {
+  Result<PoseHint> hint = PoseHint::create(pose, covariance, *space_);
+  if (!hint.ok()) return make_error(hint.error());
+  // The robot may have been carried: the old pose, hypotheses and scan history go.
+  reset();
+  hint_ = std::move(hint).value();
+  return Status::Ok();
 }
 
 void GlobalLocalizer::start_tracking(const Pose2& pose) {
@@ -116,7 +126,9 @@ LocalizationResult GlobalLocalizer::process(const Scan& scan, const Pose2& odome
   const auto start = std::chrono::steady_clock::now();
   const bool first = first_scan_;
   // A known start pose (amcl's initial pose) skips acquisition, as in AlmLocalizer.
-  if (first && config_.tracking.start_from_initial_pose) start_tracking(config_.initial_pose);
+  if (first && config_.tracking.start_from_initial_pose && !hint_) {
+    start_tracking(config_.initial_pose);
+  }
   const Pose2 delta = first ? Pose2() : odometry_delta;
   first_scan_ = false;
   // Every scan moves the novelty's odometry frame, tracked or not.
@@ -164,7 +176,7 @@ LocalizationResult GlobalLocalizer::process(const Scan& scan, const Pose2& odome
 }
 
 GlobalSearchResult GlobalLocalizer::search(const Scan& scan, const ScanFitness& fitness,
-                                           int seed_samples) {
+                                           int seed_samples, const PoseSampler& sampler) {
   const GlobalSearchConfig& global = config_.global;
   FitnessConfig search_config = config_.fitness;
   search_config.truncate_m = global.search_truncate_m;
@@ -175,7 +187,18 @@ GlobalSearchResult GlobalLocalizer::search(const Scan& scan, const ScanFitness& 
   GlobalSearchConfig sized = global;
   sized.seed_samples = seed_samples;
   sized.seeds = std::min(global.seeds, seed_samples);
-  return global_search(search_fitness, fitness, *space_, *swarm_, sized, rng_.derive_seed());
+  return global_search(search_fitness, fitness, *space_, *swarm_, sized, rng_.derive_seed(),
+                       sampler);
+}
+
+GlobalSearchResult GlobalLocalizer::search_hint(const Scan& scan, const ScanFitness& fitness) {
+  const GlobalSearchConfig& global = config_.global;
+  const double share = hint_->area_m2() / std::max(space_->area_m2(), 1e-9);
+  const int samples =
+      std::clamp(static_cast<int>(std::lround(global.seed_samples * std::min(share, 1.0))),
+                 std::min(global.seeds, global.seed_samples), global.seed_samples);
+  const PoseHint hint = *hint_;
+  return search(scan, fitness, samples, [hint](Rng& rng) { return hint.sample(rng); });
 }
 
 double GlobalLocalizer::past_evidence(const Hypothesis& newcomer, const Pose2& delta,
@@ -238,6 +261,7 @@ void GlobalLocalizer::acquire(const Scan& scan, const Pose2& delta, double novel
   const GlobalSearchConfig& global = config_.global;
   ScanFitness fitness(*distance_, space_, config_.fitness);
   fitness.set_points(select_wall_points(scan, config_.beams));
+  if (hint_) hint_->move(delta);
   if (fitness.point_count() < kMinWallPoints) {
     hypotheses_.move(delta);  // nothing to check against
   } else {
@@ -253,11 +277,20 @@ void GlobalLocalizer::acquire(const Scan& scan, const Pose2& delta, double novel
       hypotheses_.add(found.hypotheses, 0.0, [&](const Hypothesis& h) {
         return past_evidence(h, delta, &result->evaluations);
       });
+      if (hint_) {
+        const GlobalSearchResult hinted = search_hint(scan, fitness);
+        result->evaluations += hinted.evaluations;
+        hypotheses_.add(hinted.hypotheses, 0.0, [&](const Hypothesis& h) {
+          return past_evidence(h, delta, &result->evaluations);
+        });
+      }
       scans_since_search_ = 0;
     }
   }
   result->hypotheses = hypotheses_.report();
-  if (const TrackedHypothesis* fix = fix_candidate()) {
+  const TrackedHypothesis* fix = fix_candidate();
+  if (fix == nullptr) fix = hinted_fix_candidate();
+  if (fix != nullptr) {
     const Pose2 pose = fix->pose;
     const double fit = fix->fitness_m;
     if (Status s = start_tracker(pose, scan); !s.ok()) {
@@ -268,6 +301,7 @@ void GlobalLocalizer::acquire(const Scan& scan, const Pose2& delta, double novel
       return;
     }
     begin_watch(pose, fit);
+    hint_.reset();  // used up: a later loss searches the whole map again
     result->status = LocalizationStatus::kLocalized;
     result->has_pose = true;
     result->pose = pose;
@@ -382,7 +416,10 @@ void GlobalLocalizer::count_pinned(const ScanFitness& fitness) {
   // basin yet, however well it leads (office, Pepper +-5 %: fixed 20 cm off along
   // a corridor with a 5 m sigma). Three sigma must fit inside one basin.
   const GlobalSearchConfig& global = config_.global;
-  const TrackedHypothesis* best = hypotheses_.dominant();
+  // With a hint the best need not dominate the whole set (hinted_fix_candidate()).
+  const TrackedHypothesis* best = hint_ && !hypotheses_.empty()
+                                      ? &hypotheses_.hypotheses().front()
+                                      : hypotheses_.dominant();
   bool pinned = false;
   if (best != nullptr) {
     if (const std::optional<PoseCovariance> c = scan_pose_covariance(fitness, best->pose)) {
@@ -405,8 +442,31 @@ void GlobalLocalizer::count_pinned(const ScanFitness& fitness) {
 
 bool GlobalLocalizer::awaits_confirmation() const {
   const TrackedHypothesis* best = hypotheses_.dominant();
-  return best != nullptr && ready_but_searches(*best) &&
-         best->searches_survived < config_.global.min_searches;
+  if (best != nullptr && ready_but_searches(*best) &&
+      best->searches_survived < config_.global.min_searches) {
+    return true;
+  }
+  const TrackedHypothesis* hinted = hinted_fix_candidate(/*count_searches=*/false);
+  return hinted != nullptr && hinted->searches_survived < config_.global.min_searches;
+}
+
+const TrackedHypothesis* GlobalLocalizer::hinted_fix_candidate(bool count_searches) const {
+  if (!hint_ || hypotheses_.empty()) return nullptr;
+  const GlobalSearchConfig& global = config_.global;
+  // Best first: a place outside the region that explains the scans better wins.
+  const TrackedHypothesis& best = hypotheses_.hypotheses().front();
+  if (!hint_->contains(best.pose)) return nullptr;
+  for (const TrackedHypothesis& other : hypotheses_.hypotheses()) {
+    if (other.id == best.id || !hint_->contains(other.pose)) continue;
+    if (other.evidence > best.evidence - global.dominance_nats) return nullptr;
+  }
+  // The hint stands in for the independent observations, never for the scans'
+  // own verdict: enough scans, and the pose pinned down on them (count_pinned()).
+  if (best.age_scans < global.evidence_min_scans) return nullptr;
+  if (best.id != pinned_id_ || pinned_scans_ < global.evidence_min_scans) return nullptr;
+  if (count_searches && best.searches_survived < global.min_searches) return nullptr;
+  if (best.fitness_m > global.max_fix_fitness_m) return nullptr;
+  return &best;
 }
 
 Status GlobalLocalizer::start_tracker(const Pose2& pose, const Scan& scan) {

@@ -27,6 +27,19 @@
 //    least as well, behind the track by drop_nats. They are followed like acquisition
 //    hypotheses; once the track no longer dominates, it is downgraded (kAmbiguous)
 //    and acquisition goes on from the set as it stands.
+//  - A pose hint (set_pose_hint, AMCL's /initialpose) restarts acquisition with a
+//    second search at every restart, seeded in the hint's region (pose_hint.h), next
+//    to the whole-map one. The hint replaces the motion that disambiguates, never
+//    the evidence: a hypothesis inside the hint's 99 % region is fixed without
+//    independent observations (a robot at rest) once it is the best of the whole
+//    set, leads every other one inside the region by dominance_nats, has
+//    evidence_min_scans scans, is pinned down by the scans as the ordinary fix must
+//    be, has min_searches whole-map searches behind it and fits
+//    (max_fix_fitness_m). A twin outside the region does
+//    not block it (the operator's knowledge rules it out, as the hint does for
+//    AMCL's particles); a place outside that explains the scans better does. A
+//    wrong hint therefore gives no fix at all, and the ordinary rule still finds the
+//    true place.
 
 #include <deque>
 #include <memory>
@@ -41,6 +54,7 @@
 #include "core/localize/localizer.h"
 #include "core/localize/localizer_config.h"
 #include "core/localize/observation_novelty.h"
+#include "core/localize/pose_hint.h"
 #include "core/localize/prepared_map.h"
 #include "core/map/map.h"
 #include "core/map/search_space.h"
@@ -58,6 +72,7 @@ class GlobalLocalizer final : public Localizer {
 
   LocalizationResult process(const Scan& scan, const Pose2& odometry_delta) override;
   void reset() override;
+  Status set_pose_hint(const Pose2& pose, const PoseCovariance& covariance) override;
 
   // Skips acquisition: the next scan is tracked from this (verified) pose, e.g. a
   // known start pose for a tracking benchmark.
@@ -80,7 +95,10 @@ class GlobalLocalizer final : public Localizer {
   // at `track`); drops those failing the ALM check.
   void update_hypotheses(const ScanFitness& fitness, const Pose2& delta, double novelty,
                          int64_t* evaluations, uint64_t track_id = 0, const Pose2& track = Pose2());
-  GlobalSearchResult search(const Scan& scan, const ScanFitness& fitness, int seed_samples);
+  GlobalSearchResult search(const Scan& scan, const ScanFitness& fitness, int seed_samples,
+                            const PoseSampler& sampler = nullptr);
+  // The hinted search of a restart, with the whole-map search's sample density.
+  GlobalSearchResult search_hint(const Scan& scan, const ScanFitness& fitness);
   // A newcomer found on the latest scan (reached by `delta`), scored on the earlier
   // scans in history_: HypothesisSet::past_evidence().
   double past_evidence(const Hypothesis& newcomer, const Pose2& delta, int64_t* evaluations) const;
@@ -97,6 +115,9 @@ class GlobalLocalizer final : public Localizer {
   // Counts the scans on which the dominant hypothesis' pose is pinned down by the
   // scan (pinned_scans_).
   void count_pinned(const ScanFitness& fitness);
+  // The fix the pose hint allows (see the class comment), or nullptr; without
+  // count_searches, every condition but the searches survived.
+  const TrackedHypothesis* hinted_fix_candidate(bool count_searches = true) const;
   void begin_watch(const Pose2& pose, double fitness_m);
   // Hands a verified pose of `scan` to the tracker.
   Status start_tracker(const Pose2& pose, const Scan& scan);
@@ -124,6 +145,7 @@ class GlobalLocalizer final : public Localizer {
   uint64_t pinned_id_ = 0;
   int pinned_scans_ = 0;
   std::optional<Pose2> pending_start_;  // start_tracking() with the MCL tracker
+  std::optional<PoseHint> hint_;        // until the next fix or reset()
   // The latest scans, newest last (at most hypotheses_.history_scans()).
   struct PastScan {
     std::vector<Eigen::Vector2f> points;  // robot frame, config.beams

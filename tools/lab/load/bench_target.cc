@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <thread>
 
+#include "remote/client_map.h"
 #include "server/psoloc_server.h"
 #include "wire/map_convert.h"
 
@@ -58,7 +59,7 @@ BenchTarget::~BenchTarget() {
 }
 
 Status BenchTarget::upload_map(const Map& map) {
-  client::StatusOr<v1::PutMapResponse> put = client_->put_map(to_proto(map, map_name_));
+  client::StatusOr<client::PutMapResult> put = client_->put_map(to_client(map, map_name_));
   if (!put.ok()) {
     return make_error("put map '" + map_name_ + "' on " + address_ + ": " +
                       put.status().to_string());
