@@ -30,9 +30,10 @@
 //  - A pose hint (set_pose_hint, AMCL's /initialpose) restarts acquisition with a
 //    second search at every restart, seeded in the hint's region (pose_hint.h), next
 //    to the whole-map one. The hint replaces the motion that disambiguates, never
-//    the evidence: a hypothesis inside the hint's 99 % region is fixed without
-//    independent observations (a robot at rest) once it is the best of the whole
-//    set, leads every other one inside the region by dominance_nats, has
+//    the evidence: a hypothesis inside the hint's 99 % region is fixed without the
+//    count of independent observations once it is the best of the whole set, leads
+//    every other one inside the region by dominance_nats (evidence a robot at rest,
+//    one view, does not gather: it is not verified, hint or not), has
 //    evidence_min_scans scans, is pinned down by the scans as the ordinary fix must
 //    be, has min_searches whole-map searches behind it and fits
 //    (max_fix_fitness_m). A twin outside the region does

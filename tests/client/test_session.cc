@@ -330,8 +330,9 @@ Scan simulated_scan(const Pose2& pose, double timestamp_s) {
 }
 
 // Set pose over the wire, with the server's real default localizer: a robot at rest
-// is never verified without a hint (it has not moved); with a right hint the scans
-// confirm it, and only then does pose_at() have a pose. Relocalize forgets it.
+// is never verified (one view, however many scans); after a right hint and a turn in
+// place the scans confirm it, and only then does pose_at() have a pose. Relocalize
+// forgets it.
 TEST(SessionPoseHint, ARightHintIsConfirmedByTheScansAndRelocalizeForgetsIt) {
   psoloc::testing::ServerHarness harness;
   ASSERT_TRUE(harness.ok()) << harness.error();
@@ -340,14 +341,17 @@ TEST(SessionPoseHint, ARightHintIsConfirmedByTheScansAndRelocalizeForgetsIt) {
   StatusOr<std::unique_ptr<Session>> session = client->start_session(
       "building", SessionConfig().seed(1), psoloc::testing::fast_backoff_options());
   ASSERT_TRUE(session.ok()) << session.status().to_string();
-  const Pose2 truth{14.0, 4.0, 1.0};
+  Pose2 truth{14.0, 4.0, 1.0};
   double t = 0.0;
-  // Runs n scans at rest; returns how many were LOCALIZED and checks each is right.
-  const auto stand = [&](int n) {
+  // Runs n scans turning in place by turn_rad each (0: at rest); returns how many
+  // were LOCALIZED and checks each is right.
+  const auto turn = [&](int n, double turn_rad) {
     int localized = 0;
     for (int i = 0; i < n; ++i) {
       t += 0.16;
-      EXPECT_TRUE((*session)->send(simulated_scan(truth, t), OdometryDelta{}).ok());
+      truth.theta += turn_rad;
+      EXPECT_TRUE(
+          (*session)->send(simulated_scan(truth, t), OdometryDelta{0.0, 0.0, turn_rad}).ok());
       StatusOr<PoseEstimate> e = (*session)->next_pose(seconds(60));
       EXPECT_TRUE(e.ok()) << e.status().to_string();
       if (!e.ok() || e->status != LocalizationStatus::kLocalized) continue;
@@ -356,12 +360,13 @@ TEST(SessionPoseHint, ARightHintIsConfirmedByTheScansAndRelocalizeForgetsIt) {
     }
     return localized;
   };
+  const auto stand = [&](int n) { return turn(n, 0.0); };
   EXPECT_EQ(stand(10), 0);
   EXPECT_FALSE((*session)->pose_at().has_value());
 
   const PoseCovariance rviz{0.25, 0, 0, 0, 0.25, 0, 0, 0, 0.0685};
   ASSERT_TRUE((*session)->set_pose_hint({14.2, 4.2, 1.1}, rviz).ok());
-  EXPECT_GT(stand(20), 0) << "the hint was never confirmed";
+  EXPECT_GT(turn(20, 0.05), 0) << "the hint was never confirmed";
   std::optional<PoseNow> now = (*session)->pose_at();
   ASSERT_TRUE(now.has_value());
   EXPECT_LT(std::hypot(now->pose.x - truth.x, now->pose.y - truth.y), 0.05);

@@ -260,24 +260,35 @@ PoseCovariance hint_covariance(double sigma_m, double sigma_rad) {
   return c;
 }
 
-// Feeds `scans` scans of a robot standing still at `truth`.
-std::vector<LocalizationResult> stand_still(Localizer& localizer, const WallMap& map,
-                                            const Pose2& truth, int scans) {
+// Feeds `scans` scans of a robot at `start` turning in place by `turn_rad` per scan
+// (0: standing still); the truth of scan i is start turned by i * turn_rad.
+std::vector<LocalizationResult> turn_in_place(Localizer& localizer, const WallMap& map,
+                                              const Pose2& start, int scans, double turn_rad) {
   const RayWorld world = RayWorld::from_walls(map);
   const LidarLayout layout = flaser180_lidar_layout();
   std::vector<LocalizationResult> out;
   for (int i = 0; i < scans; ++i) {
-    out.push_back(localizer.process(simulate_scan(world, truth, layout, 0.2 * i), Pose2()));
+    const Pose2 truth(start.x, start.y, start.theta + turn_rad * i);
+    const Pose2 delta(0.0, 0.0, i == 0 ? 0.0 : turn_rad);
+    out.push_back(localizer.process(simulate_scan(world, truth, layout, 0.2 * i), delta));
   }
   return out;
 }
 
-TEST(GlobalLocalizer, ARightPoseHintGivesAFixWithoutMotion) {
-  // A robot at rest: without motion no fix is ever allowed (min_travel_m); with an
-  // operator's hint near it, the scans confirm the place within a few restarts.
+std::vector<LocalizationResult> stand_still(Localizer& localizer, const WallMap& map,
+                                            const Pose2& truth, int scans) {
+  return turn_in_place(localizer, map, truth, scans, 0.0);
+}
+
+TEST(GlobalLocalizer, ARightPoseHintIsConfirmedByTheScansOnceTheRobotTurns) {
+  // A robot at rest makes one independent observation however many scans it sends
+  // (observation_novelty.h), so it is never verified, hint or not: one view cannot
+  // give 1000:1 over a place 0.9 m away inside the hint's region. With an operator's
+  // hint near it and a turn in place (new views), the scans confirm the place.
   const WallMap map = multi_room_building();
   const Pose2 truth(14.0, 4.0, 1.0);
   const int scans = 20;
+  const double turn_rad = 0.05;
   for (uint64_t seed : {1u, 2u}) {
     Result<std::unique_ptr<Localizer>> without = make_localizer(Map(map), building_config(seed));
     ASSERT_TRUE(without.ok()) << without.error();
@@ -291,11 +302,13 @@ TEST(GlobalLocalizer, ARightPoseHintGivesAFixWithoutMotion) {
     const Status hinted = (*made)->set_pose_hint(Pose2(14.2, 4.2, 1.1), hint_covariance(0.5, 0.26));
     ASSERT_TRUE(hinted.ok()) << hinted.error();
     int first_fix = -1;
-    const std::vector<LocalizationResult> results = stand_still(**made, map, truth, scans);
+    const std::vector<LocalizationResult> results =
+        turn_in_place(**made, map, truth, scans, turn_rad);
     for (int i = 0; i < scans; ++i) {
       if (results[static_cast<size_t>(i)].status != LocalizationStatus::kLocalized) continue;
       if (first_fix < 0) first_fix = i;
-      EXPECT_THAT(results[static_cast<size_t>(i)].pose, PoseNear(truth, 0.05, 0.02))
+      const Pose2 now(truth.x, truth.y, truth.theta + turn_rad * i);
+      EXPECT_THAT(results[static_cast<size_t>(i)].pose, PoseNear(now, 0.05, 0.02))
           << "seed " << seed << " scan " << i;
     }
     EXPECT_GE(first_fix, 0) << "seed " << seed << ": the hint was never confirmed";
