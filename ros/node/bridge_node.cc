@@ -129,9 +129,12 @@ void BridgeNode::on_scan(size_t laser_index, const sensor_msgs::LaserScan::Const
   if (time_jumped_back()) open_session();
   client::Pose2 mount;
   try {
-    // Mounts are static in practice: the latest TF.
+    // Mounts are static in practice: the latest TF. The first scans can arrive before
+    // the TF listener (its own thread) has the static transforms, as when a bag starts:
+    // they wait up to odom_wait for it instead of being skipped.
     const geometry_msgs::TransformStamped base_from_laser =
-        tf_buffer_->lookupTransform(params_.base_frame_id, message->header.frame_id, ros::Time(0));
+        tf_buffer_->lookupTransform(params_.base_frame_id, message->header.frame_id, ros::Time(0),
+                                    ros::Duration(params_.odom_wait_s));
     mount = to_pose2(base_from_laser.transform);
   } catch (const tf2::TransformException& error) {
     std::lock_guard<std::mutex> lock(mutex_);

@@ -1,8 +1,8 @@
-#include "wire/field_check.h"
-#include "wire/pose_convert.h"
 #include "server/handlers/handlers.h"
 #include "server/handlers/unary.h"
 #include "server/session/session_id.h"
+#include "wire/field_check.h"
+#include "wire/pose_convert.h"
 
 namespace psoloc {
 

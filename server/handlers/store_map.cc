@@ -2,10 +2,10 @@
 
 #include <spdlog/spdlog.h>
 
-#include "wire/map_convert.h"
 #include "server/handlers/limits.h"
 #include "server/handlers/unary.h"
 #include "server/storage/map_name.h"
+#include "wire/map_convert.h"
 
 namespace psoloc {
 

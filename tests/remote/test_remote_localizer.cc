@@ -10,7 +10,6 @@
 #include "core/localize/make_localizer.h"
 #include "core/sim/simulation.h"
 #include "remote/client_map.h"
-#include "wire/config_convert.h"
 #include "server/psoloc_server.h"
 #include "tests/support/pose_matchers.h"
 #include "tools/psoloc/run/log_run.h"
