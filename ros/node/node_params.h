@@ -28,8 +28,8 @@ struct NodeParams {
   OdometrySource odometry_source = OdometrySource::kTf;  // ~odometry_source: "tf" | "topic"
   std::string odom_topic = "odom";                       // with odometry_source "topic"
   double scan_sync_tolerance_s = 0.02;                   // lasers of one scan: stamps this close
-  double odom_wait_s = 0.5;                              // a scan waits this long for its odometry and mount TF
-  bridge::FallbackCovariance fallback_covariance;        // ~fallback_covariance_xy / _yaw
+  double odom_wait_s = 0.5;  // a scan waits this long for its odometry and mount TF
+  bridge::FallbackCovariance fallback_covariance;  // ~fallback_covariance_xy / _yaw
 };
 
 // Reads ~params over the defaults above. Returns an error message naming the

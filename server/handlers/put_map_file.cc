@@ -3,11 +3,11 @@
 #include <vector>
 
 #include "core/io/map_file.h"
-#include "wire/map_convert.h"
 #include "server/handlers/handlers.h"
 #include "server/handlers/store_map.h"
 #include "server/handlers/unary.h"
 #include "server/storage/map_name.h"
+#include "wire/map_convert.h"
 
 namespace psoloc {
 
