@@ -417,9 +417,8 @@ void GlobalLocalizer::count_pinned(const ScanFitness& fitness) {
   // a corridor with a 5 m sigma). Three sigma must fit inside one basin.
   const GlobalSearchConfig& global = config_.global;
   // With a hint the best need not dominate the whole set (hinted_fix_candidate()).
-  const TrackedHypothesis* best = hint_ && !hypotheses_.empty()
-                                      ? &hypotheses_.hypotheses().front()
-                                      : hypotheses_.dominant();
+  const TrackedHypothesis* best =
+      hint_ && !hypotheses_.empty() ? &hypotheses_.hypotheses().front() : hypotheses_.dominant();
   bool pinned = false;
   if (best != nullptr) {
     if (const std::optional<PoseCovariance> c = scan_pose_covariance(fitness, best->pose)) {
