@@ -6,18 +6,11 @@
 #include <sstream>
 #include <string>
 
+#include "core/io/csv_line.h"
+
 namespace psoloc {
 
 namespace {
-
-std::vector<std::string> split_csv_line(const std::string& line) {
-  std::vector<std::string> fields;
-  std::string field;
-  std::istringstream in(line);
-  while (std::getline(in, field, ',')) fields.push_back(field);
-  if (!line.empty() && line.back() == ',') fields.emplace_back();
-  return fields;
-}
 
 // The covariance's upper triangle in the header's order.
 constexpr std::array<std::array<int, 2>, 6> kCovarianceCells = {

@@ -7,20 +7,9 @@
 #include <string>
 #include <vector>
 
+#include "core/io/csv_line.h"
+
 namespace psoloc {
-
-namespace {
-
-std::vector<std::string> split_csv_line(const std::string& line) {
-  std::vector<std::string> fields;
-  std::string field;
-  std::istringstream in(line);
-  while (std::getline(in, field, ',')) fields.push_back(field);
-  if (!line.empty() && line.back() == ',') fields.emplace_back();
-  return fields;
-}
-
-}  // namespace
 
 Result<std::optional<Pose2>> find_tum_pose(const std::filesystem::path& path, double timestamp_s,
                                            double tolerance_s) {

@@ -1,0 +1,15 @@
+#pragma once
+
+// One line of the CSV files psoloc writes (reports, hypotheses): fields split on
+// commas, a trailing comma giving an empty last field. No quoting: the only quoted
+// column (the report's `rejection`) is the last one, and readers look columns up by
+// header name before it.
+
+#include <string>
+#include <vector>
+
+namespace psoloc {
+
+std::vector<std::string> split_csv_line(const std::string& line);
+
+}  // namespace psoloc

@@ -1,0 +1,19 @@
+#include "core/io/csv_line.h"
+
+#include <gtest/gtest.h>
+
+namespace psoloc {
+namespace {
+
+using Fields = std::vector<std::string>;
+
+TEST(CsvLine, SplitsOnCommasAndKeepsEmptyFields) {
+  EXPECT_EQ(split_csv_line("scan,x,y"), (Fields{"scan", "x", "y"}));
+  EXPECT_EQ(split_csv_line("1,,3"), (Fields{"1", "", "3"}));
+  // A trailing comma is an empty last field (an empty sigma or rejection column).
+  EXPECT_EQ(split_csv_line("1,2,"), (Fields{"1", "2", ""}));
+  EXPECT_EQ(split_csv_line(""), Fields{});
+}
+
+}  // namespace
+}  // namespace psoloc
