@@ -365,11 +365,14 @@ void Session::Impl::wait_for_server(std::chrono::milliseconds delay) {
   // attempt to a server that is back completes when gRPC's backup poller next runs,
   // every 5 s (measured: the SDK found a restarted server 4.4 s after it listened).
   // WaitForStateChange polls meanwhile, so the channel is READY as soon as the server
-  // answers, and the retry goes at once instead of after the whole delay.
+  // answers, and the retry goes at once instead of after the whole delay. Only a
+  // channel that was not READY cuts the wait short: when the server is up and the
+  // stream failed for another reason, the backoff is what protects the server.
   const auto until = std::chrono::system_clock::now() + delay;
   grpc::Channel& channel = *connection_->channel;
   grpc_connectivity_state state = channel.GetState(/*try_to_connect=*/true);
-  while (state != GRPC_CHANNEL_READY) {
+  bool ready_throughout = state == GRPC_CHANNEL_READY;
+  while (ready_throughout || state != GRPC_CHANNEL_READY) {
     {
       std::lock_guard lock(mu_);
       if (closing_) return;
@@ -379,6 +382,7 @@ void Session::Impl::wait_for_server(std::chrono::milliseconds delay) {
     // close() cannot interrupt WaitForStateChange: it looks at closing_ this often.
     channel.WaitForStateChange(state, std::min(until, now + kCloseCheckInterval));
     state = channel.GetState(/*try_to_connect=*/true);
+    if (state != GRPC_CHANNEL_READY) ready_throughout = false;
   }
 }
 
