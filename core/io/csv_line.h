@@ -12,4 +12,7 @@ namespace psoloc {
 
 std::vector<std::string> split_csv_line(const std::string& line);
 
+// The index of the header's column `name`, or -1 when the header has none.
+int csv_column(const std::vector<std::string>& header, const std::string& name);
+
 }  // namespace psoloc

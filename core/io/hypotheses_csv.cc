@@ -52,10 +52,7 @@ Result<std::vector<HypothesisRow>> read_hypotheses_csv(const std::filesystem::pa
   std::string line;
   if (!std::getline(in, line)) return make_error(path.string() + ": empty");
   const std::vector<std::string> header = split_csv_line(line);
-  const auto column = [&](const std::string& name) -> int {
-    const auto it = std::find(header.begin(), header.end(), name);
-    return it == header.end() ? -1 : static_cast<int>(it - header.begin());
-  };
+  const auto column = [&](const std::string& name) { return csv_column(header, name); };
   const int c_scan = column("scan");
   const int c_rank = column("rank");
   const int c_x = column("x");

@@ -15,5 +15,12 @@ TEST(CsvLine, SplitsOnCommasAndKeepsEmptyFields) {
   EXPECT_EQ(split_csv_line(""), Fields{});
 }
 
+TEST(CsvLine, FindsAColumnByItsHeaderName) {
+  const Fields header = split_csv_line("scan,status,x");
+  EXPECT_EQ(csv_column(header, "scan"), 0);
+  EXPECT_EQ(csv_column(header, "x"), 2);
+  EXPECT_EQ(csv_column(header, "theta"), -1);
+}
+
 }  // namespace
 }  // namespace psoloc

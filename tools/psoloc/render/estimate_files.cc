@@ -44,12 +44,7 @@ Result<std::optional<Pose2>> find_report_pose(const std::filesystem::path& path,
   std::string line;
   if (!std::getline(in, line)) return make_error(path.string() + ": empty");
   const std::vector<std::string> header = split_csv_line(line);
-  const auto column = [&](const std::string& name) -> int {
-    for (size_t i = 0; i < header.size(); ++i) {
-      if (header[i] == name) return static_cast<int>(i);
-    }
-    return -1;
-  };
+  const auto column = [&](const std::string& name) { return csv_column(header, name); };
   const int c_scan = column("scan");
   const int c_has = column("has_pose");
   const int c_x = column("x");
@@ -83,12 +78,7 @@ Result<std::vector<ReportRow>> read_report_rows(const std::filesystem::path& pat
   std::string line;
   if (!std::getline(in, line)) return make_error(path.string() + ": empty");
   const std::vector<std::string> header = split_csv_line(line);
-  const auto column = [&](const std::string& name) -> int {
-    for (size_t i = 0; i < header.size(); ++i) {
-      if (header[i] == name) return static_cast<int>(i);
-    }
-    return -1;
-  };
+  const auto column = [&](const std::string& name) { return csv_column(header, name); };
   const int c_scan = column("scan");
   const int c_status = column("status");
   const int c_has = column("has_pose");
