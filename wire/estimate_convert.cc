@@ -5,18 +5,6 @@
 #include "wire/pose_convert.h"
 
 namespace psoloc {
-namespace {
-
-// Row-major, as PoseEstimate.covariance documents.
-void to_proto(const PoseCovariance& c, google::protobuf::RepeatedField<double>* out) {
-  out->Clear();
-  out->Reserve(9);
-  for (int row = 0; row < 3; ++row) {
-    for (int col = 0; col < 3; ++col) out->AddAlreadyReserved(c(row, col));
-  }
-}
-
-}  // namespace
 
 v1::LocalizationStatus to_proto(LocalizationStatus status) {
   switch (status) {

@@ -39,4 +39,27 @@ Result<Pose2> from_proto(const v1::OdometryDelta& delta, const std::string& path
   return Pose2(delta.dx(), delta.dy(), normalize_angle(delta.dtheta()));
 }
 
+void to_proto(const PoseCovariance& covariance, google::protobuf::RepeatedField<double>* out) {
+  out->Clear();
+  out->Reserve(9);
+  for (int row = 0; row < 3; ++row) {
+    for (int col = 0; col < 3; ++col) out->AddAlreadyReserved(covariance(row, col));
+  }
+}
+
+Result<PoseCovariance> from_proto(const google::protobuf::RepeatedField<double>& covariance,
+                                  const std::string& path) {
+  if (covariance.size() != 9) {
+    return make_error(path + " has " + std::to_string(covariance.size()) +
+                      " values, must be 9 (3x3 row-major)");
+  }
+  PoseCovariance out;
+  for (int i = 0; i < 9; ++i) {
+    PSOLOC_RETURN_IF_ERROR(
+        check_finite(covariance.Get(i), convert::indexed(path, static_cast<size_t>(i))));
+    out(i / 3, i % 3) = covariance.Get(i);
+  }
+  return out;
+}
+
 }  // namespace psoloc

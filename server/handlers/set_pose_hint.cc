@@ -1,7 +1,6 @@
 #include "server/handlers/handlers.h"
 #include "server/handlers/unary.h"
 #include "server/session/session_id.h"
-#include "wire/field_check.h"
 #include "wire/pose_convert.h"
 
 namespace psoloc {
@@ -15,19 +14,9 @@ grpc::ServerUnaryReactor* handle_set_pose_hint(ServiceContext& ctx,
   }
   Result<Pose2> pose = from_proto(request->pose(), "pose");
   if (!pose.ok()) return finish_now(call, invalid_argument(pose.error()));
-  if (request->covariance_size() != 9) {
-    return finish_now(
-        call, invalid_argument("covariance has " + std::to_string(request->covariance_size()) +
-                               " values, must be 9 (3x3 row-major)"));
-  }
-  PoseCovariance covariance;
-  for (int i = 0; i < 9; ++i) {
-    const std::string path = convert::indexed("covariance", static_cast<size_t>(i));
-    if (Status s = convert::check_finite(request->covariance(i), path); !s.ok()) {
-      return finish_now(call, invalid_argument(s.error()));
-    }
-    covariance(i / 3, i % 3) = request->covariance(i);
-  }
+  Result<PoseCovariance> parsed = from_proto(request->covariance(), "covariance");
+  if (!parsed.ok()) return finish_now(call, invalid_argument(parsed.error()));
+  const PoseCovariance covariance = *parsed;
   std::shared_ptr<Session> session = ctx.sessions.get(request->session_id());
   if (session == nullptr) {
     return finish_now(call, {grpc::StatusCode::NOT_FOUND, "no session " + request->session_id()});
