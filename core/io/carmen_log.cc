@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "core/io/compressed_input.h"
+#include "rules/scan_rules.h"
 
 namespace psoloc {
 namespace {
@@ -117,11 +118,17 @@ class LineParser {
       const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
       if (ec != std::errc() || end != text.data() + text.size()) {
         fail_field(numbered("r_", i + 1), quoted(tokens_[first + i]) + " is not a number");
-      } else if (value > kMaxLaserRangeM) {
+      } else if (std::isfinite(value) && value > kMaxLaserRangeM) {
         // FLASER's range_max is the log's largest reading: one corrupt reading
         // would make every scan of the log invalid (fuzz_carmen_log found it).
         fail_field(numbered("r_", i + 1),
                    quoted(tokens_[first + i]) + " m is beyond " + kMaxRangeText + " m");
+      } else if (!scan_rules::is_legal_reading(static_cast<float>(value))) {
+        // A negative reading is no CARMEN convention (no public log has one) and
+        // validate() refuses it: the line is malformed (fuzz_carmen_log found it).
+        fail_field(
+            numbered("r_", i + 1),
+            quoted(tokens_[first + i]) + " is negative, must be >= 0 (nan or inf mean no return)");
       }
       out[i] = static_cast<float>(value);
     }

@@ -63,6 +63,31 @@ TEST(CarmenLogRegressions, RobotLaserMountedBeyondTheLimitIsAnError) {
   EXPECT_THAT(log.error(), HasSubstr("scan.lasers[0].mount"));
 }
 
+// fuzz_carmen_log (CI of 2026-12-23, seed 1, 45 s): a FLASER reading of -1.01 m
+// parsed, and its scan then failed validate() (negative readings are refused
+// everywhere; NaN and inf mean no return). The input as found, without the fuzzer's
+// option byte (0x0e: the default options).
+constexpr char kNegativeFlaserReading[] =
+    "\x80\x00\r\n\x00"
+    "0.\n"
+    "FLASER 06 1.00 \r-1.01 1.02 3.03 1.04 1.05 1.06 1.07 1. 8090. 1103 1. .06 \n";
+
+TEST(CarmenLogRegressions, NegativeFlaserReadingIsAnErrorNamingIt) {
+  const std::string_view text(kNegativeFlaserReading, sizeof(kNegativeFlaserReading) - 1);
+  const Result<CarmenLog> log = parse_carmen_log(text, "fuzz.log");
+  ASSERT_FALSE(log.ok());
+  EXPECT_THAT(log.error(), HasSubstr("fuzz.log:3: FLASER field r_2"));
+  EXPECT_THAT(log.error(), HasSubstr("'-1.01' is negative"));
+}
+
+TEST(CarmenLogRegressions, NoReturnReadingsStillParseAndValidate) {
+  const std::string text = "FLASER 3 nan inf 3.0 0 0 0 0 0 0 1.0 host 1.0\n";
+  const Result<CarmenLog> log = parse_carmen_log(text, "edge.log");
+  ASSERT_TRUE(log.ok()) << log.error();
+  ASSERT_EQ(log->scans.size(), 1U);
+  EXPECT_TRUE(validate(log->scans[0].scan).ok()) << validate(log->scans[0].scan).error();
+}
+
 TEST(CarmenLogRegressions, ReadingsAtTheLimitStillParseAndValidate) {
   const std::string text =
       "FLASER 3 1.0 2.0 100000 0 0 0 0 0 0 1.0 host 1.0\n"
