@@ -29,6 +29,8 @@ foreach(proto IN LISTS proto_files)
 endforeach()
 
 add_library(psoloc_proto ${gen_sources})
+# Each generated file defines the same file-local tables (schemas, default instances).
+set_source_files_properties(${gen_sources} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 add_library(psoloc::proto ALIAS psoloc_proto)
 target_include_directories(psoloc_proto PUBLIC $<BUILD_INTERFACE:${gen_dir}>)
 target_link_libraries(psoloc_proto PUBLIC protobuf::libprotobuf gRPC::grpc++)

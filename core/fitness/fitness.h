@@ -16,6 +16,10 @@
 
 namespace psoloc {
 
+// Fewer wall points than this cannot pin down three degrees of freedom: no
+// localizer judges a pose on fewer.
+inline constexpr size_t kMinWallPoints = 3;
+
 struct FitnessConfig {
   // 0 = the paper's plain mean (Eq. 3). > 0: each distance is min(d, truncate_m).
   double truncate_m = 0.0;

@@ -13,9 +13,6 @@ namespace psoloc {
 
 namespace {
 
-// Fewer wall points than this cannot pin down three degrees of freedom.
-constexpr size_t kMinWallPoints = 3;
-
 double elapsed_ms(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
       .count();

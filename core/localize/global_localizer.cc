@@ -19,9 +19,6 @@
 namespace psoloc {
 namespace {
 
-// Fewer wall points than this cannot pin down three degrees of freedom.
-constexpr size_t kMinWallPoints = 3;
-
 LocalizerConfig tracker_config(const LocalizerConfig& config) {
   LocalizerConfig tracker = config;
   tracker.global.enabled = false;

@@ -11,7 +11,7 @@
 namespace psoloc {
 namespace {
 
-Status require(bool ok, const char* field, double value, const char* rule) {
+Status require_mapping(bool ok, const char* field, double value, const char* rule) {
   return require_rule(ok, std::string("mapping.") + field, value, rule);
 }
 
@@ -55,25 +55,26 @@ Beam make_beam(const Laser& laser, size_t i, const Pose2& laser_pose,
 Status validate(const OccupancyMappingConfig& c) {
   const auto finite = [](double v) { return std::isfinite(v); };
   for (const Status& s : {
-           require(finite(c.resolution_m) && c.resolution_m > 0.0, "resolution_m", c.resolution_m,
-                   "> 0"),
-           require(finite(c.log_odds_hit) && c.log_odds_hit > 0.0, "log_odds_hit", c.log_odds_hit,
-                   "> 0"),
-           require(finite(c.log_odds_miss) && c.log_odds_miss < 0.0, "log_odds_miss",
-                   c.log_odds_miss, "< 0"),
-           require(finite(c.log_odds_min) && c.log_odds_min < 0.0, "log_odds_min", c.log_odds_min,
-                   "< 0"),
-           require(finite(c.log_odds_max) && c.log_odds_max > 0.0, "log_odds_max", c.log_odds_max,
-                   "> 0"),
-           require(finite(c.max_range_m) && c.max_range_m >= 0.0, "max_range_m", c.max_range_m,
-                   ">= 0"),
-           require(finite(c.no_return_free_m) && c.no_return_free_m >= 0.0, "no_return_free_m",
-                   c.no_return_free_m, ">= 0"),
-           require(finite(c.margin_m) && c.margin_m >= 0.0, "margin_m", c.margin_m, ">= 0"),
-           require(c.free_probability > 0.0 && c.free_probability < c.occupied_probability &&
-                       c.occupied_probability < 1.0,
-                   "free_probability", c.free_probability, "in (0, occupied_probability)"),
-           require(c.max_cells >= 1, "max_cells", c.max_cells, ">= 1"),
+           require_mapping(finite(c.resolution_m) && c.resolution_m > 0.0, "resolution_m",
+                           c.resolution_m, "> 0"),
+           require_mapping(finite(c.log_odds_hit) && c.log_odds_hit > 0.0, "log_odds_hit",
+                           c.log_odds_hit, "> 0"),
+           require_mapping(finite(c.log_odds_miss) && c.log_odds_miss < 0.0, "log_odds_miss",
+                           c.log_odds_miss, "< 0"),
+           require_mapping(finite(c.log_odds_min) && c.log_odds_min < 0.0, "log_odds_min",
+                           c.log_odds_min, "< 0"),
+           require_mapping(finite(c.log_odds_max) && c.log_odds_max > 0.0, "log_odds_max",
+                           c.log_odds_max, "> 0"),
+           require_mapping(finite(c.max_range_m) && c.max_range_m >= 0.0, "max_range_m",
+                           c.max_range_m, ">= 0"),
+           require_mapping(finite(c.no_return_free_m) && c.no_return_free_m >= 0.0,
+                           "no_return_free_m", c.no_return_free_m, ">= 0"),
+           require_mapping(finite(c.margin_m) && c.margin_m >= 0.0, "margin_m", c.margin_m, ">= 0"),
+           require_mapping(c.free_probability > 0.0 &&
+                               c.free_probability < c.occupied_probability &&
+                               c.occupied_probability < 1.0,
+                           "free_probability", c.free_probability, "in (0, occupied_probability)"),
+           require_mapping(c.max_cells >= 1, "max_cells", c.max_cells, ">= 1"),
        }) {
     if (!s.ok()) return s;
   }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/common/sample_stats.h"
 #include "server/http/server_metrics.h"
 
 namespace psoloc {
@@ -13,11 +14,9 @@ namespace {
 constexpr double kTrailStepM = 0.02;
 constexpr double kTrailStepRad = 2.0 * M_PI / 180.0;
 
+// The live view shows 0 before the first sample.
 double percentile(std::vector<double> values, double q) {
-  if (values.empty()) return 0.0;
-  const auto k = static_cast<size_t>(std::lround(q * static_cast<double>(values.size() - 1)));
-  std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(k), values.end());
-  return values[k];
+  return values.empty() ? 0.0 : nearest_rank_quantile(std::move(values), q);
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include "core/sim/bundled_workspace.h"
 #include "remote/client_config.h"
 #include "tools/lab/load/robot_log.h"
+#include "tools/lab/load/steady_ns.h"
 
 namespace psoloc {
 namespace {
@@ -18,10 +19,6 @@ using Clock = std::chrono::steady_clock;
 bool same_pose(const Pose2& a, const client::Pose2& b) {
   return std::abs(a.x - b.x) <= 1e-9 && std::abs(a.y - b.y) <= 1e-9 &&
          std::abs(a.theta - b.theta) <= 1e-9;
-}
-
-int64_t to_ns(Clock::time_point t) {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(t.time_since_epoch()).count();
 }
 
 std::string status_name(client::LocalizationStatus status) {

@@ -5,15 +5,13 @@
 #include <cstdio>
 #include <numeric>
 
+#include "core/common/sample_stats.h"
+
 namespace psoloc {
 
 double percentile_sorted(const std::vector<double>& sorted_ms, double q) {
   if (sorted_ms.empty()) return 0.0;
-  const double clamped = std::clamp(q, 0.0, 100.0);
-  // Rank ceil(q/100 * n), 1-based; rank 0 (q = 0) is the minimum.
-  const double n = static_cast<double>(sorted_ms.size());
-  const auto rank = static_cast<size_t>(std::ceil(clamped / 100.0 * n));
-  return sorted_ms[rank == 0 ? 0 : std::min(rank, sorted_ms.size()) - 1];
+  return nearest_rank_quantile_sorted(sorted_ms, q / 100.0);
 }
 
 LatencySummary summarize_latencies(std::vector<double> samples_ms) {

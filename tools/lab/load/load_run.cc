@@ -12,15 +12,12 @@
 
 #include "tools/lab/load/robot_log.h"
 #include "tools/lab/load/send_schedule.h"
+#include "tools/lab/load/steady_ns.h"
 
 namespace psoloc {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-int64_t to_ns(Clock::time_point t) {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(t.time_since_epoch()).count();
-}
 
 constexpr size_t kMaxErrors = 20;
 constexpr double kLateSendMs = 5.0;

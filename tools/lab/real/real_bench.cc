@@ -10,6 +10,7 @@
 #include <functional>
 #include <thread>
 
+#include "core/common/sample_stats.h"
 #include "core/geometry/angle.h"
 #include "tools/lab/real/real_dataset.h"
 #include "tools/lab/real/real_experiments.h"
@@ -70,20 +71,6 @@ struct LogResults {
 
 std::string percent(double fraction) { return fixed(100.0 * fraction, 1) + " %"; }
 
-double median(std::vector<double> values) {
-  if (values.empty()) return std::nan("");
-  std::sort(values.begin(), values.end());
-  const size_t n = values.size();
-  return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
-}
-
-double quantile(std::vector<double> values, double q) {
-  if (values.empty()) return std::nan("");
-  std::sort(values.begin(), values.end());
-  const auto k = static_cast<size_t>(std::ceil(q * static_cast<double>(values.size()))) - 1;
-  return values[std::min(k, values.size() - 1)];
-}
-
 ReportTable maps_table(const std::vector<LogResults>& logs) {
   ReportTable t{std::string(kAssetDir) + "/maps",
                 {"log", "raw scans used", "grid cells", "resolution [m]", "free area [m^2]",
@@ -105,15 +92,15 @@ ReportTable maps_table(const std::vector<LogResults>& logs) {
         spread_deg.push_back(rad_to_deg(r.data.reference_spread_rad[i]));
       }
     }
-    t.rows.push_back({r.data.name, std::to_string(r.data.log.scans.size()),
-                      std::to_string(g.width) + " x " + std::to_string(g.height),
-                      fixed(g.resolution_m, 3),
-                      fixed(static_cast<double>(free) * g.resolution_m * g.resolution_m, 0),
-                      std::to_string(referenced),
-                      percent(static_cast<double>(trusted) /
-                              static_cast<double>(std::max<size_t>(1, r.data.reference.size()))),
-                      fixed(quantile(spread_m, 0.9), 3), fixed(quantile(spread_deg, 0.9), 2),
-                      fixed(r.data.map_build_s, 2)});
+    t.rows.push_back(
+        {r.data.name, std::to_string(r.data.log.scans.size()),
+         std::to_string(g.width) + " x " + std::to_string(g.height), fixed(g.resolution_m, 3),
+         fixed(static_cast<double>(free) * g.resolution_m * g.resolution_m, 0),
+         std::to_string(referenced),
+         percent(static_cast<double>(trusted) /
+                 static_cast<double>(std::max<size_t>(1, r.data.reference.size()))),
+         fixed(nearest_rank_quantile(spread_m, 0.9), 3),
+         fixed(nearest_rank_quantile(spread_deg, 0.9), 2), fixed(r.data.map_build_s, 2)});
   }
   return t;
 }
@@ -201,9 +188,9 @@ std::vector<std::string> global_cells(const GlobalRun& run) {
           std::to_string(none),
           std::to_string(lost),
           fixed(median(scans), 0),
-          fixed(quantile(scans, 0.9), 0),
+          fixed(nearest_rank_quantile(scans, 0.9), 0),
           fixed(median(ms), 0),
-          fixed(quantile(ms, 0.9), 0),
+          fixed(nearest_rank_quantile(ms, 0.9), 0),
           fixed(median(err), 3),
           fixed(run.wall_s, 1)};
 }

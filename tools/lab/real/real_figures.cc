@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "core/common/sample_stats.h"
 #include "core/eval/localization_metrics.h"
 #include "tools/lab/report/report_writer.h"
 #include "tools/psoloc/render/line_plot.h"
@@ -26,17 +27,6 @@ SeriesStyle run_style(RealMethod method) {
       return {kOkabeGreen, "8 3 2 3", MarkerShape::kTriangle};
   }
   return series_style(6);
-}
-
-// The median of the finite values; NaN when there is none.
-double median(std::vector<double> values) {
-  values.erase(
-      std::remove_if(values.begin(), values.end(), [](double v) { return !std::isfinite(v); }),
-      values.end());
-  if (values.empty()) return std::nan("");
-  const auto mid = values.begin() + static_cast<long>(values.size() / 2);
-  std::nth_element(values.begin(), mid, values.end());
-  return *mid;
 }
 
 // A path as pieces, broken where a point is missing (no verified pose).
