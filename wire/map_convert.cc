@@ -27,6 +27,18 @@ Result<Eigen::Vector2d> point_from_proto(const v1::Point2& p, const std::string&
   return Eigen::Vector2d(p.x(), p.y());
 }
 
+Result<OccupancyGrid> grid_fields_from_proto(const v1::OccupancyGrid& in, const std::string& path);
+
+void grid_to_proto(const OccupancyGrid& grid, v1::OccupancyGrid* g) {
+  g->set_width(static_cast<uint32_t>(grid.width));
+  g->set_height(static_cast<uint32_t>(grid.height));
+  g->set_resolution(grid.resolution_m);
+  *g->mutable_origin() = to_proto(grid.origin);
+  g->mutable_cells()->assign(reinterpret_cast<const char*>(grid.cells.data()), grid.cells.size());
+  g->set_occupied_threshold(static_cast<uint32_t>(grid.occupied_threshold));
+  g->set_free_threshold(static_cast<uint32_t>(grid.free_threshold));
+}
+
 Result<Map> walls_from_proto(const v1::WallMap& in, const std::string& path) {
   if (in.polygons().empty() && in.segments().empty()) {
     return make_error(path + " has no polygons and no segments");
@@ -69,6 +81,13 @@ Result<Map> walls_from_proto(const v1::WallMap& in, const std::string& path) {
     if (*a == *b) return make_error(seg_path + " has zero length");
     out.segments.push_back(Segment{*a, *b});
   }
+  if (in.has_free_space()) {
+    Result<OccupancyGrid> free_space =
+        grid_fields_from_proto(in.free_space(), field(path, "free_space"));
+    if (!free_space.ok()) return make_error(free_space.error());
+    out.free_space = std::move(free_space).value();
+    if (Status s = validate(out); !s.ok()) return make_error(path + ": " + s.error());
+  }
   return Map(std::move(out));
 }
 
@@ -80,7 +99,7 @@ Result<int> threshold_from_proto(uint32_t value, int fallback, const std::string
   return static_cast<int>(value);
 }
 
-Result<Map> grid_from_proto(const v1::OccupancyGrid& in, const std::string& path) {
+Result<OccupancyGrid> grid_fields_from_proto(const v1::OccupancyGrid& in, const std::string& path) {
   if (in.width() == 0 || in.width() > INT_MAX) {
     return make_error(field(path, "width") + " is " + std::to_string(in.width()) +
                       ", must be in 1.." + std::to_string(INT_MAX));
@@ -124,7 +143,13 @@ Result<Map> grid_from_proto(const v1::OccupancyGrid& in, const std::string& path
   grid.free_threshold = *free_t;
   grid.cells.resize(bytes.size());
   for (size_t i = 0; i < bytes.size(); ++i) grid.cells[i] = static_cast<int8_t>(bytes[i]);
-  return Map(std::move(grid));
+  return grid;
+}
+
+Result<Map> grid_from_proto(const v1::OccupancyGrid& in, const std::string& path) {
+  Result<OccupancyGrid> grid = grid_fields_from_proto(in, path);
+  if (!grid.ok()) return make_error(grid.error());
+  return Map(std::move(grid).value());
 }
 
 }  // namespace
@@ -143,16 +168,9 @@ v1::Map to_proto(const Map& map, const std::string& name) {
       *s->mutable_a() = point_to_proto(segment.a);
       *s->mutable_b() = point_to_proto(segment.b);
     }
+    if (walls->free_space) grid_to_proto(*walls->free_space, w->mutable_free_space());
   } else {
-    const auto& grid = std::get<OccupancyGrid>(map);
-    v1::OccupancyGrid* g = out.mutable_grid();
-    g->set_width(static_cast<uint32_t>(grid.width));
-    g->set_height(static_cast<uint32_t>(grid.height));
-    g->set_resolution(grid.resolution_m);
-    *g->mutable_origin() = to_proto(grid.origin);
-    g->mutable_cells()->assign(reinterpret_cast<const char*>(grid.cells.data()), grid.cells.size());
-    g->set_occupied_threshold(static_cast<uint32_t>(grid.occupied_threshold));
-    g->set_free_threshold(static_cast<uint32_t>(grid.free_threshold));
+    grid_to_proto(std::get<OccupancyGrid>(map), out.mutable_grid());
   }
   return out;
 }
@@ -178,6 +196,10 @@ MapSize map_size(const v1::Map& map) {
       size.segments += static_cast<uint64_t>(polygon.corners_size());
     }
     size.segments += static_cast<uint64_t>(map.walls().segments_size());
+    if (map.walls().has_free_space()) {
+      size.cells =
+          uint64_t{map.walls().free_space().width()} * uint64_t{map.walls().free_space().height()};
+    }
   }
   return size;
 }

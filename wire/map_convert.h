@@ -20,7 +20,7 @@ Result<Map> from_proto(const v1::Map& map);
 
 // The sizes limit checks look at before converting (cheap: no allocation).
 struct MapSize {
-  uint64_t cells = 0;     // width * height of a grid
+  uint64_t cells = 0;     // width * height of a grid, or of a wall map's free_space
   uint64_t segments = 0;  // walls of a wall map (polygon edges + free segments)
 };
 MapSize map_size(const v1::Map& map);

@@ -205,6 +205,7 @@ class GridSearchSpace final : public SearchSpace {
 
 std::unique_ptr<SearchSpace> make_search_space(const Map& map) {
   if (const auto* walls = std::get_if<WallMap>(&map)) {
+    if (walls->free_space) return std::make_unique<GridSearchSpace>(*walls->free_space);
     return std::make_unique<WallMapSearchSpace>(*walls);
   }
   return std::make_unique<GridSearchSpace>(std::get<OccupancyGrid>(map));

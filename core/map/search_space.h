@@ -1,8 +1,10 @@
 #pragma once
 
-// SearchSpace: where a robot can be. For a wall map, inside its outer closed
-// polygon (the one of largest area) and outside every other polygon (pillars).
-// A wall map with no polygon falls back to the walls' bounding box. For a grid,
+// SearchSpace: where a robot can be. For a wall map with a free_space raster (a map
+// built from data), that raster's free cells, exactly as for a grid. For a wall map
+// without one (drawn by hand), inside its outer closed polygon (the one of largest
+// area) and outside every other polygon (pillars); with no polygon either, the
+// walls' bounding box. For a grid,
 // its free cells (a grid with none: contains() is always false and sample() returns
 // the grid's centre). Particles are seeded only here, never outside the building.
 

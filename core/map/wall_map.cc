@@ -38,6 +38,18 @@ std::pair<Eigen::Vector2d, Eigen::Vector2d> WallMap::bounds() const {
   return {lo, hi};
 }
 
+OccupancyGrid free_space_of(const OccupancyGrid& grid) {
+  OccupancyGrid out = grid;
+  for (int row = 0; row < grid.height; ++row) {
+    for (int col = 0; col < grid.width; ++col) {
+      const size_t i =
+          static_cast<size_t>(row) * static_cast<size_t>(grid.width) + static_cast<size_t>(col);
+      out.cells[i] = grid.is_free(col, row) ? OccupancyGrid::kFree : OccupancyGrid::kUnknown;
+    }
+  }
+  return out;
+}
+
 namespace {
 
 std::string check_point(const Eigen::Vector2d& p, const std::string& field) {
@@ -79,6 +91,17 @@ Status validate(const WallMap& map) {
     if (auto problem = check_point(s.a, name + "[0]"); !problem.empty()) return make_error(problem);
     if (auto problem = check_point(s.b, name + "[1]"); !problem.empty()) return make_error(problem);
     if (s.a == s.b) return make_error(name + ": zero-length wall");
+  }
+  if (map.free_space) {
+    if (Status s = validate(*map.free_space); !s.ok())
+      return make_error("free_space: " + s.error());
+    bool any_free = false;
+    for (int row = 0; row < map.free_space->height && !any_free; ++row) {
+      for (int col = 0; col < map.free_space->width && !any_free; ++col) {
+        any_free = map.free_space->is_free(col, row);
+      }
+    }
+    if (!any_free) return make_error("free_space: no free cell (the robot could be nowhere)");
   }
   return Status::Ok();
 }

@@ -20,7 +20,8 @@ grpc::Status exhausted(const std::string& message) {
 grpc::Status check_map_limits(const v1::Map& map, const ServerLimits& limits) {
   const MapSize size = map_size(map);
   if (size.cells > limits.max_map_cells) {
-    return exhausted(fmt::format("map.grid has {} cells, the server allows {}", size.cells,
+    return exhausted(fmt::format("{} has {} cells, the server allows {}",
+                                 map.has_walls() ? "map.walls.free_space" : "map.grid", size.cells,
                                  limits.max_map_cells));
   }
   if (size.segments > limits.max_map_segments) {

@@ -44,6 +44,10 @@ void run_map_build(const MapBuildOptions& options) {
     lines.merge_angle_rad = deg_to_rad(options.merge_angle_deg);
     Result<WallMap> map = extract_wall_map(scans, lines);
     if (!map.ok()) throw CommandError(map.error());
+    // Free space from the same scans' free rays, exactly the grid's free cells.
+    Result<OccupancyGrid> grid = build_occupancy_grid(scans, options.grid);
+    if (!grid.ok()) throw CommandError(grid.error());
+    map->free_space = free_space_of(*grid);
     if (Status s = save_wall_map_yaml(options.out_path, *map); !s.ok()) {
       throw CommandError(s.error());
     }

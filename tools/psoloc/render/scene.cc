@@ -185,6 +185,13 @@ Result<std::string> render_scene_svg(const Scene& scene) {
   draw_metric_axes(canvas);
 
   if (const auto* walls = std::get_if<WallMap>(&scene.map)) {
+    if (const auto& free = walls->free_space) {
+      // The free space under the walls: free white, the rest grey.
+      Result<std::vector<uint8_t>> png = grid_png(*free, cell_px);
+      if (!png.ok()) return make_error(png.error());
+      canvas.png_image(free->origin, free->width * free->resolution_m,
+                       free->height * free->resolution_m, *png);
+    }
     for (const Segment& s : walls->walls()) canvas.line(s.a, s.b, kOkabeBlack, 2.0);
     for (const Eigen::Vector2d& c : walls->corners()) canvas.diamond(c, 4.0, kCornerColor);
   } else {
