@@ -14,6 +14,7 @@
 #include "core/io/wall_map_yaml.h"
 #include "core/mapping/line_extraction.h"
 #include "core/mapping/occupancy_mapping.h"
+#include "core/mapping/wall_map_from_scans.h"
 #include "tools/psoloc/commands/commands.h"
 #include "tools/psoloc/run/command_error.h"
 #include "tools/psoloc/run/number_option.h"
@@ -42,18 +43,26 @@ void run_map_build(const MapBuildOptions& options) {
   if (options.walls) {
     LineExtractionConfig lines = options.lines;
     lines.merge_angle_rad = deg_to_rad(options.merge_angle_deg);
-    Result<WallMap> map = extract_wall_map(scans, lines);
-    if (!map.ok()) throw CommandError(map.error());
-    // Free space from the same scans' free rays, exactly the grid's free cells.
-    Result<OccupancyGrid> grid = build_occupancy_grid(scans, options.grid);
-    if (!grid.ok()) throw CommandError(grid.error());
-    map->free_space = free_space_of(*grid);
-    if (Status s = save_wall_map_yaml(options.out_path, *map); !s.ok()) {
+    Result<WallMapBuild> build = build_wall_map_from_scans(scans, lines, options.grid);
+    if (!build.ok()) throw CommandError(build.error());
+    const WallMap& map = build->map;
+    if (Status s = save_wall_map_yaml(options.out_path, map); !s.ok()) {
       throw CommandError(s.error());
     }
-    std::printf("wrote %s: %zu polygons, %zu free segments, %zu walls from %zu scans\n",
-                options.out_path.c_str(), map->polygons.size(), map->segments.size(),
-                map->walls().size(), scans.size());
+    size_t free_cells = 0;
+    for (int8_t c : map.free_space->cells) free_cells += c == OccupancyGrid::kFree;
+    std::printf(
+        "wrote %s: %zu polygons, %zu free segments, %zu walls, %zu free cells of %.3f m, "
+        "from %zu scans\n",
+        options.out_path.c_str(), map.polygons.size(), map.segments.size(), map.walls().size(),
+        free_cells, map.free_space->resolution_m, scans.size());
+    // Refusing (non-zero exit) rather than warning: a script that builds a map and
+    // localizes with it must stop here, not report poses against walls that are not
+    // there. The map stays written, for `psoloc render` to show what went wrong.
+    if (!build->fitness.fit) {
+      throw CommandError(options.out_path + " (kept for inspection): " + describe(build->fitness));
+    }
+    std::printf("%s\n", describe(build->fitness).c_str());
     return;
   }
   Result<OccupancyGrid> grid = build_occupancy_grid(scans, options.grid);
