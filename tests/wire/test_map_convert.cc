@@ -28,6 +28,37 @@ TEST(MapConvert, WallMapRoundTrip) {
   EXPECT_EQ(info.walls(), 8U);  // 4 + 3 polygon edges + 1 segment
 }
 
+TEST(MapConvert, WallMapFreeSpaceRoundTripAndErrors) {
+  WallMap walls;
+  walls.segments = {Segment{{0, 0}, {1, 0}}};
+  OccupancyGrid free;
+  free.width = 3;
+  free.height = 2;
+  free.resolution_m = 0.1;
+  free.origin = Pose2(-1, -2, 0);
+  free.cells = {-1, 0, 0, 0, -1, -1};
+  walls.free_space = free;
+  v1::Map proto = to_proto(Map(walls), "lab");
+  ASSERT_TRUE(proto.walls().has_free_space());
+  Result<Map> back = from_proto(proto);
+  ASSERT_TRUE(back.ok()) << back.error();
+  const auto& w = std::get<WallMap>(*back);
+  ASSERT_TRUE(w.free_space.has_value());
+  EXPECT_EQ(w.free_space->cells, free.cells);
+  EXPECT_EQ(w.free_space->origin.x, -1.0);
+  EXPECT_EQ(map_size(proto).cells, 6U);
+  proto.mutable_walls()->mutable_free_space()->set_resolution(-1.0);
+  Result<Map> bad = from_proto(proto);
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.error().find("map.walls.free_space.resolution"), std::string::npos) << bad.error();
+  proto.mutable_walls()->mutable_free_space()->set_resolution(0.1);
+  proto.mutable_walls()->mutable_free_space()->set_cells(std::string(6, '\xff'));
+  Result<Map> none_free = from_proto(proto);
+  ASSERT_FALSE(none_free.ok());
+  EXPECT_NE(none_free.error().find("free_space: no free cell"), std::string::npos)
+      << none_free.error();
+}
+
 TEST(MapConvert, GridRoundTrip) {
   OccupancyGrid grid;
   grid.width = 3;

@@ -1,5 +1,5 @@
 # `psoloc-lab`: the experiments behind docs/results and docs/reliability.md
-# (`psoloc-lab bench paper|real|integrity|latency|load|soak`). One library per folder;
+# (`psoloc-lab bench paper|real|integrity|latency|load|soak|walls`). One library per folder;
 # commands/ registers each benchmark on the bench group.
 add_subdirectory(report)
 add_subdirectory(paper)
@@ -7,6 +7,7 @@ add_subdirectory(real)
 add_subdirectory(integrity)
 add_subdirectory(load)
 add_subdirectory(link)
+add_subdirectory(walls)
 add_subdirectory(commands)
 
 add_executable(psoloc-lab main.cc)

@@ -97,3 +97,64 @@ TEST(WallMapYaml, MissingFileAndInvalidMapOnSave) {
 
 }  // namespace
 }  // namespace psoloc
+
+namespace psoloc {
+namespace {
+
+// A 4 x 3 raster: free cells at (1,0), (2,0) and the whole top row.
+OccupancyGrid small_free_space() {
+  OccupancyGrid grid;
+  grid.width = 4;
+  grid.height = 3;
+  grid.resolution_m = 0.25;
+  grid.origin = Pose2(-0.5, 1.0 / 3.0, 0.0);
+  grid.cells = {-1, 0, 0, -1, -1, -1, -1, -1, 0, 0, 0, 0};
+  return grid;
+}
+
+TEST(WallMapYaml, FreeSpaceRoundTripsAsRuns) {
+  WallMap map;
+  map.polygons.push_back({{0.0, 0.0}, {1.0, 0.0}, {1.0, 1.0}});
+  map.free_space = small_free_space();
+  const std::string text = format_wall_map_yaml(map);
+  EXPECT_THAT(text, HasSubstr("runs: [1, 2, 5, 4]"));
+  auto loaded = parse_wall_map_yaml(text, "m.yaml");
+  ASSERT_TRUE(loaded.ok()) << loaded.error();
+  ASSERT_TRUE(loaded->free_space.has_value());
+  EXPECT_EQ(loaded->free_space->cells, map.free_space->cells);
+  EXPECT_EQ(loaded->free_space->width, 4);
+  EXPECT_EQ(loaded->free_space->height, 3);
+  EXPECT_EQ(loaded->free_space->resolution_m, 0.25);
+  EXPECT_EQ(loaded->free_space->origin.y, 1.0 / 3.0);
+  // A map without one stays without one.
+  map.free_space.reset();
+  auto plain = parse_wall_map_yaml(format_wall_map_yaml(map), "m.yaml");
+  ASSERT_TRUE(plain.ok()) << plain.error();
+  EXPECT_FALSE(plain->free_space.has_value());
+}
+
+TEST(WallMapYaml, FreeSpaceErrorsNameTheField) {
+  const std::string head = "type: walls\nsegments:\n  - [[0, 0], [1, 0]]\nfree_space:\n";
+  const auto error = [&](const std::string& body) {
+    auto r = parse_wall_map_yaml(head + body, "m.yaml");
+    return r.ok() ? std::string("ok") : r.error();
+  };
+  const std::string good_head = "  resolution: 0.1\n  origin: [0, 0, 0]\n  size: [2, 2]\n";
+  EXPECT_THAT(error(good_head + "  runs: [1, 3]\n"), "ok");
+  EXPECT_THAT(error(good_head + "  runs: [1, 2]\n"),
+              HasSubstr("m.yaml: free_space.runs: cover 3 cells, expected width x height = 4"));
+  EXPECT_THAT(error(good_head + "  runs: [1, 5]\n"), HasSubstr("free_space.runs[1]"));
+  EXPECT_THAT(error(good_head + "  runs: [1, -3]\n"), HasSubstr("free_space.runs[1]"));
+  EXPECT_THAT(error(good_head + "  runs: [4]\n"), HasSubstr("free_space: no free cell"));
+  EXPECT_THAT(error("  resolution: 0\n  origin: [0, 0, 0]\n  size: [2, 2]\n  runs: [0, 4]\n"),
+              HasSubstr("free_space.resolution: must be > 0"));
+  EXPECT_THAT(error("  resolution: 0.1\n  origin: [0, 0]\n  size: [2, 2]\n  runs: [0, 4]\n"),
+              HasSubstr("free_space.origin: expected [x, y, yaw]"));
+  EXPECT_THAT(error("  resolution: 0.1\n  origin: [0, 0, 0]\n  size: [0, 2]\n  runs: []\n"),
+              HasSubstr("free_space.size"));
+  EXPECT_THAT(error(good_head + "  runs: [0, 4]\n  colour: red\n"),
+              HasSubstr("free_space: unknown key 'colour'"));
+}
+
+}  // namespace
+}  // namespace psoloc

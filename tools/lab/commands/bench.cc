@@ -18,6 +18,7 @@ void add_bench_command(CLI::App& app) {
   add_bench_soak_subcommand(*bench);
   add_bench_sessions_subcommand(*bench);
   add_bench_link_subcommand(*bench);
+  add_bench_walls_subcommand(*bench);
 }
 
 }  // namespace psoloc

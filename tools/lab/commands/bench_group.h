@@ -22,5 +22,6 @@ void add_bench_load_subcommand(CLI::App& bench);       // N robots at 6.25 Hz; -
 void add_bench_soak_subcommand(CLI::App& bench);       // long run: RSS flat, nothing lost
 void add_bench_sessions_subcommand(CLI::App& bench);   // N open sessions: RSS, CreateSession
 void add_bench_link_subcommand(CLI::App& bench);       // one robot over an impaired link (link/)
+void add_bench_walls_subcommand(CLI::App& bench);      // wall maps from data vs grids (walls/)
 
 }  // namespace psoloc
