@@ -10,8 +10,8 @@
 //   free_space:        # optional: where the robot can be (default: inside the largest polygon)
 //     resolution: 0.05 # cell side
 //     origin: [-1.0, -1.0, 0.0]   # lower-left corner of cell (0, 0): x, y, yaw (rad)
-//     size: [120, 100] # width, height in cells
-//     runs: [0, 37, 5] # cells row-major from the bottom row, alternating not-free and
+//     size: [4, 3]     # width, height in cells
+//     runs: [1, 2, 5, 4]  # cells row-major from the bottom row, alternating not-free and
 //                      # free, starting with not-free; the runs add up to width x height
 // Other top-level keys are an error (they are most likely typos). Errors name the
 // file and field: "map.yaml: polygons[0][2]: expected [x, y]".

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "core/distance/nearest_wall_distance.h"
+#include "core/geometry/angle.h"
 #include "core/map/search_space.h"
 
 namespace psoloc {
@@ -120,6 +121,36 @@ WallMapFitness measure_wall_map_fitness(const WallMap& map, const OccupancyGrid&
   fitness.wall_explained = static_cast<double>(on_wall) / n;
   fitness.grid_explained = static_cast<double>(on_cell) / n;
 
+  // Chance explanations at wrong poses, on at most kChanceScans evenly spaced scans.
+  constexpr size_t kChanceScans = 300;
+  constexpr double kWrongShiftM = 0.5;
+  const double kWrongTurnRad = 10.0 * kPi / 180.0;
+  const std::vector<Pose2> wrongs = {Pose2(kWrongShiftM, 0, 0),  Pose2(-kWrongShiftM, 0, 0),
+                                     Pose2(0, kWrongShiftM, 0),  Pose2(0, -kWrongShiftM, 0),
+                                     Pose2(0, 0, kWrongTurnRad), Pose2(0, 0, -kWrongTurnRad)};
+  std::vector<PosedScan> shifted;
+  const size_t stride = std::max<size_t>(1, scans.size() / kChanceScans);
+  for (size_t i = 0; i < scans.size(); i += stride) {
+    for (const Pose2& wrong : wrongs) shifted.push_back({scans[i].pose * wrong, scans[i].scan});
+  }
+  std::vector<Eigen::Vector2f> shifted_points;
+  for (const Eigen::Vector2d& p : accumulate_scan_points(shifted)) {
+    shifted_points.push_back(p.cast<float>());
+  }
+  if (!shifted_points.empty()) {
+    const std::vector<float> wall_d = exact_distances(Map(map), shifted_points);
+    const std::vector<float> cell_d = exact_distances(Map(grid), shifted_points);
+    size_t wall_hits = 0, cell_hits = 0;
+    for (size_t i = 0; i < shifted_points.size(); ++i) {
+      wall_hits += wall_d[i] <= fitness.tolerance_m;
+      cell_hits += cell_d[i] <= cell_tolerance_m;
+    }
+    fitness.wall_chance =
+        static_cast<double>(wall_hits) / static_cast<double>(shifted_points.size());
+    fitness.grid_chance =
+        static_cast<double>(cell_hits) / static_cast<double>(shifted_points.size());
+  }
+
   const auto wall_space = make_search_space(Map(map));
   const auto grid_space = make_search_space(Map(grid));
   for (const PosedScan& s : scans) {
@@ -136,6 +167,14 @@ WallMapFitness measure_wall_map_fitness(const WallMap& map, const OccupancyGrid&
                      std::to_string(fitness.first_lost_scan) + ", longest run " +
                      std::to_string(fitness.longest_lost_run) +
                      "); walls are missing there (try a smaller --min-length or --min-inliers)";
+  } else if (fitness.wall_explained * fitness.grid_chance <
+             fitness.grid_explained * fitness.wall_chance) {
+    fitness.reason = "the walls tell a right pose from a wrong one less well than the grid (" +
+                     percent(fitness.wall_explained) + " explained at the right poses, " +
+                     percent(fitness.wall_chance) + " at wrong ones; grid " +
+                     percent(fitness.grid_explained) + " and " + percent(fitness.grid_chance) +
+                     "): many short segments explain clutter anywhere (try a larger "
+                     "--min-length or --min-inliers)";
   } else if (fitness.poses_in_free_space < fitness.poses) {
     fitness.reason = std::to_string(fitness.poses - fitness.poses_in_free_space) + " of " +
                      std::to_string(fitness.poses) +
@@ -146,15 +185,16 @@ WallMapFitness measure_wall_map_fitness(const WallMap& map, const OccupancyGrid&
 }
 
 std::string describe(const WallMapFitness& f) {
-  char text[320];
+  char text[512];
   std::snprintf(text, sizeof text,
                 "%s: %s of %zu endpoints within %.1f cm of a wall (max(3 sigma, voxel), "
                 "sigma %.1f cm), grid %s; walls explain the majority of %zu of %zu scans, grid "
-                "%zu; %zu of %zu poses in free space",
+                "%zu; %zu of %zu poses in free space; at wrong poses %s, grid %s",
                 f.fit ? "fit for localization" : "UNFIT for localization",
                 percent(f.wall_explained).c_str(), f.endpoints, 100.0 * f.tolerance_m,
                 100.0 * f.noise_m, percent(f.grid_explained).c_str(), f.wall_pinned, f.scans,
-                f.grid_pinned, f.poses_in_free_space, f.poses);
+                f.grid_pinned, f.poses_in_free_space, f.poses, percent(f.wall_chance).c_str(),
+                percent(f.grid_chance).c_str());
   std::string out = text;
   if (!f.fit) out += ": " + f.reason;
   return out;

@@ -17,7 +17,11 @@
 // of its endpoints are (the breakdown point of a robust fit: a minority of clutter
 // cannot move the pose the majority pins). The wall map is fit when (a) it explains
 // every scan the grid explains (a scan it does not is a place where the robot sees
-// walls that the map lacks: the localizer has only odometry there), and (b) every
+// walls that the map lacks: the localizer has only odometry there), (b) it tells a
+// right pose from a wrong one at least as well as the grid: the ratio of the share
+// explained at the true poses to the share explained at poses that would count as
+// wrong (0.5 m or 10 deg off) is at least the grid's (a map of many short segments
+// explains clutter anywhere, so the localizer drifts on it undetected), and (c) every
 // pose that lies in the grid's free space also lies in the wall map's (a robot
 // outside the search space can never be found). The endpoint shares are reported
 // for information; on Intel a map that leaves 7 % of the endpoints unexplained
@@ -35,17 +39,23 @@
 namespace psoloc {
 
 struct WallMapFitness {
-  size_t endpoints = 0;            // beam endpoints checked (returns only)
-  double noise_m = 0.0;            // sigma, see above
-  double tolerance_m = 0.0;        // max(3 sigma, voxel)
-  double wall_explained = 0.0;     // share of endpoints within tolerance of a wall
-  double grid_explained = 0.0;     // share within tolerance + half a cell of an occupied cell
-  size_t scans = 0;                // scans with at least one return
-  size_t wall_pinned = 0;          // scans of which the walls explain more than half the endpoints
-  size_t grid_pinned = 0;          // the same for the grid
-  size_t lost_scans = 0;           // explained by the grid, not by the walls
-  size_t first_lost_scan = 0;      // index (in `scans`) of the first lost scan
-  size_t longest_lost_run = 0;     // most consecutive lost scans
+  size_t endpoints = 0;         // beam endpoints checked (returns only)
+  double noise_m = 0.0;         // sigma, see above
+  double tolerance_m = 0.0;     // max(3 sigma, voxel)
+  double wall_explained = 0.0;  // share of endpoints within tolerance of a wall
+  double grid_explained = 0.0;  // share within tolerance + half a cell of an occupied cell
+  size_t scans = 0;             // scans with at least one return
+  size_t wall_pinned = 0;       // scans of which the walls explain more than half the endpoints
+  size_t grid_pinned = 0;       // the same for the grid
+  size_t lost_scans = 0;        // explained by the grid, not by the walls
+  size_t first_lost_scan = 0;   // index (in `scans`) of the first lost scan
+  size_t longest_lost_run = 0;  // most consecutive lost scans
+  // Chance explanations: the share of endpoints explained at poses that would count
+  // as wrong (0.5 m along +-x and +-y of the robot, +-10 deg), over a sample of scans.
+  // A map of many short segments explains the scans wherever the robot is: then the
+  // localizer cannot tell the right pose from a wrong one.
+  double wall_chance = 0.0;
+  double grid_chance = 0.0;
   size_t poses = 0;                // scan poses in the grid's free space
   size_t poses_in_free_space = 0;  // of those, inside the wall map's search space
   bool fit = false;

@@ -5,6 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
+#include "core/common/random.h"
+#include "core/geometry/angle.h"
 #include "core/mapping/wall_map_from_scans.h"
 #include "core/sim/bundled_workspace.h"
 #include "core/sim/simulation.h"
@@ -87,6 +91,35 @@ TEST(WallMapFitness, MissingWallsAreUnfitAndSayWhere) {
   EXPECT_LT(f.wall_explained, f.grid_explained);
   EXPECT_NE(f.reason.find("not explained by the walls"), std::string::npos) << f.reason;
   EXPECT_NE(describe(f).find("UNFIT"), std::string::npos);
+}
+
+TEST(WallMapFitness, SegmentsEverywhereCannotTellPosesApartAndAreUnfit) {
+  const std::vector<PosedScan> scans = workspace_scans(1.0);
+  const Built b = build(scans);
+  // The true walls plus short random segments all over the room: the scans are
+  // explained at their true poses and almost as well anywhere else.
+  WallMap cluttered = bundled_workspace();
+  cluttered.free_space = b.map.free_space;
+  Rng rng(2);
+  const auto [lo, hi] = cluttered.bounds();
+  for (int i = 0; i < 600; ++i) {
+    const double y = rng.uniform(lo.y(), hi.y());
+    const Eigen::Vector2d a(rng.uniform(lo.x(), hi.x()), y);
+    const double heading = rng.uniform(-kPi, kPi);
+    cluttered.segments.push_back(
+        {a, a + 0.3 * Eigen::Vector2d(std::cos(heading), std::sin(heading))});
+  }
+  const WallMapFitness f =
+      measure_wall_map_fitness(cluttered, b.grid, scans, LineExtractionConfig{});
+  EXPECT_FALSE(f.fit) << describe(f);
+  EXPECT_EQ(f.lost_scans, 0U);
+  EXPECT_GT(f.wall_chance, f.grid_chance);
+  EXPECT_NE(f.reason.find("tell a right pose from a wrong one"), std::string::npos) << f.reason;
+  // The true walls alone tell them apart.
+  WallMap truth = bundled_workspace();
+  truth.free_space = b.map.free_space;
+  const WallMapFitness t = measure_wall_map_fitness(truth, b.grid, scans, LineExtractionConfig{});
+  EXPECT_LT(t.wall_chance, f.wall_chance);
 }
 
 TEST(WallMapFitness, PosesOutsideTheFreeSpaceAreUnfit) {

@@ -60,10 +60,42 @@ Result<std::vector<uint8_t>> grid_png(const OccupancyGrid& grid, int cell_px) {
   return bytes;
 }
 
+// The smallest part of a free-space raster that holds all its free cells (its
+// unknown margin would stretch the figure far past the walls).
+OccupancyGrid crop_to_free_cells(const OccupancyGrid& grid) {
+  int col0 = grid.width, row0 = grid.height, col1 = -1, row1 = -1;
+  for (int row = 0; row < grid.height; ++row) {
+    for (int col = 0; col < grid.width; ++col) {
+      if (!grid.is_free(col, row)) continue;
+      col0 = std::min(col0, col);
+      col1 = std::max(col1, col);
+      row0 = std::min(row0, row);
+      row1 = std::max(row1, row);
+    }
+  }
+  if (col1 < 0) return grid;
+  OccupancyGrid out = grid;
+  out.width = col1 - col0 + 1;
+  out.height = row1 - row0 + 1;
+  const Eigen::Vector2d corner =
+      grid.origin * Eigen::Vector2d(col0 * grid.resolution_m, row0 * grid.resolution_m);
+  out.origin = Pose2(corner.x(), corner.y(), grid.origin.theta);
+  out.cells.clear();
+  for (int row = row0; row <= row1; ++row) {
+    for (int col = col0; col <= col1; ++col) out.cells.push_back(grid.at(col, row));
+  }
+  return out;
+}
+
 std::pair<Eigen::Vector2d, Eigen::Vector2d> map_bounds(const Map& map) {
   if (const auto* walls = std::get_if<WallMap>(&map)) {
     if (walls->walls().empty()) return {Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 1)};
-    return walls->bounds();
+    auto bounds = walls->bounds();
+    if (walls->free_space) {
+      const auto [lo, hi] = crop_to_free_cells(*walls->free_space).bounds();
+      bounds = {bounds.first.cwiseMin(lo), bounds.second.cwiseMax(hi)};
+    }
+    return bounds;
   }
   return std::get<OccupancyGrid>(map).bounds();
 }
@@ -185,12 +217,13 @@ Result<std::string> render_scene_svg(const Scene& scene) {
   draw_metric_axes(canvas);
 
   if (const auto* walls = std::get_if<WallMap>(&scene.map)) {
-    if (const auto& free = walls->free_space) {
+    if (walls->free_space) {
       // The free space under the walls: free white, the rest grey.
-      Result<std::vector<uint8_t>> png = grid_png(*free, cell_px);
+      const OccupancyGrid free = crop_to_free_cells(*walls->free_space);
+      Result<std::vector<uint8_t>> png = grid_png(free, cell_px);
       if (!png.ok()) return make_error(png.error());
-      canvas.png_image(free->origin, free->width * free->resolution_m,
-                       free->height * free->resolution_m, *png);
+      canvas.png_image(free.origin, free.width * free.resolution_m, free.height * free.resolution_m,
+                       *png);
     }
     for (const Segment& s : walls->walls()) canvas.line(s.a, s.b, kOkabeBlack, 2.0);
     for (const Eigen::Vector2d& c : walls->corners()) canvas.diamond(c, 4.0, kCornerColor);
