@@ -96,10 +96,24 @@ Result<WallsLogResult> run_log_pair(const WallsBenchOptions& options, const std:
   return result;
 }
 
-bool meets_target(const WallsLogResult& r) {
-  return r.fitness.fit && r.walls.wrong == 0 && r.walls.mean_error_m <= 2.0 * r.grid.mean_error_m &&
-         r.walls.judged > 0;
+bool localizes(const WallsLogResult& r) {
+  return r.walls.judged > 0 && r.walls.wrong == 0 &&
+         r.walls.mean_error_m <= 2.0 * r.grid.mean_error_m;
 }
+
+// The issue's requirement: a wall map that the command calls fit localizes its log
+// (0 wrong verified, error <= 2x the grid's); one that does not is refused.
+std::string outcome(const WallsLogResult& r) {
+  if (r.fitness.fit && !localizes(r)) {
+    return "NOT met: called fit, but " + std::to_string(r.walls.wrong) +
+           " wrong verified (grid: " + std::to_string(r.grid.wrong) + ")";
+  }
+  if (r.fitness.fit) return "met: fit, and it localizes";
+  return localizes(r) ? "NOT met: refused, but it localizes"
+                      : "met: refused, and it does not localize";
+}
+
+bool meets_target(const WallsLogResult& r) { return r.fitness.fit == localizes(r); }
 
 std::string row(const WallsRun& run) {
   char text[256];
@@ -120,22 +134,25 @@ Status write_report(const WallsBenchOptions& options, const WallsBenchSummary& s
   out << "# Wall maps built from data vs grids from the same log (issue 10 item 6)\n\n";
   out << "Command: `" << options.command_line << "` (one run, " << std::lround(wall_s)
       << " s wall)  \n";
-  out << machine_load_line("at the end") << "\n\n";
+  out << machine_load_line("at the end: ") << "\n\n";
   out << "Each log: `psoloc map build` and `psoloc map build --walls` (defaults) on its "
          "GMapping-corrected log, then the raw benchmark log localized against each map with "
          "the default configuration (no preset, seed 1), from no initial pose. Scored on the "
          "verified (LOCALIZED) scans that have a reference pose (reference_poses/); wrong = "
          "more than 0.5 m or 10 deg off. Target: walls mean error <= 2x the grid's, 0 wrong "
-         "verified, and the command's fitness check says fit.\n\n";
+         "verified; otherwise the command's fitness check refuses the map (exit 1). The "
+         "outcome column checks the check: a map it calls fit must localize, one it "
+         "refuses must not.\n\n";
   out << "| log | map | scans | verified | judged | wrong | mean err cm | max err cm | "
          "max err deg | CPU ms/scan |\n|---|---|---|---|---|---|---|---|---|---|\n";
   for (const WallsLogResult& r : summary.logs) out << row(r.grid) << "\n" << row(r.walls) << "\n";
-  out << "\n| log | walls | walls/grid mean error | target |\n|---|---|---|---|\n";
+  out << "\n| log | walls | walls/grid mean error | fitness check | outcome "
+         "|\n|---|---|---|---|---|\n";
   for (const WallsLogResult& r : summary.logs) {
-    char text[160];
-    std::snprintf(text, sizeof text, "| %s | %zu | %.2f | %s |\n", r.log.c_str(), r.wall_count,
+    char text[256];
+    std::snprintf(text, sizeof text, "| %s | %zu | %.2f | %s | %s |\n", r.log.c_str(), r.wall_count,
                   r.grid.mean_error_m > 0.0 ? r.walls.mean_error_m / r.grid.mean_error_m : 0.0,
-                  meets_target(r) ? "met" : "NOT met");
+                  r.fitness.fit ? "fit" : "UNFIT", outcome(r).c_str());
     out << text;
   }
   out << "\nThe fitness check `map build --walls` printed for each log:\n\n";

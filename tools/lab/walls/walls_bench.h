@@ -49,7 +49,9 @@ struct WallsLogResult {
 struct WallsBenchSummary {
   std::filesystem::path report_path;
   std::vector<WallsLogResult> logs;
-  bool target_met = false;  // every log: walls error <= 2x grid, 0 wrong, fit
+  // Every log: the fitness check calls the wall map fit exactly when it localizes
+  // (0 wrong verified, mean error <= 2x the grid's).
+  bool target_met = false;
 };
 
 Result<WallsBenchSummary> run_walls_bench(const WallsBenchOptions& options);
