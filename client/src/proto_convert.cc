@@ -192,6 +192,33 @@ LocalizeOnceResult from_proto(const v1::LocalizeOnceResponse& p) {
   return r;
 }
 
+namespace {
+
+void grid_to_proto(const OccupancyGrid& grid, v1::OccupancyGrid* g) {
+  g->set_width(grid.width);
+  g->set_height(grid.height);
+  g->set_resolution(grid.resolution_m);
+  to_proto(grid.origin, g->mutable_origin());
+  g->set_cells(std::string(grid.cells.begin(), grid.cells.end()));
+  g->set_occupied_threshold(grid.occupied_threshold_pct);
+  g->set_free_threshold(grid.free_threshold_pct);
+}
+
+OccupancyGrid grid_from_proto(const v1::OccupancyGrid& g) {
+  OccupancyGrid grid;
+  grid.width = g.width();
+  grid.height = g.height();
+  grid.resolution_m = g.resolution();
+  grid.origin = from_proto(g.origin());
+  grid.cells.reserve(g.cells().size());
+  for (const char c : g.cells()) grid.cells.push_back(static_cast<int8_t>(c));
+  grid.occupied_threshold_pct = g.occupied_threshold();
+  grid.free_threshold_pct = g.free_threshold();
+  return grid;
+}
+
+}  // namespace
+
 void to_proto(const Map& map, v1::Map* out) {
   out->Clear();
   out->set_name(map.name);
@@ -210,17 +237,10 @@ void to_proto(const Map& map, v1::Map* out) {
       point(segment.a, seg->mutable_a());
       point(segment.b, seg->mutable_b());
     }
+    if (walls->free_space) grid_to_proto(*walls->free_space, w->mutable_free_space());
     return;
   }
-  const OccupancyGrid& grid = std::get<OccupancyGrid>(map.content);
-  v1::OccupancyGrid* g = out->mutable_grid();
-  g->set_width(grid.width);
-  g->set_height(grid.height);
-  g->set_resolution(grid.resolution_m);
-  to_proto(grid.origin, g->mutable_origin());
-  g->set_cells(std::string(grid.cells.begin(), grid.cells.end()));
-  g->set_occupied_threshold(grid.occupied_threshold_pct);
-  g->set_free_threshold(grid.free_threshold_pct);
+  grid_to_proto(std::get<OccupancyGrid>(map.content), out->mutable_grid());
 }
 
 Map from_proto(const v1::Map& p) {
@@ -228,17 +248,7 @@ Map from_proto(const v1::Map& p) {
   map.name = p.name();
   const auto point = [](const v1::Point2& o) { return Point2{o.x(), o.y()}; };
   if (p.has_grid()) {
-    const v1::OccupancyGrid& g = p.grid();
-    OccupancyGrid grid;
-    grid.width = g.width();
-    grid.height = g.height();
-    grid.resolution_m = g.resolution();
-    grid.origin = from_proto(g.origin());
-    grid.cells.reserve(g.cells().size());
-    for (const char c : g.cells()) grid.cells.push_back(static_cast<int8_t>(c));
-    grid.occupied_threshold_pct = g.occupied_threshold();
-    grid.free_threshold_pct = g.free_threshold();
-    map.content = std::move(grid);
+    map.content = grid_from_proto(p.grid());
     return map;
   }
   WallMap walls;
@@ -249,6 +259,7 @@ Map from_proto(const v1::Map& p) {
   for (const v1::WallSegment& seg : p.walls().segments()) {
     walls.segments.push_back({point(seg.a()), point(seg.b())});
   }
+  if (p.walls().has_free_space()) walls.free_space = grid_from_proto(p.walls().free_space());
   map.content = std::move(walls);
   return map;
 }

@@ -56,3 +56,39 @@ TEST(EstimateConvert, CarriesEveryHypothesisInOrder) {
 
 }  // namespace
 }  // namespace psoloc::client
+
+namespace psoloc::client {
+namespace {
+
+// A wall map's free space reaches the wire and comes back (map put / get).
+TEST(MapProtoConvert, WallMapFreeSpaceRoundTrips) {
+  WallMap walls;
+  walls.segments = {{{0, 0}, {1, 0}}};
+  OccupancyGrid free;
+  free.width = 2;
+  free.height = 2;
+  free.resolution_m = 0.05;
+  free.origin = {-1, -1, 0};
+  free.cells = {0, -1, -1, 0};
+  walls.free_space = free;
+  Map map;
+  map.name = "lab";
+  map.content = walls;
+  v1::Map proto;
+  to_proto(map, &proto);
+  ASSERT_TRUE(proto.walls().has_free_space());
+  EXPECT_EQ(proto.walls().free_space().width(), 2U);
+  EXPECT_EQ(proto.walls().free_space().cells().size(), 4U);
+  const Map back = from_proto(proto);
+  const auto& w = std::get<WallMap>(back.content);
+  ASSERT_TRUE(w.free_space.has_value());
+  EXPECT_EQ(w.free_space->cells, free.cells);
+  EXPECT_EQ(w.free_space->resolution_m, 0.05);
+  // Without one, none on the wire.
+  std::get<WallMap>(map.content).free_space.reset();
+  to_proto(map, &proto);
+  EXPECT_FALSE(proto.walls().has_free_space());
+}
+
+}  // namespace
+}  // namespace psoloc::client

@@ -4,6 +4,7 @@
 // Most robot programs never build one: Client::put_map_file uploads a map file.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <variant>
 #include <vector>
@@ -22,14 +23,6 @@ struct WallSegment {
   Point2 b;
 };
 
-// The paper's a priori map of corners.
-struct WallMap {
-  // Closed chains of corners (a wall joins consecutive corners and the last to the
-  // first); the largest is the outer boundary, the others are pillars.
-  std::vector<std::vector<Point2>> polygons;
-  std::vector<WallSegment> segments;  // free-standing walls
-};
-
 // An occupancy grid with nav_msgs/OccupancyGrid semantics.
 struct OccupancyGrid {
   uint32_t width = 0;         // cells
@@ -41,6 +34,17 @@ struct OccupancyGrid {
   std::vector<int8_t> cells;
   uint32_t occupied_threshold_pct = 0;  // at or above is a wall (0 = the server's 65)
   uint32_t free_threshold_pct = 0;      // at or below is free space (0 = the server's 20)
+};
+
+// The paper's a priori map of corners.
+struct WallMap {
+  // Closed chains of corners (a wall joins consecutive corners and the last to the
+  // first); the largest is the outer boundary, the others are pillars.
+  std::vector<std::vector<Point2>> polygons;
+  std::vector<WallSegment> segments;  // free-standing walls
+  // Where a robot can be: this raster's free cells. Absent: inside the largest
+  // polygon. `psoloc map build --walls` fills it from the scans' free rays.
+  std::optional<OccupancyGrid> free_space;
 };
 
 struct Map {
