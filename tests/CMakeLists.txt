@@ -104,6 +104,7 @@ set(PSOLOC_SHARED_DIR "${default_shared}" CACHE PATH "The shared/ folder with th
 psoloc_test_tier(integration
   core/localize/test_pso_alm_end_to_end.cc    # 20 seeds x the paper's path, whole localizer
   core/localize/test_real_log_tracking.cc     # tracking along a slice of the Intel log
+  core/localize/test_real_log_integrity.cc    # the default on a slice of the fr079 log
   core/localize/test_default_on_repeated_structure.cc  # the default on every repeated world
   client/test_client.cc                       # the SDK against an in-process server
   client/test_session.cc

@@ -8,6 +8,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "core/config/config_validation.h"
+#include "core/geometry/angle.h"
 #include "core/localize/alm_check.h"
 #include "core/localize/alm_localizer.h"
 #include "core/localize/local_refinement.h"
@@ -86,6 +87,9 @@ void GlobalLocalizer::reset() {
   pending_start_.reset();
   hint_.reset();
   history_.clear();
+  unverified_run_ = 0;
+  scans_since_verified_ = 0;
+  probation_ = false;
   tracker_ = nullptr;
   mcl_tracker_.reset();
   if (alm_tracker_) alm_tracker_->reset();
@@ -116,6 +120,9 @@ void GlobalLocalizer::start_tracking(const Pose2& pose) {
 
 void GlobalLocalizer::begin_watch(const Pose2& pose, double fitness_m) {
   hypotheses_.clear();
+  unverified_run_ = 0;
+  scans_since_verified_ = 0;
+  probation_ = false;
   pinned_scans_ = 0;  // a later acquisition counts afresh
   scans_since_search_ = 0;
   const std::vector<uint64_t> ids = hypotheses_.add({Hypothesis{pose, fitness_m}});
@@ -150,6 +157,7 @@ LocalizationResult GlobalLocalizer::process(const Scan& scan, const Pose2& odome
       hypotheses_.clear();
       track_id_ = 0;
       scans_since_search_ = 0;
+      probation_ = false;
     } else {
       watch(scan, delta, novelty, &result);
       // A verified pose explains its scan at least as well as a fix had to
@@ -161,6 +169,7 @@ LocalizationResult GlobalLocalizer::process(const Scan& scan, const Pose2& odome
           result.fitness > config_.global.max_fix_fitness_m) {
         result.status = LocalizationStatus::kUnverified;
       }
+      if (tracking_) judge_track(&result);
     }
   } else {
     acquire(scan, delta, novelty, &result);
@@ -199,6 +208,34 @@ GlobalSearchResult GlobalLocalizer::search_hint(const Scan& scan, const ScanFitn
                  std::min(global.seeds, global.seed_samples), global.seed_samples);
   const PoseHint hint = *hint_;
   return search(scan, fitness, samples, [hint](Rng& rng) { return hint.sample(rng); });
+}
+
+GlobalSearchResult GlobalLocalizer::search_around_track(const Scan& scan,
+                                                        const ScanFitness& fitness,
+                                                        const Pose2& track) {
+  // Where the track may have slid to since its last verified scan: on each scan
+  // that was not verified the pose may have moved off the odometry by up to the ALM
+  // margins (section 2.3), so the region grows by them per scan, from the tracker's
+  // own window on. fr079: 25 misfit scans, 0.4 m and 27 deg, far inside it.
+  const GlobalSearchConfig& global = config_.global;
+  const double n = static_cast<double>(scans_since_verified_);
+  const double radius_m =
+      std::max(config_.tracking.window_m, config_.alm.max_translation_error_m * n);
+  const double half_turn_rad =
+      std::min(kPi, std::max(config_.tracking.window_rad, config_.alm.max_rotation_error_rad * n));
+  // The disc times the share of headings, against the whole search space.
+  const double volume = kPi * radius_m * radius_m * (half_turn_rad / kPi);
+  const double share = volume / std::max(space_->area_m2(), 1e-9);
+  const int samples =
+      std::clamp(static_cast<int>(std::lround(global.seed_samples * std::min(share, 1.0))),
+                 std::min(global.seeds, global.seed_samples), global.seed_samples);
+  return search(scan, fitness, samples, [track, radius_m, half_turn_rad](Rng& rng) {
+    // Uniform over the disc and the heading interval.
+    const double r = radius_m * std::sqrt(rng.uniform());
+    const double a = rng.uniform(-kPi, kPi);
+    return Pose2(track.x + r * std::cos(a), track.y + r * std::sin(a),
+                 normalize_angle(track.theta + rng.uniform(-half_turn_rad, half_turn_rad)));
+  });
 }
 
 double GlobalLocalizer::past_evidence(const Hypothesis& newcomer, const Pose2& delta,
@@ -333,6 +370,20 @@ void GlobalLocalizer::watch(const Scan& scan, const Pose2& delta, double novelty
   }
   if (hypotheses_.find(track_id_) == nullptr) begin_watch(result->pose, result->fitness);
   update_hypotheses(fitness, delta, novelty, &result->evaluations, track_id_, result->pose);
+  if (probation_) {
+    // On probation (judge_track()) the track competes with every pose it may have
+    // slid to since it was last verified, and those rivals join level with it.
+    count_pinned(fitness);
+    if (++probation_scans_since_search_ >= global.search_every_scans) {
+      const GlobalSearchResult found = search_around_track(scan, fitness, result->pose);
+      result->evaluations += found.evaluations;
+      ++probation_searches_;
+      hypotheses_.add(found.hypotheses, 0.0, [&](const Hypothesis& h) {
+        return past_evidence(h, delta, &result->evaluations);
+      });
+      probation_scans_since_search_ = 0;
+    }
+  }
   if (++scans_since_search_ >= global.background_search_every_scans) {
     const GlobalSearchResult found = search(scan, fitness, global.background_seed_samples);
     result->evaluations += found.evaluations;
@@ -362,6 +413,42 @@ void GlobalLocalizer::watch(const Scan& scan, const Pose2& delta, double novelty
     result->pose = hypotheses_.hypotheses().front().pose;
     result->fitness = hypotheses_.hypotheses().front().fitness_m;
   }
+}
+
+void GlobalLocalizer::judge_track(LocalizationResult* result) {
+  const GlobalSearchConfig& global = config_.global;
+  // On probation the tracker's own LOCALIZED is no verification (below).
+  const bool verified = result->status == LocalizationStatus::kLocalized && !probation_;
+  scans_since_verified_ = verified ? 0 : scans_since_verified_ + 1;
+  if (!probation_) {
+    unverified_run_ = result->status == LocalizationStatus::kLocalized ? 0 : unverified_run_ + 1;
+    if (unverified_run_ < config_.alm.lost_after_unverified) return;
+    // The track failed on as many consecutive scans as make the tracker re-anchor.
+    // Its own re-verification afterwards checks the odometry between two poses of
+    // one window search, not the place: fr079, a track that slid 0.4 m and 27 deg
+    // during 25 misfit scans re-verified itself there. It must earn the promise back
+    // the way a fix does.
+    probation_ = true;
+    probation_searches_ = 0;
+    probation_scans_since_search_ = global.search_every_scans;  // the first one at once
+    pinned_scans_ = 0;
+    unverified_run_ = 0;
+  }
+  if (result->status != LocalizationStatus::kLocalized) return;
+  // The fix rule applied to the track: dominant in the set (the rivals found around
+  // it joined level), a good fit, pinned down by the scans on evidence_min_scans
+  // consecutive scans, and min_searches searches around it since it failed.
+  const TrackedHypothesis* best = hypotheses_.dominant();
+  const bool confirmed = best != nullptr && best->id == track_id_ &&
+                         best->fitness_m <= global.max_fix_fitness_m && pinned_id_ == track_id_ &&
+                         pinned_scans_ >= global.evidence_min_scans &&
+                         probation_searches_ >= global.min_searches;
+  if (!confirmed) {
+    result->status = LocalizationStatus::kUnverified;
+    return;
+  }
+  probation_ = false;
+  scans_since_verified_ = 0;
 }
 
 void GlobalLocalizer::update_hypotheses(const ScanFitness& fitness, const Pose2& delta,

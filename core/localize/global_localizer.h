@@ -27,6 +27,16 @@
 //    least as well, behind the track by drop_nats. They are followed like acquisition
 //    hypotheses; once the track no longer dominates, it is downgraded (kAmbiguous)
 //    and acquisition goes on from the set as it stands.
+//  - Probation: a track that was not LOCALIZED on alm.lost_after_unverified
+//    consecutive scans (the ALM check failed, or the fit was worse than a fix's
+//    max_fix_fitness_m) no longer verifies itself: its tracker's pair check compares
+//    two poses of one window search with the odometry, which says nothing about the
+//    place once the track has slid. Every search_every_scans scans a search covers
+//    the poses it may have slid to since it was last verified (the ALM margins per
+//    scan), and those rivals join the set level with it. The track is LOCALIZED
+//    again only under the fix rule: dominant, a good fit, pinned down by the scans,
+//    min_searches such searches since the probation began. A rival that takes the
+//    lead downgrades it as above.
 //  - A pose hint (set_pose_hint, AMCL's /initialpose) restarts acquisition with a
 //    second search at every restart, seeded in the hint's region (pose_hint.h), next
 //    to the whole-map one. The hint replaces the motion that disambiguates, never
@@ -98,6 +108,10 @@ class GlobalLocalizer final : public Localizer {
                          int64_t* evaluations, uint64_t track_id = 0, const Pose2& track = Pose2());
   GlobalSearchResult search(const Scan& scan, const ScanFitness& fitness, int seed_samples,
                             const PoseSampler& sampler = nullptr);
+  // Probation's search: the poses the track may have slid to since it was last
+  // verified, with the whole-map search's sample density.
+  GlobalSearchResult search_around_track(const Scan& scan, const ScanFitness& fitness,
+                                         const Pose2& track);
   // The hinted search of a restart, with the whole-map search's sample density.
   GlobalSearchResult search_hint(const Scan& scan, const ScanFitness& fitness);
   // A newcomer found on the latest scan (reached by `delta`), scored on the earlier
@@ -120,6 +134,10 @@ class GlobalLocalizer final : public Localizer {
   // count_searches, every condition but the searches survived.
   const TrackedHypothesis* hinted_fix_candidate(bool count_searches = true) const;
   void begin_watch(const Pose2& pose, double fitness_m);
+  // Probation (see the class comment): counts the scans the track was not
+  // LOCALIZED, starts the probation and holds the track's LOCALIZED back until it
+  // meets the fix rule again.
+  void judge_track(LocalizationResult* result);
   // Hands a verified pose of `scan` to the tracker.
   Status start_tracker(const Pose2& pose, const Scan& scan);
   // Builds the hybrid's MCL around `pose` and weighs `scan` with it.
@@ -140,7 +158,12 @@ class GlobalLocalizer final : public Localizer {
   int scans_since_search_ = 0;
   HypothesisSet hypotheses_;
   ObservationNovelty novelty_;
-  uint64_t track_id_ = 0;  // the tracker's hypothesis in hypotheses_ while tracking_
+  uint64_t track_id_ = 0;       // the tracker's hypothesis in hypotheses_ while tracking_
+  int unverified_run_ = 0;      // consecutive tracked scans that were not LOCALIZED
+  bool probation_ = false;      // judge_track()
+  int probation_searches_ = 0;  // search_around_track() runs since the probation began
+  int probation_scans_since_search_ = 0;
+  int scans_since_verified_ = 0;  // tracked scans since the tracker's last LOCALIZED
   // Consecutive acquisition scans on which hypothesis pinned_id_ was dominant and its
   // scan covariance put its 3-sigma ellipse inside one basin (separation_m, _rad).
   uint64_t pinned_id_ = 0;
