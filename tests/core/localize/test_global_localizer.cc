@@ -9,6 +9,7 @@
 #include <cmath>
 #include <vector>
 
+#include "core/common/random.h"
 #include "core/io/localizer_config_yaml.h"
 #include "core/localize/make_localizer.h"
 #include "core/sim/lidar_layout.h"
@@ -118,6 +119,60 @@ TEST(GlobalLocalizer, ATrackThatStopsExplainingTheScanIsNoPromise) {
   }
   EXPECT_EQ(r.status, LocalizationStatus::kLocalized);
   EXPECT_THAT(r.pose, PoseNear(truth, 0.05, 0.05));
+}
+
+TEST(GlobalLocalizer, AFailedTrackEarnsLocalizedBackByTheFixRuleNotByItsOwnCheck) {
+  // Probation: tracked right, then alm.lost_after_unverified scans the map does
+  // not explain (two
+  // beams in five shortened by half, as through clutter). The tracker's own check
+  // would verify the next clean scan against its re-anchored pose, which says
+  // nothing about the place once a track may have slid (fr079, docs/results/
+  // integrity). Here the first clean scans stay unverified until searches around
+  // the track have confirmed it, and then it is LOCALIZED at the right place.
+  const WallMap map = multi_room_building();
+  const RayWorld world = RayWorld::from_walls(map);
+  const LidarLayout layout = flaser180_lidar_layout();
+  LocalizerConfig config = default_preset();
+  config.seed = 5;
+  const int failed = config.alm.lost_after_unverified;
+  Result<std::unique_ptr<Localizer>> made = make_localizer(Map(map), config);
+  ASSERT_TRUE(made.ok()) << made.error();
+  auto* global = static_cast<GlobalLocalizer*>(made->get());
+  const Pose2 step(0.1, 0.0, 0.01);
+  Pose2 truth(3.0, 3.0, 0.2);
+  global->start_tracking(truth);
+  constexpr int kFirstFailed = 5;
+  Rng noise(7);
+  int first_verified_again = 0;
+  for (int i = 1; i <= 40; ++i) {
+    truth = truth * step;
+    Scan scan = simulate_scan(world, truth, layout, 0.2 * i);
+    // +-1 % range noise: an exact scan leaves no residual to say how well it pins
+    // the pose down (pose_covariance.h).
+    for (Laser& laser : scan.lasers) {
+      for (float& range : laser.ranges_m)
+        range *= static_cast<float>(1.0 + noise.uniform(-0.01, 0.01));
+    }
+    const bool corrupted = i >= kFirstFailed && i < kFirstFailed + failed;
+    if (corrupted) {
+      for (Laser& laser : scan.lasers) {
+        for (size_t k = 0; k < laser.ranges_m.size(); ++k) {
+          if (k % 5 < 2) laser.ranges_m[k] *= 0.5f;
+        }
+      }
+    }
+    const LocalizationResult r = global->process(scan, step);
+    if (corrupted) {
+      EXPECT_NE(r.status, LocalizationStatus::kLocalized) << "scan " << i << ", fit " << r.fitness;
+    }
+    if (r.status != LocalizationStatus::kLocalized) continue;
+    EXPECT_THAT(r.pose, PoseNear(truth, 0.05, 0.05)) << "scan " << i;
+    if (i >= kFirstFailed + failed && first_verified_again == 0) first_verified_again = i;
+  }
+  // Not on the first clean scan (the tracker's own re-verification), but once the
+  // fix rule holds: pinned down on evidence_min_scans scans, min_searches searches.
+  EXPECT_GT(first_verified_again, kFirstFailed + failed) << "re-verified by its own check";
+  EXPECT_GT(first_verified_again, 0) << "never LOCALIZED again";
 }
 
 TEST(GlobalLocalizer, AKidnappedTrackIsDowngradedWithinAFewScansThenFoundAgain) {
