@@ -123,12 +123,12 @@ TEST(GlobalLocalizer, ATrackThatStopsExplainingTheScanIsNoPromise) {
 
 TEST(GlobalLocalizer, AFailedTrackEarnsLocalizedBackByTheFixRuleNotByItsOwnCheck) {
   // Probation: tracked right, then alm.lost_after_unverified scans the map does
-  // not explain (two
-  // beams in five shortened by half, as through clutter). The tracker's own check
-  // would verify the next clean scan against its re-anchored pose, which says
-  // nothing about the place once a track may have slid (fr079, docs/results/
-  // integrity). Here the first clean scans stay unverified until searches around
-  // the track have confirmed it, and then it is LOCALIZED at the right place.
+  // not explain (two beams in five shortened by half, as through clutter). The
+  // tracker's own check would verify the next clean scan against its re-anchored
+  // pose, which says nothing about the place once a track may have slid (fr079,
+  // docs/results/integrity). Here the first clean scans stay unverified until
+  // searches around the track have confirmed it, and then it is LOCALIZED at the
+  // right place.
   const WallMap map = multi_room_building();
   const RayWorld world = RayWorld::from_walls(map);
   const LidarLayout layout = flaser180_lidar_layout();
