@@ -541,6 +541,10 @@ std::vector<ConfigRow> make_schema() {
       number(
           "global.max_fix_fitness_m", "m", above(0), "Eq. (3) of the fix at most",
           [](C & c) -> auto& { return c.global.max_fix_fitness_m; }),
+      number(
+          "global.max_fix_through_wall_share", "", between(0, 1),
+          "share of the fix's beams that may cross a mapped wall",
+          [](C & c) -> auto& { return c.global.max_fix_through_wall_share; }),
       integer(
           "global.background_search_every_scans", "scans", at_least(1),
           "while tracking: a failure-detection search every n scans",

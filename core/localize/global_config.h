@@ -95,6 +95,11 @@ struct GlobalSearchConfig {
   //  - be a good explanation: latest fitness <= max_fix_fitness_m.
   int min_searches = 2;
   double max_fix_fitness_m = 0.15;
+  //  - be free-space consistent: at most this share of its beams crosses a mapped
+  //    wall short of its end (free_space_check.h). The 99th percentile at the
+  //    GMapping poses of the public logs: Intel 0.17, ACES 0.15, fr079 0.30 (their
+  //    maximum 0.21, 0.15, 0.41); the wrong fr079 fixes it stops: 0.35-0.69.
+  double max_fix_through_wall_share = 0.3;
   // Failure detection while tracking: every background_search_every_scans scans a
   // global search with background_seed_samples seeds (0 = off) looks for places that
   // explain the scan as well as the track. They join behind the track by drop_nats

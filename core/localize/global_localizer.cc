@@ -11,6 +11,7 @@
 #include "core/geometry/angle.h"
 #include "core/localize/alm_check.h"
 #include "core/localize/alm_localizer.h"
+#include "core/localize/free_space_check.h"
 #include "core/localize/local_refinement.h"
 #include "core/localize/make_localizer.h"
 #include "core/localize/monte_carlo_localizer.h"
@@ -139,6 +140,7 @@ LocalizationResult GlobalLocalizer::process(const Scan& scan, const Pose2& odome
   const Pose2 delta = first ? Pose2() : odometry_delta;
   first_scan_ = false;
   // Every scan moves the novelty's odometry frame, tracked or not.
+  beams_ = select_beams(scan, config_.beams);
   std::vector<Eigen::Vector2f> points = select_wall_points(scan, config_.beams);
   const double novelty = novelty_.observe(points, delta);
   LocalizationResult result;
@@ -439,10 +441,10 @@ void GlobalLocalizer::judge_track(LocalizationResult* result) {
   // it joined level), a good fit, pinned down by the scans on evidence_min_scans
   // consecutive scans, and min_searches searches around it since it failed.
   const TrackedHypothesis* best = hypotheses_.dominant();
-  const bool confirmed = best != nullptr && best->id == track_id_ &&
-                         best->fitness_m <= global.max_fix_fitness_m && pinned_id_ == track_id_ &&
-                         pinned_scans_ >= global.evidence_min_scans &&
-                         probation_searches_ >= global.min_searches;
+  const bool confirmed =
+      best != nullptr && best->id == track_id_ && best->fitness_m <= global.max_fix_fitness_m &&
+      pinned_id_ == track_id_ && pinned_scans_ >= global.evidence_min_scans &&
+      probation_searches_ >= global.min_searches && free_space_consistent(best->pose);
   if (!confirmed) {
     result->status = LocalizationStatus::kUnverified;
     return;
@@ -494,7 +496,12 @@ bool GlobalLocalizer::ready_but_searches(const TrackedHypothesis& best) const {
   constexpr double kSlack = 1e-9;
   return best.observations + kSlack >= global.evidence_min_scans &&
          best.fitness_m <= global.max_fix_fitness_m && best.id == pinned_id_ &&
-         pinned_scans_ >= global.evidence_min_scans;
+         pinned_scans_ >= global.evidence_min_scans && free_space_consistent(best.pose);
+}
+
+bool GlobalLocalizer::free_space_consistent(const Pose2& pose) const {
+  return through_wall_share(beams_, pose, *distance_, FreeSpaceCheck{}) <=
+         config_.global.max_fix_through_wall_share;
 }
 
 void GlobalLocalizer::count_pinned(const ScanFitness& fitness) {
@@ -552,6 +559,7 @@ const TrackedHypothesis* GlobalLocalizer::hinted_fix_candidate(bool count_search
   if (best.id != pinned_id_ || pinned_scans_ < global.evidence_min_scans) return nullptr;
   if (count_searches && best.searches_survived < global.min_searches) return nullptr;
   if (best.fitness_m > global.max_fix_fitness_m) return nullptr;
+  if (!free_space_consistent(best.pose)) return nullptr;
   return &best;
 }
 

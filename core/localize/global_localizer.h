@@ -16,7 +16,9 @@
 //    made several independent observations (observation_novelty.h: new views, not
 //    repeats of one), has outlived a search after the one that found it and leads
 //    every other by the dominance margin (GlobalSearchConfig::dominance_nats,
-//    1000:1). With two or more
+//    1000:1), and is free-space consistent: few of its beams cross a mapped wall
+//    before their end (free_space_check.h; the fitness alone preferred places
+//    20-32 m off among clutter on fr079). With two or more
 //    hypotheses and no such lead: kAmbiguous with all of them, never a pick. A
 //    symmetric building therefore stays ambiguous for as long as it looks the same.
 //  - Tracking: the fix is handed to the tracker (PSO-ALM Algorithm 5 or, with
@@ -127,6 +129,9 @@ class GlobalLocalizer final : public Localizer {
   bool awaits_confirmation() const;
   // Every fix condition but the searches survived.
   bool ready_but_searches(const TrackedHypothesis& best) const;
+  // At most max_fix_through_wall_share of the latest scan's beams cross a mapped
+  // wall under `pose` (free_space_check.h).
+  bool free_space_consistent(const Pose2& pose) const;
   // Counts the scans on which the dominant hypothesis' pose is pinned down by the
   // scan (pinned_scans_).
   void count_pinned(const ScanFitness& fitness);
@@ -178,6 +183,7 @@ class GlobalLocalizer final : public Localizer {
     double novelty = 1.0;                 // its new information
   };
   std::deque<PastScan> history_;
+  std::vector<BeamRay> beams_;  // the latest scan's, config.beams
 };
 
 }  // namespace psoloc

@@ -5,9 +5,11 @@
 
 namespace psoloc {
 
-std::vector<Eigen::Vector2f> select_wall_points(const Scan& scan, const BeamSelection& selection) {
-  std::vector<Eigen::Vector2f> points;
+std::vector<BeamRay> select_beams(const Scan& scan, const BeamSelection& selection) {
+  std::vector<BeamRay> beams;
   for (const Laser& laser : scan.lasers) {
+    const Eigen::Vector2f origin(static_cast<float>(laser.mount.x),
+                                 static_cast<float>(laser.mount.y));
     const size_t n = laser.ranges_m.size();
     // Central k beams: the paper's "active segments" around the laser's axis.
     size_t first = 0;
@@ -30,9 +32,17 @@ std::vector<Eigen::Vector2f> select_wall_points(const Scan& scan, const BeamSele
       const double a = laser.beam_angle(i);
       const Eigen::Vector2d in_robot =
           laser.mount * Eigen::Vector2d(r * std::cos(a), r * std::sin(a));
-      points.emplace_back(in_robot.cast<float>());
+      beams.push_back({origin, in_robot.cast<float>()});
     }
   }
+  return beams;
+}
+
+std::vector<Eigen::Vector2f> select_wall_points(const Scan& scan, const BeamSelection& selection) {
+  const std::vector<BeamRay> beams = select_beams(scan, selection);
+  std::vector<Eigen::Vector2f> points;
+  points.reserve(beams.size());
+  for (const BeamRay& beam : beams) points.push_back(beam.end);
   return points;
 }
 

@@ -24,6 +24,14 @@ struct BeamSelection {
 
 // The selected returns of a scan as points in the robot frame (m). No-return
 // readings (see Laser::is_return) are dropped, never used as wall points.
+// One selected reading as a ray in the robot frame: from its laser's origin to the
+// wall point it measured.
+struct BeamRay {
+  Eigen::Vector2f origin;
+  Eigen::Vector2f end;
+};
+std::vector<BeamRay> select_beams(const Scan& scan, const BeamSelection& selection);
+// The rays' ends: the wall points the fitness scores.
 std::vector<Eigen::Vector2f> select_wall_points(const Scan& scan, const BeamSelection& selection);
 
 }  // namespace psoloc

@@ -1,10 +1,13 @@
-// The default configuration on the first 1000 scans of the raw fr079 log (Kümmerle
+// The default configuration on the first 1300 scans of the raw fr079 log (Kümmerle
 // benchmark), from no initial pose, against a map built from the GMapping-corrected
 // log: every LOCALIZED pose must be within 0.5 m and 10 deg of the GMapping pose of
 // its scan (reference_poses/fr079.gfs_reference.txt covers 4791 of its 4934 scans).
 // Near scan 855 the robot turns among things the map does not hold: the track
 // misfits for 25 scans, slides 0.4 m and 27 deg, and used to re-verify itself there
-// (5 wrong LOCALIZED poses, scans 881-885). Skips without ../shared/data.
+// (5 wrong LOCALIZED poses, scans 881-885). Near scan 1150 it turns on the spot
+// among unmapped clutter for ~100 scans, where places 20-32 m away fit the scans
+// better than the right pose and one of them used to be fixed (scans 1190-1213):
+// their beams cross mapped walls (free_space_check.h). Skips without ../shared/data.
 
 #include <gtest/gtest.h>
 
@@ -36,10 +39,10 @@ TEST(RealLogIntegrity, Fr079FromScanZeroVerifiesNoWrongPose) {
   ASSERT_TRUE(map.ok()) << map.error();
 
   CarmenReadOptions read;
-  read.max_scans = 1000;
+  read.max_scans = 1300;
   Result<CarmenLog> log = read_carmen_log(::psoloc::testing::shared_file(kRaw), read);
   ASSERT_TRUE(log.ok()) << log.error();
-  ASSERT_EQ(log->scans.size(), 1000U);
+  ASSERT_EQ(log->scans.size(), 1300U);
   Result<Trajectory> reference = read_reference_poses(::psoloc::testing::shared_file(kReference));
   ASSERT_TRUE(reference.ok()) << reference.error();
 
@@ -68,8 +71,9 @@ TEST(RealLogIntegrity, Fr079FromScanZeroVerifiesNoWrongPose) {
     }
   }
   EXPECT_EQ(wrong, 0U);
-  // The robot is localized for most of the slice (the fix comes after ~20 scans).
-  EXPECT_GE(verified, 800U);
+  // The robot is localized for most of the slice (the fix comes after ~20 scans;
+  // the clutter near scan 1150 is rightly not LOCALIZED).
+  EXPECT_GE(verified, 1000U);
   EXPECT_GE(judged, 0.9 * static_cast<double>(verified));
 }
 
