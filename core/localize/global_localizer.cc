@@ -380,9 +380,12 @@ void GlobalLocalizer::watch(const Scan& scan, const Pose2& delta, double novelty
       const GlobalSearchResult found = search_around_track(scan, fitness, result->pose);
       result->evaluations += found.evaluations;
       ++probation_searches_;
-      hypotheses_.add(found.hypotheses, 0.0, [&](const Hypothesis& h) {
-        return past_evidence(h, delta, &result->evaluations);
-      });
+      // Judged from this scan on, without past_evidence(): the earlier scans' best
+      // fits are the failed track's own. With it, fr079's window at scan 874 lost a
+      // track that had stopped following the robot (it moved 2.3 m near scan 1405,
+      // the track 0.3 m) without a rival at the true place ever leading, and then
+      // fixed a place 32 m away (33 wrong poses); without it, 0 (before_after.md).
+      hypotheses_.add(found.hypotheses, 0.0);
       probation_scans_since_search_ = 0;
     }
   }

@@ -12,6 +12,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
+#include <vector>
 
 #include "core/eval/trajectory_eval.h"
 #include "core/geometry/angle.h"
@@ -27,54 +29,82 @@ constexpr const char* kCorrected = "data/stachniss_gfs_corrected/freiburg-079-co
 constexpr const char* kRaw = "data/kuemmerle_slam_benchmark/fr079.clf.xz";
 constexpr const char* kReference = "data/reference_poses/fr079.gfs_reference.txt";
 
-TEST(RealLogIntegrity, Fr079FromScanZeroVerifiesNoWrongPose) {
-  PSOLOC_REQUIRE_SHARED_FILE(kCorrected);
-  PSOLOC_REQUIRE_SHARED_FILE(kRaw);
-  PSOLOC_REQUIRE_SHARED_FILE(kReference);
-  Result<CarmenLog> corrected = read_carmen_log(::psoloc::testing::shared_file(kCorrected));
-  ASSERT_TRUE(corrected.ok()) << corrected.error();
-  std::vector<PosedScan> posed;
-  for (const LogScan& s : corrected->scans) posed.push_back({s.odometry, s.scan});
-  Result<OccupancyGrid> map = build_occupancy_grid(posed, OccupancyMappingConfig{});
-  ASSERT_TRUE(map.ok()) << map.error();
-
-  CarmenReadOptions read;
-  read.max_scans = 1300;
-  Result<CarmenLog> log = read_carmen_log(::psoloc::testing::shared_file(kRaw), read);
-  ASSERT_TRUE(log.ok()) << log.error();
-  ASSERT_EQ(log->scans.size(), 1300U);
-  Result<Trajectory> reference = read_reference_poses(::psoloc::testing::shared_file(kReference));
-  ASSERT_TRUE(reference.ok()) << reference.error();
-
-  LocalizerConfig config = default_preset();  // what `psoloc localize` runs without flags
-  config.seed = 1;
-  auto localizer = make_localizer(Map(std::move(map).value()), config);
-  ASSERT_TRUE(localizer.ok()) << localizer.error();
-
-  const std::vector<Pose2> deltas = odometry_deltas(*log);
+struct Outcome {
   size_t verified = 0;
   size_t judged = 0;
   size_t wrong = 0;
-  for (size_t i = 0; i < log->scans.size(); ++i) {
-    const LocalizationResult r = (*localizer)->process(log->scans[i].scan, deltas[i]);
+};
+
+// Scans [first, first + count) of the raw log through a fresh default localizer.
+Outcome run_slice(size_t first, size_t count, uint64_t seed) {
+  Outcome out;
+  Result<CarmenLog> corrected = read_carmen_log(::psoloc::testing::shared_file(kCorrected));
+  EXPECT_TRUE(corrected.ok()) << corrected.error();
+  if (!corrected.ok()) return out;
+  std::vector<PosedScan> posed;
+  for (const LogScan& s : corrected->scans) posed.push_back({s.odometry, s.scan});
+  Result<OccupancyGrid> map = build_occupancy_grid(posed, OccupancyMappingConfig{});
+  EXPECT_TRUE(map.ok()) << map.error();
+  if (!map.ok()) return out;
+
+  CarmenReadOptions read;
+  read.max_scans = first + count;
+  Result<CarmenLog> log = read_carmen_log(::psoloc::testing::shared_file(kRaw), read);
+  EXPECT_TRUE(log.ok()) << log.error();
+  if (!log.ok() || log->scans.size() != first + count) return out;
+  Result<Trajectory> reference = read_reference_poses(::psoloc::testing::shared_file(kReference));
+  EXPECT_TRUE(reference.ok()) << reference.error();
+  if (!reference.ok()) return out;
+
+  LocalizerConfig config = default_preset();  // what `psoloc localize` runs without flags
+  config.seed = seed;
+  auto localizer = make_localizer(Map(std::move(map).value()), config);
+  EXPECT_TRUE(localizer.ok()) << localizer.error();
+  if (!localizer.ok()) return out;
+
+  const std::vector<Pose2> deltas = odometry_deltas(*log);
+  for (size_t i = first; i < first + count; ++i) {
+    const LocalizationResult r =
+        (*localizer)->process(log->scans[i].scan, i == first ? Pose2() : deltas[i]);
     if (r.status != LocalizationStatus::kLocalized) continue;
-    ++verified;
+    ++out.verified;
     const std::optional<Pose2> truth = find_pose(*reference, log->scans[i].timestamp_s, 1e-5);
     if (!truth) continue;
-    ++judged;
+    ++out.judged;
     const double error_m = std::hypot(r.pose.x - truth->x, r.pose.y - truth->y);
     const double error_deg = rad_to_deg(std::abs(angle_diff(r.pose.theta, truth->theta)));
     if (error_m > 0.5 || error_deg > 10.0) {
-      ++wrong;
+      ++out.wrong;
       ADD_FAILURE() << "scan " << i << ": LOCALIZED " << error_m << " m, " << error_deg
                     << " deg off the reference";
     }
   }
-  EXPECT_EQ(wrong, 0U);
+  return out;
+}
+
+TEST(RealLogIntegrity, Fr079FromScanZeroVerifiesNoWrongPose) {
+  PSOLOC_REQUIRE_SHARED_FILE(kCorrected);
+  PSOLOC_REQUIRE_SHARED_FILE(kRaw);
+  PSOLOC_REQUIRE_SHARED_FILE(kReference);
+  const Outcome o = run_slice(0, 1300, 1);
+  EXPECT_EQ(o.wrong, 0U);
   // The robot is localized for most of the slice (the fix comes after ~20 scans;
   // the clutter near scan 1150 is rightly not LOCALIZED).
-  EXPECT_GE(verified, 1000U);
-  EXPECT_GE(judged, 0.9 * static_cast<double>(verified));
+  EXPECT_GE(o.verified, 1000U);
+  EXPECT_GE(o.judged, 0.9 * static_cast<double>(o.verified));
+}
+
+TEST(RealLogIntegrity, Fr079ALostTrackIsNoWrongFix) {
+  // The bench's window at scan 874 (seed 3): near scan 1405 the track stops
+  // following the robot (it moves 2.3 m, the track 0.3 m) and misfits; it used to
+  // be lost without a rival at the true place, and a place 32 m away was fixed
+  // (scans 1456-1489).
+  PSOLOC_REQUIRE_SHARED_FILE(kCorrected);
+  PSOLOC_REQUIRE_SHARED_FILE(kRaw);
+  PSOLOC_REQUIRE_SHARED_FILE(kReference);
+  const Outcome o = run_slice(874, 650, 3);
+  EXPECT_EQ(o.wrong, 0U);
+  EXPECT_GE(o.verified, 400U);
 }
 
 }  // namespace
