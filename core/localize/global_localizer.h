@@ -16,7 +16,9 @@
 //    made several independent observations (observation_novelty.h: new views, not
 //    repeats of one), has outlived a search after the one that found it and leads
 //    every other by the dominance margin (GlobalSearchConfig::dominance_nats,
-//    1000:1). With two or more
+//    1000:1), and is free-space consistent: few of its beams cross a mapped wall
+//    before their end (free_space_check.h; the fitness alone preferred places
+//    20-32 m off among clutter on fr079). With two or more
 //    hypotheses and no such lead: kAmbiguous with all of them, never a pick. A
 //    symmetric building therefore stays ambiguous for as long as it looks the same.
 //  - Tracking: the fix is handed to the tracker (PSO-ALM Algorithm 5 or, with
@@ -27,6 +29,16 @@
 //    least as well, behind the track by drop_nats. They are followed like acquisition
 //    hypotheses; once the track no longer dominates, it is downgraded (kAmbiguous)
 //    and acquisition goes on from the set as it stands.
+//  - Probation: a track that was not LOCALIZED on alm.lost_after_unverified
+//    consecutive scans (the ALM check failed, or the fit was worse than a fix's
+//    max_fix_fitness_m) no longer verifies itself: its tracker's pair check compares
+//    two poses of one window search with the odometry, which says nothing about the
+//    place once the track has slid. Every search_every_scans scans a search covers
+//    the poses it may have slid to since it was last verified (the ALM margins per
+//    scan), and those rivals join the set level with it. The track is LOCALIZED
+//    again only under the fix rule: dominant, a good fit, pinned down by the scans,
+//    min_searches such searches since the probation began. A rival that takes the
+//    lead downgrades it as above.
 //  - A pose hint (set_pose_hint, AMCL's /initialpose) restarts acquisition with a
 //    second search at every restart, seeded in the hint's region (pose_hint.h), next
 //    to the whole-map one. The hint replaces the motion that disambiguates, never
@@ -98,6 +110,10 @@ class GlobalLocalizer final : public Localizer {
                          int64_t* evaluations, uint64_t track_id = 0, const Pose2& track = Pose2());
   GlobalSearchResult search(const Scan& scan, const ScanFitness& fitness, int seed_samples,
                             const PoseSampler& sampler = nullptr);
+  // Probation's search: the poses the track may have slid to since it was last
+  // verified, with the whole-map search's sample density.
+  GlobalSearchResult search_around_track(const Scan& scan, const ScanFitness& fitness,
+                                         const Pose2& track);
   // The hinted search of a restart, with the whole-map search's sample density.
   GlobalSearchResult search_hint(const Scan& scan, const ScanFitness& fitness);
   // A newcomer found on the latest scan (reached by `delta`), scored on the earlier
@@ -113,6 +129,9 @@ class GlobalLocalizer final : public Localizer {
   bool awaits_confirmation() const;
   // Every fix condition but the searches survived.
   bool ready_but_searches(const TrackedHypothesis& best) const;
+  // At most max_fix_through_wall_share of the latest scan's beams cross a mapped
+  // wall under `pose` (free_space_check.h).
+  bool free_space_consistent(const Pose2& pose) const;
   // Counts the scans on which the dominant hypothesis' pose is pinned down by the
   // scan (pinned_scans_).
   void count_pinned(const ScanFitness& fitness);
@@ -120,6 +139,10 @@ class GlobalLocalizer final : public Localizer {
   // count_searches, every condition but the searches survived.
   const TrackedHypothesis* hinted_fix_candidate(bool count_searches = true) const;
   void begin_watch(const Pose2& pose, double fitness_m);
+  // Probation (see the class comment): counts the scans the track was not
+  // LOCALIZED, starts the probation and holds the track's LOCALIZED back until it
+  // meets the fix rule again.
+  void judge_track(LocalizationResult* result);
   // Hands a verified pose of `scan` to the tracker.
   Status start_tracker(const Pose2& pose, const Scan& scan);
   // Builds the hybrid's MCL around `pose` and weighs `scan` with it.
@@ -140,7 +163,12 @@ class GlobalLocalizer final : public Localizer {
   int scans_since_search_ = 0;
   HypothesisSet hypotheses_;
   ObservationNovelty novelty_;
-  uint64_t track_id_ = 0;  // the tracker's hypothesis in hypotheses_ while tracking_
+  uint64_t track_id_ = 0;       // the tracker's hypothesis in hypotheses_ while tracking_
+  int unverified_run_ = 0;      // consecutive tracked scans that were not LOCALIZED
+  bool probation_ = false;      // judge_track()
+  int probation_searches_ = 0;  // search_around_track() runs since the probation began
+  int probation_scans_since_search_ = 0;
+  int scans_since_verified_ = 0;  // tracked scans since the tracker's last LOCALIZED
   // Consecutive acquisition scans on which hypothesis pinned_id_ was dominant and its
   // scan covariance put its 3-sigma ellipse inside one basin (separation_m, _rad).
   uint64_t pinned_id_ = 0;
@@ -155,6 +183,7 @@ class GlobalLocalizer final : public Localizer {
     double novelty = 1.0;                 // its new information
   };
   std::deque<PastScan> history_;
+  std::vector<BeamRay> beams_;  // the latest scan's, config.beams
 };
 
 }  // namespace psoloc
