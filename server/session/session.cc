@@ -100,6 +100,7 @@ void Session::run_current() {
 
   Estimate estimate{request.sequence, request.timestamp_s, std::move(result), dropped};
   std::shared_ptr<EstimateSink> sink;
+  bool publish = false;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     const LocalizationResult& r = estimate.result;
@@ -113,6 +114,8 @@ void Session::run_current() {
     if (r.has_pose) last_pose_ = r.pose;
     sink = sink_;
     inflight_dropped_ = dropped;
+    // An estimate computed after the close reached nobody: the live view leaves it out too.
+    publish = !closed_;
   }
   spdlog::debug(
       "session={} event=estimate seq={} status={} dropped={} fitness={:.4f} repeats={} "
@@ -120,7 +123,7 @@ void Session::run_current() {
       id_, estimate.sequence, to_string(estimate.result.status), dropped, estimate.result.fitness,
       estimate.result.repeats, estimate.result.compute_ms);
   const bool sent = sink != nullptr && sink->deliver(estimate);  // then delivered() continues
-  if (tap_ != nullptr) {
+  if (tap_ != nullptr && publish) {
     // After deliver(): neither the estimate nor the scan is needed here any more.
     auto observed = std::make_shared<ObservedEstimate>();
     observed->estimate = std::move(estimate);
@@ -235,10 +238,14 @@ void Session::close(const grpc::Status& reason) {
     sink = std::move(sink_);
   }
   spdlog::info("session={} event=close reason=\"{}\" {}", id_, reason.error_message(), summary());
-  if (tap_ != nullptr) tap_->closed();
   if (sink != nullptr) sink->finish(reason);
-  // Released on the strand, so a computation in progress finishes first.
-  boost::asio::post(strand_, [self = shared_from_this()] { self->localizer_.reset(); });
+  // On the strand, so a computation in progress finishes first: the live view gets the
+  // estimate the client may already hold before it hears of the close, and the localizer
+  // is released only when nothing uses it.
+  boost::asio::post(strand_, [self = shared_from_this()] {
+    if (self->tap_ != nullptr) self->tap_->closed();
+    self->localizer_.reset();
+  });
 }
 
 std::string Session::summary() const {
