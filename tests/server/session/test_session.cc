@@ -5,8 +5,11 @@
 #include <boost/asio/thread_pool.hpp>
 
 #include <chrono>
+#include <string>
 #include <thread>
+#include <vector>
 
+#include "server/session/session_tap.h"
 #include "tests/server/server_test_support.h"
 #include "tests/server/session/session_test_sink.h"
 #include "tests/support/pose_matchers.h"
@@ -147,6 +150,62 @@ TEST_F(SessionTest, CloseFinishesTheStreamAndReleasesTheLocalizer) {
   session->submit(scan(1, Pose2()));  // ignored: no localizer, no crash
   EXPECT_TRUE(session->closed());
   EXPECT_EQ(session->attach(sink).error_code(), grpc::StatusCode::NOT_FOUND);
+}
+
+// What the operator's view hears, in order.
+class RecordingTap : public SessionTap {
+ public:
+  void scan_received() override {}
+  void scan_rejected() override {}
+  void scan_dropped() override {}
+  void estimate_answered() override {}
+  void estimate_ready(std::shared_ptr<const ObservedEstimate> estimate) override {
+    record("estimate " + std::to_string(estimate->estimate.sequence));
+  }
+  void closed() override { record("closed"); }
+  std::vector<std::string> events() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return events_;
+  }
+
+ private:
+  void record(std::string event) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    events_.push_back(std::move(event));
+  }
+  std::mutex mutex_;
+  std::vector<std::string> events_;
+};
+
+// A client that closes its session as soon as it holds the estimate it waited for.
+class ClosesOnReceiptSink : public RecordingSink {
+ public:
+  bool deliver(const Estimate& estimate) override {
+    RecordingSink::deliver(estimate);
+    if (auto session = session_.lock()) session->close(grpc::Status::OK);
+    return true;
+  }
+  void bind_closing(const std::shared_ptr<Session>& session) { session_ = session; }
+
+ private:
+  std::weak_ptr<Session> session_;
+};
+
+TEST_F(SessionTest, TheTapGetsTheEstimateTheClientHeldBeforeItHearsOfTheClose) {
+  auto tap = std::make_shared<RecordingTap>();
+  auto session = std::make_shared<Session>(
+      "0123456789abcdef0123456789abcdef", "room", default_preset(),
+      std::make_unique<FakeLocalizer>(log_, nullptr), pool_.get_executor(), tap, "default");
+  auto sink = std::make_shared<ClosesOnReceiptSink>();
+  sink->bind_closing(session);
+  ASSERT_TRUE(session->attach(sink).ok());
+  session->submit(scan(1, Pose2()));
+  ASSERT_TRUE(sink->wait_for(1));
+  ASSERT_TRUE(testing::eventually([&] { return tap->events().size() == 2; }));
+  EXPECT_EQ(tap->events(), (std::vector<std::string>{"estimate 1", "closed"}));
+  session->submit(scan(2, Pose2()));  // after the close: computed by nobody, heard by nobody
+  pool_.join();
+  EXPECT_EQ(tap->events().size(), 2U);
 }
 
 }  // namespace
