@@ -5,19 +5,14 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/support/wall_map_fixture.h"
+
 namespace psoloc {
 namespace {
 
 TEST(ClientMap, WallMapFreeSpaceRoundTrips) {
-  WallMap walls;
-  walls.segments = {Segment{{0, 0}, {1, 0}}};
-  OccupancyGrid free;
-  free.width = 3;
-  free.height = 2;
-  free.resolution_m = 0.1;
-  free.origin = Pose2(-1, -2, 0.25);
-  free.cells = {-1, 0, 0, 0, -1, -1};
-  walls.free_space = free;
+  WallMap walls = testing::wall_with_free_space(0.25);
+  const OccupancyGrid free = *walls.free_space;
   const client::Map sdk = to_client(Map(walls), "lab");
   const auto& w = std::get<client::WallMap>(sdk.content);
   ASSERT_TRUE(w.free_space.has_value());

@@ -6,6 +6,7 @@
 #include <functional>
 
 #include "tests/support/proto_messages.h"
+#include "tests/support/wall_map_fixture.h"
 
 namespace psoloc {
 namespace {
@@ -29,15 +30,8 @@ TEST(MapConvert, WallMapRoundTrip) {
 }
 
 TEST(MapConvert, WallMapFreeSpaceRoundTripAndErrors) {
-  WallMap walls;
-  walls.segments = {Segment{{0, 0}, {1, 0}}};
-  OccupancyGrid free;
-  free.width = 3;
-  free.height = 2;
-  free.resolution_m = 0.1;
-  free.origin = Pose2(-1, -2, 0);
-  free.cells = {-1, 0, 0, 0, -1, -1};
-  walls.free_space = free;
+  const WallMap walls = testing::wall_with_free_space();
+  const OccupancyGrid free = *walls.free_space;
   v1::Map proto = to_proto(Map(walls), "lab");
   ASSERT_TRUE(proto.walls().has_free_space());
   Result<Map> back = from_proto(proto);

@@ -5,6 +5,8 @@
 
 #include <vector>
 
+#include "core/common/sample_stats.h"
+
 namespace psoloc {
 namespace {
 
@@ -20,17 +22,14 @@ TEST(LatencyStats, NearestRankPercentilesOfOneToHundred) {
   EXPECT_DOUBLE_EQ(s.mean_ms, 50.5);
 }
 
-TEST(LatencyStats, PercentileIsAlwaysAMeasuredValue) {
+// The ranks themselves are core/common/sample_stats' (and its tests'); this is the
+// percent scale the benches speak.
+TEST(LatencyStats, PercentileTakesPercentsOfTheNearestRankQuantile) {
   const std::vector<double> sorted = {1.0, 2.0, 10.0};
-  EXPECT_DOUBLE_EQ(percentile_sorted(sorted, 0.0), 1.0);
-  EXPECT_DOUBLE_EQ(percentile_sorted(sorted, 33.0), 1.0);
-  EXPECT_DOUBLE_EQ(percentile_sorted(sorted, 34.0), 2.0);
-  EXPECT_DOUBLE_EQ(percentile_sorted(sorted, 50.0), 2.0);
-  EXPECT_DOUBLE_EQ(percentile_sorted(sorted, 67.0), 10.0);
-  EXPECT_DOUBLE_EQ(percentile_sorted(sorted, 100.0), 10.0);
-  // Out-of-range q is clamped rather than read out of bounds.
-  EXPECT_DOUBLE_EQ(percentile_sorted(sorted, 250.0), 10.0);
-  EXPECT_DOUBLE_EQ(percentile_sorted(sorted, -5.0), 1.0);
+  for (const double q : {0.0, 33.0, 34.0, 50.0, 67.0, 100.0}) {
+    EXPECT_DOUBLE_EQ(percentile_sorted(sorted, q), nearest_rank_quantile_sorted(sorted, q / 100.0))
+        << "q = " << q;
+  }
 }
 
 TEST(LatencyStats, P99OfATailIsTheTail) {
