@@ -1,76 +1,13 @@
 #include "tools/psoloc/render/estimate_files.h"
 
 #include <algorithm>
-#include <cmath>
 #include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "core/io/csv_line.h"
 
 namespace psoloc {
-
-Result<std::optional<Pose2>> find_tum_pose(const std::filesystem::path& path, double timestamp_s,
-                                           double tolerance_s) {
-  std::ifstream in(path);
-  if (!in) return make_error(path.string() + ": cannot open");
-  std::optional<Pose2> best;
-  double best_gap = tolerance_s;
-  std::string line;
-  size_t number = 0;
-  while (std::getline(in, line)) {
-    ++number;
-    if (line.empty() || line[0] == '#') continue;
-    std::istringstream fields(line);
-    double t = 0, x = 0, y = 0, z = 0, qx = 0, qy = 0, qz = 0, qw = 0;
-    if (!(fields >> t >> x >> y >> z >> qx >> qy >> qz >> qw)) {
-      return make_error(path.string() + ":" + std::to_string(number) +
-                        ": expected 'timestamp x y z qx qy qz qw'");
-    }
-    const double gap = std::abs(t - timestamp_s);
-    if (gap <= best_gap) {
-      best_gap = gap;
-      best = Pose2(x, y, normalize_angle(2.0 * std::atan2(qz, qw)));
-    }
-  }
-  return best;
-}
-
-Result<std::optional<Pose2>> find_report_pose(const std::filesystem::path& path,
-                                              size_t scan_index) {
-  std::ifstream in(path);
-  if (!in) return make_error(path.string() + ": cannot open");
-  std::string line;
-  if (!std::getline(in, line)) return make_error(path.string() + ": empty");
-  const std::vector<std::string> header = split_csv_line(line);
-  const auto column = [&](const std::string& name) { return csv_column(header, name); };
-  const int c_scan = column("scan");
-  const int c_has = column("has_pose");
-  const int c_x = column("x");
-  const int c_y = column("y");
-  const int c_theta = column("theta");
-  if (c_scan < 0 || c_has < 0 || c_x < 0 || c_y < 0 || c_theta < 0) {
-    return make_error(path.string() + ": header needs scan, has_pose, x, y and theta columns");
-  }
-  size_t number = 1;
-  while (std::getline(in, line)) {
-    ++number;
-    const std::vector<std::string> f = split_csv_line(line);
-    const int needed = std::max({c_scan, c_has, c_x, c_y, c_theta});
-    if (static_cast<int>(f.size()) <= needed) continue;
-    try {
-      if (std::stoul(f[static_cast<size_t>(c_scan)]) != scan_index) continue;
-      if (f[static_cast<size_t>(c_has)] != "1") return std::optional<Pose2>();
-      return std::optional<Pose2>(Pose2(std::stod(f[static_cast<size_t>(c_x)]),
-                                        std::stod(f[static_cast<size_t>(c_y)]),
-                                        std::stod(f[static_cast<size_t>(c_theta)])));
-    } catch (const std::exception&) {
-      return make_error(path.string() + ":" + std::to_string(number) + ": not a number");
-    }
-  }
-  return std::optional<Pose2>();
-}
 
 Result<std::vector<ReportRow>> read_report_rows(const std::filesystem::path& path) {
   std::ifstream in(path);

@@ -1,7 +1,7 @@
 #pragma once
 
-// Reading an estimate back for rendering: from a TUM trajectory (`psoloc localize
-// --out`) by timestamp, or from a run report CSV (`--report`) by scan index.
+// Reading the estimates of a run back for rendering, from its report CSV
+// (`psoloc localize --report`).
 
 #include <Eigen/Core>
 #include <cstddef>
@@ -14,14 +14,6 @@
 #include "core/geometry/pose2.h"
 
 namespace psoloc {
-
-// The pose whose timestamp is nearest `timestamp_s` within tolerance_s; nullopt when
-// none is. Errors name the file and line.
-Result<std::optional<Pose2>> find_tum_pose(const std::filesystem::path& path, double timestamp_s,
-                                           double tolerance_s = 1e-3);
-
-// The row with scan == scan_index and has_pose == 1; nullopt when there is none.
-Result<std::optional<Pose2>> find_report_pose(const std::filesystem::path& path, size_t scan_index);
 
 // One row of a run report CSV (`psoloc localize --report`).
 struct ReportRow {

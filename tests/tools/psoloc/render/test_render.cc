@@ -269,27 +269,25 @@ TEST(SvgCanvas, FlipsYAndEncodesBase64) {
   EXPECT_EQ(base64_encode(std::span<const uint8_t>(man.data(), 1)), "TQ==");
 }
 
-TEST(EstimateFiles, ReadTumByTimestampAndReportByScan) {
+TEST(EstimateFiles, ReadsReportRowsAndNamesTheLineOfABadOne) {
   const auto dir =
       std::filesystem::temp_directory_path() / ("psoloc-render-test-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
-  std::ofstream(dir / "t.tum") << "1.000000 1.0 2.0 0 0 0 0 1\n"
-                                  "2.000000 3.0 4.0 0 0 0 0.7071067811865476 "
-                                  "0.7071067811865476\n";
   std::ofstream(dir / "r.csv") << "scan,timestamp,status,has_pose,x,y,theta\n"
                                   "0,1.0,NEED_MORE_DATA,0,0,0,0\n"
                                   "1,2.0,LOCALIZED,1,3.5,4.5,0.25\n";
-  const auto tum = find_tum_pose(dir / "t.tum", 2.0);
-  ASSERT_TRUE(tum.ok()) << tum.error();
-  ASSERT_TRUE(tum->has_value());
-  EXPECT_NEAR((*tum)->x, 3.0, 1e-12);
-  EXPECT_NEAR((*tum)->theta, kPi / 2.0, 1e-9);
-  EXPECT_FALSE(find_tum_pose(dir / "t.tum", 5.0)->has_value());
-  const auto row = find_report_pose(dir / "r.csv", 1);
-  ASSERT_TRUE(row.ok()) << row.error();
-  ASSERT_TRUE(row->has_value());
-  EXPECT_NEAR((*row)->y, 4.5, 1e-12);
-  EXPECT_FALSE(find_report_pose(dir / "r.csv", 0)->has_value());
+  const auto rows = read_report_rows(dir / "r.csv");
+  ASSERT_TRUE(rows.ok()) << rows.error();
+  ASSERT_EQ(rows->size(), 2U);
+  EXPECT_FALSE((*rows)[0].has_pose);
+  EXPECT_EQ((*rows)[1].status, "LOCALIZED");
+  EXPECT_NEAR((*rows)[1].pose.y, 4.5, 1e-12);
+  EXPECT_FALSE((*rows)[1].sigma.has_value());  // no sigma columns in this report
+  std::ofstream(dir / "bad.csv") << "scan,timestamp,status,has_pose,x,y,theta\n"
+                                    "0,1.0,LOCALIZED,1,north,0,0\n";
+  const auto bad = read_report_rows(dir / "bad.csv");
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.error().find("bad.csv:2: not a number"), std::string::npos) << bad.error();
   std::filesystem::remove_all(dir);
 }
 
