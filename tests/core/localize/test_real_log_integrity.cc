@@ -18,6 +18,7 @@
 #include "core/eval/trajectory_eval.h"
 #include "core/geometry/angle.h"
 #include "core/io/carmen_log.h"
+#include "core/io/log_posed_scans.h"
 #include "core/localize/make_localizer.h"
 #include "core/mapping/occupancy_mapping.h"
 #include "tests/support/shared_data.h"
@@ -41,8 +42,7 @@ Outcome run_slice(size_t first, size_t count, uint64_t seed) {
   Result<CarmenLog> corrected = read_carmen_log(::psoloc::testing::shared_file(kCorrected));
   EXPECT_TRUE(corrected.ok()) << corrected.error();
   if (!corrected.ok()) return out;
-  std::vector<PosedScan> posed;
-  for (const LogScan& s : corrected->scans) posed.push_back({s.odometry, s.scan});
+  const std::vector<PosedScan> posed = posed_scans(*corrected);
   Result<OccupancyGrid> map = build_occupancy_grid(posed, OccupancyMappingConfig{});
   EXPECT_TRUE(map.ok()) << map.error();
   if (!map.ok()) return out;

@@ -8,6 +8,7 @@
 
 #include "core/eval/trajectory_eval.h"
 #include "core/io/carmen_log.h"
+#include "core/io/log_posed_scans.h"
 #include "core/localize/make_localizer.h"
 #include "core/mapping/occupancy_mapping.h"
 #include "tests/support/shared_data.h"
@@ -25,8 +26,7 @@ TEST(RealLogTracking, IntelSliceIsTrackedAtGmappingAccuracy) {
   PSOLOC_REQUIRE_SHARED_FILE(kRelations);
   Result<CarmenLog> corrected = read_carmen_log(::psoloc::testing::shared_file(kCorrected));
   ASSERT_TRUE(corrected.ok()) << corrected.error();
-  std::vector<PosedScan> posed;
-  for (const LogScan& s : corrected->scans) posed.push_back({s.odometry, s.scan});
+  const std::vector<PosedScan> posed = posed_scans(*corrected);
   Result<OccupancyGrid> map = build_occupancy_grid(posed, OccupancyMappingConfig{});
   ASSERT_TRUE(map.ok()) << map.error();
 

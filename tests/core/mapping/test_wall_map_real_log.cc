@@ -10,6 +10,7 @@
 #include "core/eval/trajectory_eval.h"
 #include "core/geometry/angle.h"
 #include "core/io/carmen_log.h"
+#include "core/io/log_posed_scans.h"
 #include "core/localize/make_localizer.h"
 #include "core/mapping/wall_map_from_scans.h"
 #include "tests/support/shared_data.h"
@@ -27,8 +28,7 @@ TEST(WallMapRealLog, IntelWallMapLocalizesItsRawLogWithNoWrongVerifiedPose) {
   PSOLOC_REQUIRE_SHARED_FILE(kReference);
   Result<CarmenLog> corrected = read_carmen_log(::psoloc::testing::shared_file(kCorrected));
   ASSERT_TRUE(corrected.ok()) << corrected.error();
-  std::vector<PosedScan> posed;
-  for (const LogScan& s : corrected->scans) posed.push_back({s.odometry, s.scan});
+  const std::vector<PosedScan> posed = posed_scans(*corrected);
   Result<WallMapBuild> build =
       build_wall_map_from_scans(posed, LineExtractionConfig{}, OccupancyMappingConfig{});
   ASSERT_TRUE(build.ok()) << build.error();

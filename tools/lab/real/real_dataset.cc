@@ -4,6 +4,7 @@
 #include <chrono>
 #include <optional>
 
+#include "core/io/log_posed_scans.h"
 #include "core/mapping/occupancy_mapping.h"
 #include "tools/lab/real/reference_blend.h"
 
@@ -34,9 +35,7 @@ Result<RealDataset> load_real_dataset(const RealDatasetSpec& spec, const RealLoa
   const auto start = std::chrono::steady_clock::now();
   Result<CarmenLog> corrected = read_carmen_log(spec.corrected);
   if (!corrected.ok()) return make_error(corrected.error());
-  std::vector<PosedScan> posed;
-  posed.reserve(corrected->scans.size());
-  for (const LogScan& s : corrected->scans) posed.push_back({s.odometry, s.scan});
+  const std::vector<PosedScan> posed = posed_scans(*corrected);
   OccupancyMappingConfig mapping;
   mapping.resolution_m = options.map_resolution_m;
   Result<OccupancyGrid> map = build_occupancy_grid(posed, mapping);

@@ -8,6 +8,7 @@
 #include "core/eval/trajectory_eval.h"
 #include "core/geometry/angle.h"
 #include "core/io/carmen_log.h"
+#include "core/io/log_posed_scans.h"
 #include "core/localize/make_localizer.h"
 #include "core/mapping/wall_map_from_scans.h"
 #include "tools/lab/report/machine_load.h"
@@ -70,8 +71,7 @@ Result<WallsLogResult> run_log_pair(const WallsBenchOptions& options, const std:
       options.data_dir / "reference_poses" / (name + ".gfs_reference.txt");
   Result<CarmenLog> corrected_log = read_carmen_log(corrected);
   if (!corrected_log.ok()) return make_error(corrected_log.error());
-  std::vector<PosedScan> posed;
-  for (const LogScan& s : corrected_log->scans) posed.push_back({s.odometry, s.scan});
+  const std::vector<PosedScan> posed = posed_scans(*corrected_log);
   // Exactly what `psoloc map build [--walls]` does with its defaults.
   Result<WallMapBuild> build =
       build_wall_map_from_scans(posed, LineExtractionConfig{}, OccupancyMappingConfig{});

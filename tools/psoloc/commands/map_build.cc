@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/io/carmen_log.h"
+#include "core/io/log_posed_scans.h"
 #include "core/io/map_server_map.h"
 #include "core/io/wall_map_yaml.h"
 #include "core/mapping/line_extraction.h"
@@ -37,9 +38,7 @@ void run_map_build(const MapBuildOptions& options) {
   read_options.max_scans = options.max_scans;
   Result<CarmenLog> log = read_carmen_log(options.log_path, read_options);
   if (!log.ok()) throw CommandError(log.error());
-  std::vector<PosedScan> scans;
-  scans.reserve(log->scans.size());
-  for (const LogScan& s : log->scans) scans.push_back({s.odometry, s.scan});
+  const std::vector<PosedScan> scans = posed_scans(*log);
   if (options.walls) {
     LineExtractionConfig lines = options.lines;
     lines.merge_angle_rad = deg_to_rad(options.merge_angle_deg);
