@@ -15,6 +15,7 @@
 #include <thread>
 
 #include "core/common/random.h"
+#include "core/common/sample_stats.h"
 #include "core/geometry/angle.h"
 #include "core/io/carmen_log.h"
 #include "core/localize/make_localizer.h"
@@ -113,13 +114,10 @@ std::string percent(size_t part, size_t whole) {
                     : fixed(100.0 * static_cast<double>(part) / static_cast<double>(whole), 1);
 }
 
-std::string median_scans_to_fix(std::vector<size_t> values, size_t runs) {
+std::string median_scans_to_fix(const std::vector<size_t>& values, size_t runs) {
   if (values.empty()) return "none of " + std::to_string(runs);
-  std::sort(values.begin(), values.end());
-  const size_t n = values.size();
-  const double median = n % 2 == 1 ? static_cast<double>(values[n / 2])
-                                   : 0.5 * static_cast<double>(values[n / 2 - 1] + values[n / 2]);
-  return fixed(median, 1) + " (" + std::to_string(n) + "/" + std::to_string(runs) + " fixed)";
+  return fixed(median(std::vector<double>(values.begin(), values.end())), 1) + " (" +
+         std::to_string(values.size()) + "/" + std::to_string(runs) + " fixed)";
 }
 
 // One row of the table: several runs of one configuration.
