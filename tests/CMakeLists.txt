@@ -105,6 +105,7 @@ psoloc_test_tier(integration
   core/localize/test_pso_alm_end_to_end.cc    # 20 seeds x the paper's path, whole localizer
   core/localize/test_real_log_tracking.cc     # tracking along a slice of the Intel log
   core/localize/test_real_log_integrity.cc    # the default on a slice of the fr079 log
+  core/localize/test_alm_window_tracking.cc   # a stalled odometry in a turn, whole tracker
   core/mapping/test_wall_map_real_log.cc      # a wall map from the Intel log localizes its raw log
   core/localize/test_default_on_repeated_structure.cc  # the default on every repeated world
   client/test_client.cc                       # the SDK against an in-process server

@@ -256,6 +256,10 @@ std::vector<ConfigRow> make_schema() {
           "alm.lost_after_unverified", "scans", at_least(1),
           "consecutive unverified scans before LOST",
           [](C & c) -> auto& { return c.alm.lost_after_unverified; }),
+      integer(
+          "alm.window_scans", "scans", between(0, 1000),
+          "continuous tracking: also check the motion over this many scans (0 = off)",
+          [](C & c) -> auto& { return c.alm.window_scans; }),
       number(
           "alm.min_pair_translation_m", "m", at_least(0),
           "odometry travel before a verification pair is formed",

@@ -29,7 +29,8 @@ AlmLocalizer::AlmLocalizer(LocalizerConfig config,
       space_(std::move(space)),
       optimizer_(std::move(optimizer)),
       search_(*optimizer_, *space_, config_),
-      rng_(config_.seed) {}
+      rng_(config_.seed),
+      window_(config_.alm.window_scans) {}
 
 void AlmLocalizer::reset() {
   rng_ = Rng(config_.seed);
@@ -42,6 +43,7 @@ void AlmLocalizer::reset() {
   track_ = Pose2();
   reanchored_ = false;
   reanchors_ = 0;
+  window_.clear();
 }
 
 void AlmLocalizer::start_tracking(const Pose2& pose) {
@@ -54,6 +56,8 @@ void AlmLocalizer::start_tracking(const Pose2& pose) {
   track_ = pose;
   reanchored_ = false;
   reanchors_ = 0;
+  window_.clear();
+  window_.push(pose);
 }
 
 LocalizationResult AlmLocalizer::process(const Scan& scan, const Pose2& odometry_delta) {
@@ -64,6 +68,7 @@ LocalizationResult AlmLocalizer::process(const Scan& scan, const Pose2& odometry
   first_scan_ = false;
   if (anchor_) anchor_->motion_since = anchor_->motion_since * delta;
   motion_since_verified_ = motion_since_verified_ * delta;
+  window_.move(delta);
 
   LocalizationResult result;
   ScanFitness fitness(*distance_, space_.get(), config_.fitness);
@@ -78,6 +83,7 @@ LocalizationResult AlmLocalizer::process(const Scan& scan, const Pose2& odometry
       result.has_pose = true;
       result.pose = track_;
       result.fitness = std::numeric_limits<double>::infinity();
+      window_.push(track_);
     } else if (localized_) {
       result.has_pose = true;
       result.pose = last_verified_ * motion_since_verified_;
@@ -248,7 +254,8 @@ void AlmLocalizer::process_continuous(const ScanFitness& fitness, const Pose2& d
       if (tracking.lost_fitness_m > 0.0 && fitness.evaluate(h.pose) > tracking.lost_fitness_m) {
         continue;
       }
-      if (check_motion(last_verified_, h.pose, motion_since_verified_, config_.alm).passed) {
+      if (check_motion(last_verified_, h.pose, motion_since_verified_, config_.alm).passed &&
+          window_.check(h.pose, config_.alm).passed) {
         accept_verified(h, fitness, result);
         return;
       }
@@ -256,6 +263,7 @@ void AlmLocalizer::process_continuous(const ScanFitness& fitness, const Pose2& d
     if (repeat < tracking.max_repeats) ++result->repeats;
   }
   track_ = best.pose;
+  window_.push(track_);
   result->status = LocalizationStatus::kUnverified;
   result->has_pose = true;
   result->pose = best.pose;
@@ -274,6 +282,7 @@ void AlmLocalizer::process_continuous(const ScanFitness& fitness, const Pose2& d
     anchor_.reset();
     reanchored_ = false;
     reanchors_ = 0;
+    window_.clear();
     return;
   }
   // The odometry since the last verified pose has drifted past the margins (or the
@@ -296,6 +305,7 @@ void AlmLocalizer::accept_verified(const Hypothesis& h, const ScanFitness& fitne
   consecutive_unverified_ = 0;
   reanchored_ = false;
   reanchors_ = 0;
+  window_.push(h.pose);
 }
 
 void AlmLocalizer::count_unverified(LocalizationResult* result) {

@@ -14,7 +14,10 @@
 //    a pose from a windowed search around the last tracked pose * odometry, with a
 //    motion prior; it is kLocalized only when it passes the check against the last
 //    verified pose and the odometry accumulated since. Failures give kUnverified and
-//    tracking goes on; see TrackingConfig for re-anchoring and kLost.
+//    tracking goes on; see TrackingConfig for re-anchoring and kLost. With
+//    alm.window_scans it must also agree with the odometry over that many scans
+//    (alm_window.h): a track that slips by just under the margins on every scan
+//    passes each one-step check.
 // With ALM disabled every scan gets one plain run (the paper's vanilla baselines).
 
 #include <memory>
@@ -24,6 +27,7 @@
 #include "core/common/random.h"
 #include "core/distance/nearest_wall_distance.h"
 #include "core/fitness/fitness.h"
+#include "core/localize/alm_window.h"
 #include "core/localize/localizer.h"
 #include "core/localize/localizer_config.h"
 #include "core/localize/pose_search.h"
@@ -79,6 +83,8 @@ class AlmLocalizer final : public Localizer {
   Pose2 track_;
   bool reanchored_ = false;
   int reanchors_ = 0;  // re-anchors since the last verified pose
+  // The track's poses of the last alm.window_scans scans (ALM over a window).
+  AlmWindow window_;
 };
 
 }  // namespace psoloc

@@ -82,6 +82,11 @@ LocalizerConfig default_preset() {
   config.tracking.continuous = true;
   config.tracking.prior_weight_m = 0.003;
   config.tracking.lost_fitness_m = 0.3;  // full Intel / aces tracks: 99.9 % below 0.15
+  // ALM over a window (AlmConfig::window_scans): mit-csail, the odometry stalled for 4
+  // scans and then jumped 0.85 m and 50 deg in one; the track had followed the scans
+  // through the stall (6-9 deg a scan, each under the 15 deg margin) and then took the
+  // jump as well: LOCALIZED 0.4 m and 25 deg off. Five scans, one second at 5 Hz.
+  config.alm.window_scans = 5;
   // Failure detection: one background search costs ~17 ms of CPU on Intel (the
   // 300-particle swarm dominates, whatever the seed count): every 50 scans added
   // 0.35 ms per tracked scan (full Intel log, loaded machine); every 100 keeps

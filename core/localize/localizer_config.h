@@ -59,6 +59,16 @@ struct AlmConfig {
   // scan), so a basin found once is not lost to the next run's randomness.
   bool pool_hypotheses = false;
   int pool_capacity = 16;
+  // ALM over a window (continuous tracking; 0 = off, the paper's one-step check): a
+  // tracked pose must also agree with the odometry composed over the last
+  // window_scans scans, from the track's pose that many scans back, within the
+  // margins times sqrt(scans). Each step may disagree by up to the margins, so a
+  // track can slip by just under them on every scan (a turn the scan match
+  // under-rotates, odometry that stalls for a few scans and then catches up in one
+  // step) and pass every one-step check. Independent per-step disagreements of
+  // that size add up like a random walk, as sqrt(n) of one step; a slip adds up
+  // linearly and leaves the bound after a few scans (alm_window.h).
+  int window_scans = 0;
 
   bool operator==(const AlmConfig&) const = default;
 };

@@ -7,7 +7,11 @@
 // (5 wrong LOCALIZED poses, scans 881-885). Near scan 1150 it turns on the spot
 // among unmapped clutter for ~100 scans, where places 20-32 m away fit the scans
 // better than the right pose and one of them used to be fixed (scans 1190-1213):
-// their beams cross mapped walls (free_space_check.h). Skips without ../shared/data.
+// their beams cross mapped walls (free_space_check.h). mit-csail, the whole log:
+// near scan 325 the odometry stalls for 4 scans and then reports 0.85 m and 50 deg
+// in one; the track used to follow the scans through the stall and then take the
+// jump too (LOCALIZED 0.4 m, 25 deg off), each step within the ALM margins (ALM
+// over a window, alm_window.h). Skips without ../shared/data.
 
 #include <gtest/gtest.h>
 
@@ -16,11 +20,14 @@
 #include <vector>
 
 #include "core/eval/trajectory_eval.h"
+#include "core/fitness/fitness.h"
 #include "core/geometry/angle.h"
 #include "core/io/carmen_log.h"
 #include "core/io/log_posed_scans.h"
 #include "core/localize/make_localizer.h"
+#include "core/localize/prepared_map.h"
 #include "core/mapping/occupancy_mapping.h"
+#include "core/scan/beam_selection.h"
 #include "tests/support/shared_data.h"
 
 namespace psoloc {
@@ -105,6 +112,70 @@ TEST(RealLogIntegrity, Fr079ALostTrackIsNoWrongFix) {
   const Outcome o = run_slice(874, 650, 3);
   EXPECT_EQ(o.wrong, 0U);
   EXPECT_GE(o.verified, 400U);
+}
+
+constexpr const char* kCsailCorrected = "data/stachniss_gfs_corrected/csail-corrected.log.gz";
+constexpr const char* kCsailRaw = "data/kuemmerle_slam_benchmark/mit-csail.clf.xz";
+constexpr const char* kCsailReference = "data/reference_poses/mit-csail.gfs_reference.txt";
+
+TEST(RealLogIntegrity, MitCsailAStalledOdometryIsNoWrongPose) {
+  PSOLOC_REQUIRE_SHARED_FILE(kCsailCorrected);
+  PSOLOC_REQUIRE_SHARED_FILE(kCsailRaw);
+  PSOLOC_REQUIRE_SHARED_FILE(kCsailReference);
+  Result<CarmenLog> corrected = read_carmen_log(::psoloc::testing::shared_file(kCsailCorrected));
+  ASSERT_TRUE(corrected.ok()) << corrected.error();
+  std::vector<PosedScan> posed;
+  for (const LogScan& s : corrected->scans) posed.push_back({s.odometry, s.scan});
+  Result<OccupancyGrid> grid = build_occupancy_grid(posed, OccupancyMappingConfig{});
+  ASSERT_TRUE(grid.ok()) << grid.error();
+  Result<CarmenLog> log = read_carmen_log(::psoloc::testing::shared_file(kCsailRaw));
+  ASSERT_TRUE(log.ok()) << log.error();
+  Result<Trajectory> reference =
+      read_reference_poses(::psoloc::testing::shared_file(kCsailReference));
+  ASSERT_TRUE(reference.ok()) << reference.error();
+
+  LocalizerConfig config = default_preset();  // `psoloc localize` without flags, seed 1
+  config.seed = 1;
+  auto prepared = prepare_map(Map(std::move(grid).value()), config.distance);
+  ASSERT_TRUE(prepared.ok()) << prepared.error();
+  auto localizer = make_localizer(*prepared, config);
+  ASSERT_TRUE(localizer.ok()) << localizer.error();
+  // The GMapping reference is itself off in some fast turns: scans 264, 1733 and
+  // 1889-1893, where its pose explains its own scan at ~0.15-0.19 m and the track's,
+  // 10-20 deg away at the same place, at 0.05-0.08 m. Such a pose is no evidence the
+  // track is wrong: a heading-only disagreement (position within the tolerance)
+  // where the reference explains the scan at least twice as badly as the estimate
+  // is counted apart, and there may be only a few. A twin place or a slid track
+  // stays wrong (metres off, or a reference that fits).
+  ScanFitness fitness(*(*prepared)->distance, (*prepared)->space.get(), config.fitness);
+  const std::vector<Pose2> deltas = odometry_deltas(*log);
+  size_t verified = 0;
+  size_t judged = 0;
+  size_t reference_worse = 0;
+  size_t wrong = 0;
+  for (size_t i = 0; i < log->scans.size(); ++i) {
+    const LocalizationResult r = (*localizer)->process(log->scans[i].scan, deltas[i]);
+    if (r.status != LocalizationStatus::kLocalized) continue;
+    ++verified;
+    const std::optional<Pose2> truth = find_pose(*reference, log->scans[i].timestamp_s, 1e-5);
+    if (!truth) continue;
+    ++judged;
+    const double error_m = std::hypot(r.pose.x - truth->x, r.pose.y - truth->y);
+    const double error_deg = rad_to_deg(std::abs(angle_diff(r.pose.theta, truth->theta)));
+    if (error_m <= 0.5 && error_deg <= 10.0) continue;
+    fitness.set_points(select_wall_points(log->scans[i].scan, config.beams));
+    if (error_m <= 0.5 && fitness.evaluate(*truth) >= 2.0 * fitness.evaluate(r.pose)) {
+      ++reference_worse;
+      continue;
+    }
+    ++wrong;
+    ADD_FAILURE() << "scan " << i << ": LOCALIZED " << error_m << " m, " << error_deg
+                  << " deg off the reference";
+  }
+  EXPECT_EQ(wrong, 0U);
+  EXPECT_GE(verified, 1800U);  // of 1988 scans
+  EXPECT_GE(judged, 350U);
+  EXPECT_LE(reference_worse, 6U);
 }
 
 }  // namespace

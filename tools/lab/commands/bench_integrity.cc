@@ -81,7 +81,9 @@ void add_bench_integrity_subcommand(CLI::App& bench) {
   command->add_option("--world", options->bench.worlds, "Worlds to run (default: all)");
   command->add_flag("--no-sim", options->no_sim, "Skip the simulated worlds");
   command->add_flag("--no-real", options->no_real, "Skip the real logs");
-  command->add_option("--log", options->bench.logs, "Real logs to run (default: intel aces fr079)")
+  command
+      ->add_option("--log", options->bench.logs,
+                   "Real logs to run (default: intel aces fr079 mit-csail)")
       ->check(CLI::IsMember({"intel", "aces", "fr079", "mit-csail"}));
   command->add_option("--starts", options->bench.real_starts, "Global starts per log (default 20)")
       ->check(CLI::Range(1, 100000));

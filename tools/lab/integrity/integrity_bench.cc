@@ -260,15 +260,20 @@ Result<IntegrityBenchSummary> run_integrity_bench(const IntegrityBenchOptions& o
 
   // Real logs: loaded first (each builds its map from the corrected log).
   std::vector<std::string> log_names =
-      options.logs.empty() ? std::vector<std::string>{"intel", "aces", "fr079"} : options.logs;
+      options.logs.empty() ? std::vector<std::string>{"intel", "aces", "fr079", "mit-csail"}
+                           : options.logs;
   std::vector<RealDataset> datasets;
   std::string real_note;
   if (options.real) {
     for (const std::string& name : log_names) {
       const RealDatasetSpec spec = real_dataset_spec(options.data_dir, name);
-      if (!std::filesystem::exists(spec.raw) || !std::filesystem::exists(spec.reference)) {
-        real_note += "Real log " + name + " skipped: " + spec.raw.string() + " or " +
-                     spec.reference.string() + " is absent. ";
+      // Every file the dataset needs (load_real_dataset() fails on a missing one).
+      std::string absent;
+      for (const auto& path : {spec.corrected, spec.raw, spec.reference, spec.relations}) {
+        if (!std::filesystem::exists(path)) absent += (absent.empty() ? "" : ", ") + path.string();
+      }
+      if (!absent.empty()) {
+        real_note += "Real log " + name + " skipped: " + absent + " absent. ";
         continue;
       }
       Result<RealDataset> data = load_real_dataset(spec, RealLoadOptions{});
@@ -576,7 +581,8 @@ Result<IntegrityBenchSummary> run_integrity_bench(const IntegrityBenchOptions& o
         "fix: verified scans among the judged scans from the first fix on. Mean error: "
         "translation error of the correct verified poses against the reference (the "
         "reference's own error included). The map of each log is `psoloc map build` from its "
-        "GMapping-corrected log (fr079: freiburg-079-corrected), as tools/lab/real does.");
+        "GMapping-corrected log (fr079: freiburg-079-corrected, mit-csail: csail-corrected), as "
+        "tools/lab/real does.");
   }
   if (!whole_table.rows.empty()) {
     report.heading(2, "Whole logs from scan 0");
