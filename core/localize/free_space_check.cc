@@ -1,6 +1,30 @@
 #include "core/localize/free_space_check.h"
 
+#include <algorithm>
+#include <cmath>
+
 namespace psoloc {
+
+FreeSpaceCheck free_space_check_for(const Map& map, const DistanceConfig& distance) {
+  const double half_diagonal = std::sqrt(0.5);  // of a unit square
+  double structure_m = 0.0;
+  switch (distance.mode) {
+    case DistanceMode::kEquidistantPoints:
+      structure_m = 0.5 * distance.point_spacing_m;
+      break;
+    case DistanceMode::kDistanceField:
+    case DistanceMode::kExactSegments:
+      structure_m = half_diagonal * distance.field_resolution_m;
+      break;
+  }
+  double map_m = 0.0;
+  if (const auto* grid = std::get_if<OccupancyGrid>(&map)) {
+    map_m = half_diagonal * grid->resolution_m;
+  }
+  FreeSpaceCheck check;
+  check.touch_m = std::max(map_m, structure_m);
+  return check;
+}
 
 double through_wall_share(const std::vector<BeamRay>& beams, const Pose2& pose,
                           const NearestWallDistance& distance, const FreeSpaceCheck& check) {

@@ -15,19 +15,30 @@
 
 #include "core/distance/nearest_wall_distance.h"
 #include "core/geometry/pose2.h"
+#include "core/map/map.h"
 #include "core/scan/beam_selection.h"
 
 namespace psoloc {
 
 struct FreeSpaceCheck {
-  // A ray closer than this to a wall touches it (m): a 5 cm grid's occupied cell
-  // is a wall point at its centre, which a crossing ray passes within half a
-  // diagonal (3.5 cm) of.
-  double touch_m = 0.035;
+  // A ray closer than this to a wall touches it (m). free_space_check_for() derives
+  // it from the map; this default is a 5 cm grid's.
+  double touch_m = 0.035355339059327376;
   // Only a touch more than this before the beam's end counts (m): the end itself
   // lies on a wall, within the fit a fix allows (GlobalSearchConfig::max_fix_fitness_m).
   double end_margin_m = 0.15;
 };
+
+// The check for `map` under the distance structure `distance`. touch_m is how
+// near a ray that crosses a wall is sure to pass a point the distance measures to:
+// a grid's occupied cell is a wall point at its centre, which a crossing ray passes
+// within half a cell diagonal of (a 5 cm grid: 3.5 cm; a 10 cm grid passes rays
+// through a diagonal wall 5 cm from either cell); a distance field looks up its
+// nodes (half a node diagonal), equidistant wall points are half their spacing
+// apart. The coarsest of the map's and the distance structure's applies. Exact
+// segments measure the wall itself; the field resolution then stands in for the
+// ray's step (sphere tracing needs touch_m > 0).
+FreeSpaceCheck free_space_check_for(const Map& map, const DistanceConfig& distance);
 
 // Share in [0, 1] of `beams` (robot frame) that cross a wall under `pose`; 0 with
 // no beams.

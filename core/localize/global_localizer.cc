@@ -66,6 +66,7 @@ GlobalLocalizer::GlobalLocalizer(std::shared_ptr<const PreparedMap> prepared,
       config_(config),
       distance_(prepared_->distance.get()),
       space_(prepared_->space.get()),
+      free_space_(free_space_check_for(prepared_->map, prepared_->distance_config)),
       swarm_(std::move(swarm)),
       alm_tracker_(std::move(alm_tracker)),
       rng_(config_.seed),
@@ -500,7 +501,7 @@ bool GlobalLocalizer::ready_but_searches(const TrackedHypothesis& best) const {
 }
 
 bool GlobalLocalizer::free_space_consistent(const Pose2& pose) const {
-  return through_wall_share(beams_, pose, *distance_, FreeSpaceCheck{}) <=
+  return through_wall_share(beams_, pose, *distance_, free_space_) <=
          config_.global.max_fix_through_wall_share;
 }
 

@@ -62,6 +62,7 @@
 #include "core/common/random.h"
 #include "core/common/result.h"
 #include "core/fitness/fitness.h"
+#include "core/localize/free_space_check.h"
 #include "core/localize/global_search.h"
 #include "core/localize/hypothesis_set.h"
 #include "core/localize/localizer.h"
@@ -152,6 +153,7 @@ class GlobalLocalizer final : public Localizer {
   LocalizerConfig config_;
   const NearestWallDistance* distance_;  // prepared_->distance
   const SearchSpace* space_;             // prepared_->space
+  FreeSpaceCheck free_space_;            // for prepared_'s map and distance
   std::unique_ptr<Optimizer> swarm_;
   std::unique_ptr<Localizer> alm_tracker_;  // kAlm; built once, reset per fix
   std::unique_ptr<Localizer> mcl_tracker_;  // kMcl; built at each fix around it

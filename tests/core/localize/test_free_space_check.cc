@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <memory>
 #include <vector>
 
@@ -68,6 +69,51 @@ TEST(FreeSpaceCheck, TheLasersOriginIsWhereTheRayStarts) {
 TEST(FreeSpaceCheck, NoBeamsIsNoCrossing) {
   const auto distance = split_room();
   EXPECT_DOUBLE_EQ(through_wall_share({}, Pose2(), *distance, FreeSpaceCheck{}), 0.0);
+}
+
+// A 4 x 4 m grid of `resolution` with a diagonal wall of single occupied cells,
+// corner to corner: a ray may cross it between two diagonal neighbours.
+OccupancyGrid diagonal_wall(double resolution) {
+  OccupancyGrid grid;
+  grid.resolution_m = resolution;
+  grid.width = static_cast<int>(std::lround(4.0 / resolution));
+  grid.height = grid.width;
+  grid.cells.assign(static_cast<size_t>(grid.width) * grid.height, OccupancyGrid::kFree);
+  for (int k = 0; k < grid.width; ++k) grid.cells[static_cast<size_t>(k) * grid.width + k] = 100;
+  return grid;
+}
+
+TEST(FreeSpaceCheck, TheTouchDistanceFollowsTheGridResolution) {
+  for (const double resolution : {0.05, 0.1, 0.2}) {
+    const Map map(diagonal_wall(resolution));
+    const FreeSpaceCheck check = free_space_check_for(map, DistanceConfig{});
+    EXPECT_NEAR(check.touch_m, resolution * std::sqrt(0.5), 1e-12) << resolution;
+  }
+  // A wall map has no cells: the distance structure's sampling decides.
+  WallMap walls;
+  walls.polygons.push_back({{0, 0}, {4, 0}, {4, 4}, {0, 4}});
+  DistanceConfig field;
+  field.field_resolution_m = 0.04;
+  EXPECT_NEAR(free_space_check_for(Map(walls), field).touch_m, 0.04 * std::sqrt(0.5), 1e-12);
+  DistanceConfig points;
+  points.mode = DistanceMode::kEquidistantPoints;
+  points.point_spacing_m = 0.01;
+  EXPECT_NEAR(free_space_check_for(Map(walls), points).touch_m, 0.005, 1e-12);
+}
+
+TEST(FreeSpaceCheck, ARayThroughACoarseGridsDiagonalWallIsCounted) {
+  // 10 cm cells: a horizontal ray through the corner where two wall cells meet
+  // passes 5 cm from both centres, past a 5 cm grid's 3.5 cm touch distance.
+  const double resolution = 0.1;
+  const Map map(diagonal_wall(resolution));
+  auto distance = make_nearest_wall_distance(map, DistanceConfig{});
+  ASSERT_TRUE(distance.ok()) << distance.error();
+  // From (0.5, 2.0) to (3.5, 2.0): the wall runs through (2.0, 2.0), a cell corner.
+  const std::vector<BeamRay> beams{beam_to(3.0f, 0.0f)};
+  const Pose2 pose(0.5, 2.0, 0.0);
+  EXPECT_DOUBLE_EQ(through_wall_share(beams, pose, **distance, free_space_check_for(map, {})), 1.0);
+  EXPECT_DOUBLE_EQ(through_wall_share(beams, pose, **distance, FreeSpaceCheck{}), 0.0)
+      << "the 5 cm grid's touch distance lets the ray slip through";
 }
 
 }  // namespace
