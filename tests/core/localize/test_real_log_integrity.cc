@@ -124,9 +124,8 @@ TEST(RealLogIntegrity, MitCsailAStalledOdometryIsNoWrongPose) {
   PSOLOC_REQUIRE_SHARED_FILE(kCsailReference);
   Result<CarmenLog> corrected = read_carmen_log(::psoloc::testing::shared_file(kCsailCorrected));
   ASSERT_TRUE(corrected.ok()) << corrected.error();
-  std::vector<PosedScan> posed;
-  for (const LogScan& s : corrected->scans) posed.push_back({s.odometry, s.scan});
-  Result<OccupancyGrid> grid = build_occupancy_grid(posed, OccupancyMappingConfig{});
+  Result<OccupancyGrid> grid =
+      build_occupancy_grid(posed_scans(*corrected), OccupancyMappingConfig{});
   ASSERT_TRUE(grid.ok()) << grid.error();
   Result<CarmenLog> log = read_carmen_log(::psoloc::testing::shared_file(kCsailRaw));
   ASSERT_TRUE(log.ok()) << log.error();
