@@ -178,6 +178,13 @@ const std::vector<std::string> kWindowHeaders = {"log",
                                                  "mean error (correct verified) [cm]",
                                                  "CPU per scan [ms]"};
 
+const std::vector<std::string> kReferenceCheckHeaders = {"log",
+                                                         "scans",
+                                                         "reference file scans",
+                                                         "file scans contradicted by their scan",
+                                                         "scans contradicted by their scan",
+                                                         "judged scans"};
+
 const std::vector<std::string> kWholeLogHeaders = {"log",
                                                    "scans",
                                                    "judged",
@@ -528,6 +535,21 @@ Result<IntegrityBenchSummary> run_integrity_bench(const IntegrityBenchOptions& o
     summary.real_verified += t.verified;
     summary.real_wrong += t.wrong;
   }
+  // The judge's own check: where the reference's own scan contradicts it.
+  ReportTable reference_table{"integrity_reference_check", kReferenceCheckHeaders, {}};
+  for (const RealDataset& data : datasets) {
+    size_t file_scans = 0, contradicted = 0, file_contradicted = 0, judged = 0;
+    for (size_t i = 0; i < data.log.scans.size(); ++i) {
+      const bool c = data.reference_fit.contradicted[i];
+      file_scans += data.referenced[i];
+      contradicted += c;
+      file_contradicted += c && data.referenced[i];
+      judged += reference_trusted(data, i, real_tolerance);
+    }
+    reference_table.rows.push_back({data.name, std::to_string(data.log.scans.size()),
+                                    std::to_string(file_scans), std::to_string(file_contradicted),
+                                    std::to_string(contradicted), std::to_string(judged)});
+  }
   summary.wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
 
@@ -592,6 +614,21 @@ Result<IntegrityBenchSummary> run_integrity_bench(const IntegrityBenchOptions& o
         "`psoloc localize` with no flags does on the raw log). Coverage: verified scans among "
         "the judged ones (trusted reference); after the first fix: from the first LOCALIZED "
         "scan on.");
+  }
+  if (!reference_table.rows.empty()) {
+    report.heading(2, "The judge's check of the reference");
+    report.table(reference_table);
+    report.paragraph(
+        "A real-log pose is judged only where the reference can judge it: the odometry blend "
+        "between two reference scans is tight (spread at most half the tolerance), and the "
+        "reference's own scan does not contradict it. Contradicted: turned about its own "
+        "position by more than the rotation tolerance (10 deg, up to " +
+        fixed(kHeadingSweepTolerances, 0) +
+        " tolerances, in 0.5 deg steps), the scan fits the log's map better than at the "
+        "reference (the localizer's fitness, Eq. 3, with the default configuration's beams and "
+        "truncation; tools/lab/real/reference_fit.h). The check reads the reference and the "
+        "data only, never an estimate; a LOCALIZED pose on a scan it leaves out is counted "
+        "neither right nor wrong.");
   }
   report.paragraph(
       "NEES: e^T P^-1 e of each verified pose's covariance P against the truth (3 is right for "

@@ -84,12 +84,17 @@ Result<RealDataset> load_real_dataset(const RealDatasetSpec& spec, const RealLoa
   data.reference_spread_rad = std::move(blended->spread_rad);
   data.referenced.assign(n, false);
   for (size_t i = 0; i < n; ++i) data.referenced[i] = direct[i].has_value();
+  Result<ReferenceFit> fit =
+      check_reference_fit(data.map, data.log, data.reference, PoseTolerance{}.rotation_rad);
+  if (!fit.ok()) return make_error(spec.reference.string() + ": " + fit.error());
+  data.reference_fit = std::move(fit).value();
   return data;
 }
 
 bool reference_trusted(const RealDataset& data, size_t i, const PoseTolerance& tolerance) {
   return data.reference_spread_m[i] <= 0.5 * tolerance.translation_m &&
-         data.reference_spread_rad[i] <= 0.5 * tolerance.rotation_rad;
+         data.reference_spread_rad[i] <= 0.5 * tolerance.rotation_rad &&
+         !data.reference_fit.contradicted[i];
 }
 
 }  // namespace psoloc

@@ -8,7 +8,8 @@
 // The reference (reference_poses/<log>.gfs_reference.txt) covers only the scans
 // GMapping processed (910 of 13 631 on Intel, 440 of 7374 on aces); every other
 // scan gets the odometry blend of reference_blend.h, and a spread that says how
-// far that can be trusted.
+// far that can be trusted. Every reference pose is also checked against its own
+// scan (reference_fit.h).
 
 #include <cstddef>
 #include <filesystem>
@@ -19,6 +20,7 @@
 #include "core/eval/trajectory_eval.h"
 #include "core/io/carmen_log.h"
 #include "core/map/occupancy_grid.h"
+#include "tools/lab/real/reference_fit.h"
 
 namespace psoloc {
 
@@ -50,6 +52,7 @@ struct RealDataset {
   std::vector<bool> referenced;              // true where the scan itself is in the reference file
   std::vector<double> reference_spread_m;    // |forward - backward| translation (see above)
   std::vector<double> reference_spread_rad;  // |forward - backward| heading
+  ReferenceFit reference_fit;                // each scan's fit at its reference (reference_fit.h)
   double map_build_s = 0.0;
 };
 
@@ -59,7 +62,8 @@ struct RealLoadOptions {
 };
 
 // True when scan i's reference is good enough to judge a pose at `tolerance`: its
-// spread is at most half the tolerance on both axes.
+// spread is at most half the tolerance on both axes, and its own scan does not
+// contradict it (reference_fit.h).
 bool reference_trusted(const RealDataset& data, size_t i, const PoseTolerance& tolerance);
 
 // Fails with the file's name when something is missing or malformed.
