@@ -85,7 +85,14 @@ def main():
         assert value("psoloc_latency_seconds_bucket", le="+Inf") == by_status
         assert value("psoloc_maps") == 1
         assert value("psoloc_sessions", state="open") == 0  # the replay closed its session
-        assert value("psoloc_rpcs_total", method=localize, code="OK") == 1
+        localize_codes = {s.labels.get("code"): s.value for s in samples
+                          if s.name == "psoloc_rpcs_total" and s.labels.get("method") == localize}
+        # The SDK ends its stream by cancelling it, and the server sees that as the read
+        # side ending (OK, once its last estimate was acknowledged) or as OnCancel
+        # (CANCELLED, when that acknowledgement is still on its way under load): both
+        # are the client's end. Anything else, or a second count, fails.
+        assert localize_codes in ({"OK": 1}, {"CANCELLED": 1}), \
+            f"the Localize stream ended {localize_codes}"
         # `psoloc map put` sends the file for the server to parse (PutMapFile).
         assert value("psoloc_rpcs_total", method="/psoloc.v1.MapService/PutMapFile",
                      code="OK") == 1
