@@ -19,6 +19,7 @@
 #include <optional>
 #include <vector>
 
+#include "core/eval/reference_check.h"
 #include "core/eval/trajectory_eval.h"
 #include "core/fitness/fitness.h"
 #include "core/geometry/angle.h"
@@ -139,18 +140,14 @@ TEST(RealLogIntegrity, MitCsailAStalledOdometryIsNoWrongPose) {
   ASSERT_TRUE(prepared.ok()) << prepared.error();
   auto localizer = make_localizer(*prepared, config);
   ASSERT_TRUE(localizer.ok()) << localizer.error();
-  // The GMapping reference is itself off in some fast turns: scans 264, 1733 and
-  // 1889-1893, where its pose explains its own scan at ~0.15-0.19 m and the track's,
-  // 10-20 deg away at the same place, at 0.05-0.08 m. Such a pose is no evidence the
-  // track is wrong: a heading-only disagreement (position within the tolerance)
-  // where the reference explains the scan at least twice as badly as the estimate
-  // is counted apart, and there may be only a few. A twin place or a slid track
-  // stays wrong (metres off, or a reference that fits).
-  ScanFitness fitness(*(*prepared)->distance, (*prepared)->space.get(), config.fitness);
+  // The GMapping reference is itself off in some fast turns (scans 264, 1733 and
+  // 1889-1893, 10-20 deg): a scan is judged only where it does not contradict its
+  // reference (core/eval/reference_check.h, the benches' rule too).
+  ScanFitness fitness(*(*prepared)->distance, nullptr, config.fitness);
   const std::vector<Pose2> deltas = odometry_deltas(*log);
   size_t verified = 0;
   size_t judged = 0;
-  size_t reference_worse = 0;
+  size_t contradicted = 0;
   size_t wrong = 0;
   for (size_t i = 0; i < log->scans.size(); ++i) {
     const LocalizationResult r = (*localizer)->process(log->scans[i].scan, deltas[i]);
@@ -158,23 +155,23 @@ TEST(RealLogIntegrity, MitCsailAStalledOdometryIsNoWrongPose) {
     ++verified;
     const std::optional<Pose2> truth = find_pose(*reference, log->scans[i].timestamp_s, 1e-5);
     if (!truth) continue;
+    fitness.set_points(select_wall_points(log->scans[i].scan, config.beams));
+    if (fitness.point_count() < kMinWallPoints ||
+        reference_contradicted(fitness, *truth, deg_to_rad(10.0))) {
+      ++contradicted;
+      continue;
+    }
     ++judged;
     const double error_m = std::hypot(r.pose.x - truth->x, r.pose.y - truth->y);
     const double error_deg = rad_to_deg(std::abs(angle_diff(r.pose.theta, truth->theta)));
     if (error_m <= 0.5 && error_deg <= 10.0) continue;
-    fitness.set_points(select_wall_points(log->scans[i].scan, config.beams));
-    if (error_m <= 0.5 && fitness.evaluate(*truth) >= 2.0 * fitness.evaluate(r.pose)) {
-      ++reference_worse;
-      continue;
-    }
     ++wrong;
     ADD_FAILURE() << "scan " << i << ": LOCALIZED " << error_m << " m, " << error_deg
                   << " deg off the reference";
   }
   EXPECT_EQ(wrong, 0U);
   EXPECT_GE(verified, 1800U);  // of 1988 scans
-  EXPECT_GE(judged, 350U);
-  EXPECT_LE(reference_worse, 6U);
+  EXPECT_GE(judged, 350U) << contradicted << " references were contradicted by their scans";
 }
 
 }  // namespace

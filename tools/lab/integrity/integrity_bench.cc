@@ -16,6 +16,7 @@
 
 #include "core/common/random.h"
 #include "core/common/sample_stats.h"
+#include "core/eval/reference_check.h"
 #include "core/geometry/angle.h"
 #include "core/io/carmen_log.h"
 #include "core/localize/make_localizer.h"

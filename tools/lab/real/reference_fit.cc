@@ -1,9 +1,8 @@
 #include "tools/lab/real/reference_fit.h"
 
-#include <cmath>
-#include <limits>
 #include <string>
 
+#include "core/eval/reference_check.h"
 #include "core/fitness/fitness.h"
 #include "core/localize/localizer_config.h"
 #include "core/localize/prepared_map.h"
@@ -24,21 +23,12 @@ Result<ReferenceFit> check_reference_fit(const OccupancyGrid& map, const CarmenL
   if (!prepared.ok()) return make_error("reference check: " + prepared.error());
   ScanFitness fitness(*(*prepared)->distance, nullptr, config.fitness);
 
-  const auto steps = static_cast<int>(
-      std::floor(kHeadingSweepTolerances * rotation_tolerance_rad / kHeadingSweepStepRad));
   ReferenceFit out;
-  out.fit_m.assign(n, std::numeric_limits<double>::infinity());
   out.contradicted.assign(n, false);
   for (size_t i = 0; i < n; ++i) {
     fitness.set_points(select_wall_points(log.scans[i].scan, config.beams));
     if (fitness.point_count() < kMinWallPoints) continue;
-    const Pose2& r = reference[i];
-    out.fit_m[i] = fitness.evaluate(r);
-    for (int k = -steps; k <= steps && !out.contradicted[i]; ++k) {
-      const double turn = k * kHeadingSweepStepRad;
-      if (std::fabs(turn) <= rotation_tolerance_rad) continue;
-      out.contradicted[i] = fitness.evaluate(Pose2(r.x, r.y, r.theta + turn)) < out.fit_m[i];
-    }
+    out.contradicted[i] = reference_contradicted(fitness, reference[i], rotation_tolerance_rad);
   }
   return out;
 }
