@@ -281,7 +281,8 @@ Result<IntegrityBenchSummary> run_integrity_bench(const IntegrityBenchOptions& o
         if (!std::filesystem::exists(path)) absent += (absent.empty() ? "" : ", ") + path.string();
       }
       if (!absent.empty()) {
-        real_note += "Real log " + name + " skipped: " + absent + " absent. ";
+        real_note.append("Real log ").append(name).append(" skipped: ").append(absent);
+        real_note += " absent. ";
         continue;
       }
       Result<RealDataset> data = load_real_dataset(spec, RealLoadOptions{});
