@@ -19,6 +19,10 @@ namespace {
 
 // How long close() may wait for a manager thread that is waiting out a backoff.
 constexpr std::chrono::milliseconds kCloseCheckInterval{50};
+// How long a half-closed stream may take to end on the server's OK. An idle stream
+// ends in one round trip; a longer wait means a wedged network, and the stream is
+// cancelled instead.
+constexpr std::chrono::milliseconds kGracefulCloseTimeout{500};
 
 // Errors after which re-attaching can help. NOT_FOUND (session gone),
 // INVALID_ARGUMENT, UNAUTHENTICATED, PERMISSION_DENIED, ... are final.
@@ -155,13 +159,19 @@ SessionStats Session::Impl::stats() const {
 }
 
 void Session::Impl::close() {
+  const bool on_manager = manager_.get_id() == std::this_thread::get_id();
   {
-    std::lock_guard lock(mu_);
+    std::unique_lock lock(mu_);
     closing_ = true;
-    if (active_context_ != nullptr) active_context_->TryCancel();
     cv_.notify_all();
+    // The manager half-closes an idle stream (stream_once); a manager blocked in a
+    // write or a half-close that does not end in time is cancelled from here.
+    const bool stopped =
+        on_manager || !manager_.joinable() ||
+        pose_cv_.wait_for(lock, 2 * kGracefulCloseTimeout, [&] { return stopped_; });
+    if (!stopped && active_context_ != nullptr) active_context_->TryCancel();
   }
-  if (manager_.joinable() && manager_.get_id() != std::this_thread::get_id()) manager_.join();
+  if (manager_.joinable() && !on_manager) manager_.join();
 }
 
 void Session::Impl::break_stream() {
@@ -297,6 +307,14 @@ Status Session::Impl::stream_once(std::unique_lock<std::mutex>& lock,
     lock.unlock();
     notify(changes);
     lock.lock();
+  }
+  if (closing_ && !stream_ended_ && in_flight_.empty()) {
+    // Every scan answered: half-close, so the server ends the call with OK, a normal
+    // end in its metrics and logs, where a cancellation would look like a fault.
+    lock.unlock();
+    stream->WritesDone();
+    lock.lock();
+    cv_.wait_for(lock, kGracefulCloseTimeout, [&] { return stream_ended_; });
   }
   if (closing_) context->TryCancel();
   lock.unlock();

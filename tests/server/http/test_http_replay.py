@@ -87,11 +87,9 @@ def main():
         assert value("psoloc_sessions", state="open") == 0  # the replay closed its session
         localize_codes = {s.labels.get("code"): s.value for s in samples
                           if s.name == "psoloc_rpcs_total" and s.labels.get("method") == localize}
-        # The SDK ends its stream by cancelling it, and the server sees that as the read
-        # side ending (OK, once its last estimate was acknowledged) or as OnCancel
-        # (CANCELLED, when that acknowledgement is still on its way under load): both
-        # are the client's end. Anything else, or a second count, fails.
-        assert localize_codes in ({"OK": 1}, {"CANCELLED": 1}), \
+        # The replay drains before it closes, so the SDK half-closes its stream and the
+        # server ends it with OK: a cancellation, another code or a second count fails.
+        assert localize_codes == {"OK": 1}, \
             f"the Localize stream ended {localize_codes}"
         # `psoloc map put` sends the file for the server to parse (PutMapFile).
         assert value("psoloc_rpcs_total", method="/psoloc.v1.MapService/PutMapFile",

@@ -134,8 +134,10 @@ class Session {
   Status failure() const;
   SessionStats stats() const;
 
-  // Cancels the stream and stops the threads; the server-side session stays open
-  // (Client::close_session ends it). Idempotent.
+  // Ends the stream and stops the threads; the server-side session stays open
+  // (Client::close_session ends it). With every scan answered (after drain()) the
+  // stream is half-closed and the server ends it with OK; otherwise, or when that
+  // takes longer than a second, it is cancelled. Idempotent.
   void close();
 
   // Test hook: cancels the current stream as a network fault would; the session
