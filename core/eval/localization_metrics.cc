@@ -13,8 +13,17 @@ PoseError pose_error(const Pose2& estimate, const Pose2& truth) {
           std::abs(angle_diff(estimate.theta, truth.theta))};
 }
 
-bool is_trapped(const PoseError& error, double max_translation_m, double max_rotation_rad) {
-  return error.translation_m() > max_translation_m || error.dtheta_rad > max_rotation_rad;
+bool within_tolerance(const PoseError& error, const PoseTolerance& tolerance) {
+  return error.translation_m() <= tolerance.translation_m &&
+         error.dtheta_rad <= tolerance.rotation_rad;
+}
+
+bool within_tolerance(const Pose2& estimate, const Pose2& truth, const PoseTolerance& tolerance) {
+  return within_tolerance(pose_error(estimate, truth), tolerance);
+}
+
+bool is_trapped(const PoseError& error, const PoseTolerance& tolerance) {
+  return !within_tolerance(error, tolerance);
 }
 
 ErrorSummary summarize_errors(std::span<const PoseError> errors, std::span<const int> repeats) {

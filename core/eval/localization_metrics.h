@@ -19,9 +19,23 @@ struct PoseError {
 
 PoseError pose_error(const Pose2& estimate, const Pose2& truth);
 
-// A trapped estimate: off by more than the ALM margins (15 cm or 15 deg).
-bool is_trapped(const PoseError& error, double max_translation_m = 0.15,
-                double max_rotation_rad = 0.2617993877991494);
+// How far an estimate may be from the truth and still be right: one definition
+// for every bench and test that calls a pose wrong.
+struct PoseTolerance {
+  double translation_m;
+  double rotation_rad;
+};
+// Against the simulator's exact truth: the ALM margins (15 cm, 15 deg), the
+// paper's limit of a trapped estimate.
+inline constexpr PoseTolerance kSimulationTolerance{0.15, 0.2617993877991494};
+// Against a real log's reference (GMapping, itself a few cm off): 0.5 m, 10 deg.
+inline constexpr PoseTolerance kReferenceTolerance{0.5, 0.17453292519943295};
+
+bool within_tolerance(const PoseError& error, const PoseTolerance& tolerance);
+bool within_tolerance(const Pose2& estimate, const Pose2& truth, const PoseTolerance& tolerance);
+
+// A trapped estimate: outside the tolerance (the paper's: the ALM margins).
+bool is_trapped(const PoseError& error, const PoseTolerance& tolerance = kSimulationTolerance);
 
 struct ErrorSummary {
   int count = 0;

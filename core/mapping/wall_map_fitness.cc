@@ -5,7 +5,7 @@
 #include <cstdio>
 
 #include "core/distance/nearest_wall_distance.h"
-#include "core/geometry/angle.h"
+#include "core/eval/localization_metrics.h"
 #include "core/map/search_space.h"
 
 namespace psoloc {
@@ -123,8 +123,9 @@ WallMapFitness measure_wall_map_fitness(const WallMap& map, const OccupancyGrid&
 
   // Chance explanations at wrong poses, on at most kChanceScans evenly spaced scans.
   constexpr size_t kChanceScans = 300;
-  constexpr double kWrongShiftM = 0.5;
-  const double kWrongTurnRad = 10.0 * kPi / 180.0;
+  // Just outside what the real-log judge still calls right.
+  const double kWrongShiftM = kReferenceTolerance.translation_m;
+  const double kWrongTurnRad = kReferenceTolerance.rotation_rad;
   const std::vector<Pose2> wrongs = {Pose2(kWrongShiftM, 0, 0),  Pose2(-kWrongShiftM, 0, 0),
                                      Pose2(0, kWrongShiftM, 0),  Pose2(0, -kWrongShiftM, 0),
                                      Pose2(0, 0, kWrongTurnRad), Pose2(0, 0, -kWrongTurnRad)};

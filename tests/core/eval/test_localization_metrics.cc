@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace psoloc {
 namespace {
 
@@ -27,6 +29,20 @@ TEST(LocalizationMetrics, TrapsAndMeansOverPoses) {
 TEST(LocalizationMetrics, PoseErrorWrapsHeading) {
   const PoseError e = pose_error(Pose2(0, 0, kPi - 0.01), Pose2(0, 0, -kPi + 0.01));
   EXPECT_NEAR(e.dtheta_rad, 0.02, 1e-9);
+}
+
+TEST(LocalizationMetrics, InsideATolerancesEdgeIsRightAndBeyondItWrong) {
+  for (const PoseTolerance& t : {kSimulationTolerance, kReferenceTolerance}) {
+    const Pose2 truth(1.0, 2.0, kPi - 0.05);  // the heading limit wraps across +-pi
+    EXPECT_TRUE(within_tolerance(Pose2(1.0 + 0.99 * t.translation_m, 2.0, truth.theta), truth, t));
+    EXPECT_FALSE(within_tolerance(Pose2(1.0 + 1.01 * t.translation_m, 2.0, truth.theta), truth, t));
+    EXPECT_TRUE(within_tolerance(Pose2(1.0, 2.0, truth.theta + 0.99 * t.rotation_rad), truth, t));
+    EXPECT_FALSE(within_tolerance(Pose2(1.0, 2.0, truth.theta + 1.01 * t.rotation_rad), truth, t));
+    EXPECT_FALSE(within_tolerance(Pose2(1.0, 2.0, std::nan("")), truth, t));
+  }
+  // The paper's trap is leaving the simulation tolerance.
+  EXPECT_TRUE(is_trapped(pose_error(Pose2(0.16, 0, 0), Pose2())));
+  EXPECT_FALSE(is_trapped(pose_error(Pose2(0.14, 0, 0), Pose2())));
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 
 #include <cmath>
 
+#include "core/eval/localization_metrics.h"
 #include "core/geometry/angle.h"
 #include "core/localize/make_localizer.h"
 #include "core/sim/bundled_workspace.h"
@@ -58,11 +59,9 @@ Outcome stalled_turn(int window_scans) {
     }
     const LocalizationResult r =
         localizer.process(simulate_scan(world, truth, pepper_lidar_layout()), odometry);
-    const double error_m = std::hypot(r.pose.x - truth.x, r.pose.y - truth.y);
-    const double error_deg = rad_to_deg(std::abs(angle_diff(r.pose.theta, truth.theta)));
     if (r.status != LocalizationStatus::kLocalized) continue;
     ++out.localized;
-    if (error_m > 0.15 || error_deg > 15.0) ++out.wrong;
+    if (!within_tolerance(r.pose, truth, kSimulationTolerance)) ++out.wrong;
   }
   return out;
 }

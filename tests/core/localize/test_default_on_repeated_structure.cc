@@ -9,6 +9,7 @@
 #include <optional>
 #include <string>
 
+#include "core/eval/localization_metrics.h"
 #include "core/geometry/angle.h"
 #include "core/io/carmen_log.h"
 #include "core/localize/localizer_config.h"
@@ -20,9 +21,6 @@
 namespace psoloc {
 namespace {
 
-// Issue 10's simulation tolerance for a wrong verified pose.
-constexpr double kWrongTranslationM = 0.15;
-constexpr double kWrongRotationRad = 0.2617993877991494;  // 15 deg
 constexpr int kSeeds = 3;
 
 struct WorldRun {
@@ -65,12 +63,12 @@ WorldRun run_world(const World& world, const std::string& sensor, double noise_p
     ++out.verified;
     out.verified_after_unique += after_unique ? 1 : 0;
     const Pose2& truth = *log.scans[i].true_pose;
-    const double dt = std::hypot(r.pose.x - truth.x, r.pose.y - truth.y);
-    const double dr = std::abs(angle_diff(r.pose.theta, truth.theta));
-    if (dt > kWrongTranslationM || dr > kWrongRotationRad) {
+    const PoseError error = pose_error(r.pose, truth);
+    if (!within_tolerance(error, kSimulationTolerance)) {
       if (out.wrong == 0) {
-        out.first_wrong = "scan " + std::to_string(i) + ": " + std::to_string(dt) + " m, " +
-                          std::to_string(rad_to_deg(dr)) + " deg";
+        out.first_wrong = "scan " + std::to_string(i) + ": " +
+                          std::to_string(error.translation_m()) + " m, " +
+                          std::to_string(rad_to_deg(error.dtheta_rad)) + " deg";
       }
       ++out.wrong;
     }
@@ -131,8 +129,7 @@ CarmenLog simulated_log(const std::string& world_name, const std::string& sensor
 }
 
 bool right(const LocalizationResult& r, const Pose2& truth) {
-  return std::hypot(r.pose.x - truth.x, r.pose.y - truth.y) <= kWrongTranslationM &&
-         std::abs(angle_diff(r.pose.theta, truth.theta)) <= kWrongRotationRad;
+  return within_tolerance(r.pose, truth, kSimulationTolerance);
 }
 
 // Where one scan tells the place (the paper's room once its look-alike is ruled

@@ -19,6 +19,7 @@
 #include <optional>
 #include <vector>
 
+#include "core/eval/localization_metrics.h"
 #include "core/eval/reference_check.h"
 #include "core/eval/trajectory_eval.h"
 #include "core/fitness/fitness.h"
@@ -79,12 +80,11 @@ Outcome run_slice(size_t first, size_t count, uint64_t seed) {
     const std::optional<Pose2> truth = find_pose(*reference, log->scans[i].timestamp_s, 1e-5);
     if (!truth) continue;
     ++out.judged;
-    const double error_m = std::hypot(r.pose.x - truth->x, r.pose.y - truth->y);
-    const double error_deg = rad_to_deg(std::abs(angle_diff(r.pose.theta, truth->theta)));
-    if (error_m > 0.5 || error_deg > 10.0) {
+    const PoseError error = pose_error(r.pose, *truth);
+    if (!within_tolerance(error, kReferenceTolerance)) {
       ++out.wrong;
-      ADD_FAILURE() << "scan " << i << ": LOCALIZED " << error_m << " m, " << error_deg
-                    << " deg off the reference";
+      ADD_FAILURE() << "scan " << i << ": LOCALIZED " << error.translation_m() << " m, "
+                    << rad_to_deg(error.dtheta_rad) << " deg off the reference";
     }
   }
   return out;
@@ -157,17 +157,16 @@ TEST(RealLogIntegrity, MitCsailAStalledOdometryIsNoWrongPose) {
     if (!truth) continue;
     fitness.set_points(select_wall_points(log->scans[i].scan, config.beams));
     if (fitness.point_count() < kMinWallPoints ||
-        reference_contradicted(fitness, *truth, deg_to_rad(10.0))) {
+        reference_contradicted(fitness, *truth, kReferenceTolerance.rotation_rad)) {
       ++contradicted;
       continue;
     }
     ++judged;
-    const double error_m = std::hypot(r.pose.x - truth->x, r.pose.y - truth->y);
-    const double error_deg = rad_to_deg(std::abs(angle_diff(r.pose.theta, truth->theta)));
-    if (error_m <= 0.5 && error_deg <= 10.0) continue;
+    const PoseError error = pose_error(r.pose, *truth);
+    if (within_tolerance(error, kReferenceTolerance)) continue;
     ++wrong;
-    ADD_FAILURE() << "scan " << i << ": LOCALIZED " << error_m << " m, " << error_deg
-                  << " deg off the reference";
+    ADD_FAILURE() << "scan " << i << ": LOCALIZED " << error.translation_m() << " m, "
+                  << rad_to_deg(error.dtheta_rad) << " deg off the reference";
   }
   EXPECT_EQ(wrong, 0U);
   EXPECT_GE(verified, 1800U);  // of 1988 scans

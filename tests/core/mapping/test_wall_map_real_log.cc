@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "core/config/config_presets.h"
+#include "core/eval/localization_metrics.h"
 #include "core/eval/trajectory_eval.h"
 #include "core/geometry/angle.h"
 #include "core/io/carmen_log.h"
@@ -56,12 +57,12 @@ TEST(WallMapRealLog, IntelWallMapLocalizesItsRawLogWithNoWrongVerifiedPose) {
     const std::optional<Pose2> truth = find_pose(*reference, raw->scans[i].timestamp_s, 1e-5);
     if (!truth) continue;
     ++judged;
-    const double e = (r.pose.translation() - truth->translation()).norm();
-    const double turn = std::abs(angle_diff(r.pose.theta, truth->theta));
-    error_sum += e;
-    const bool is_wrong = e > 0.5 || turn > deg_to_rad(10.0);
+    const PoseError error = pose_error(r.pose, *truth);
+    error_sum += error.translation_m();
+    const bool is_wrong = !within_tolerance(error, kReferenceTolerance);
     wrong += is_wrong;
-    EXPECT_FALSE(is_wrong) << "scan " << i << ": " << e << " m, " << rad_to_deg(turn) << " deg off";
+    EXPECT_FALSE(is_wrong) << "scan " << i << ": " << error.translation_m() << " m, "
+                           << rad_to_deg(error.dtheta_rad) << " deg off";
   }
   EXPECT_EQ(wrong, 0U);
   EXPECT_GE(static_cast<double>(verified), 0.9 * static_cast<double>(raw->scans.size()));

@@ -74,7 +74,7 @@ LocalizerConfig preset_config(const std::string& preset, uint64_t seed) {
 Result<RunOutcome> feed(const Map& map, const LocalizerConfig& config, const CarmenLog& log,
                         const std::vector<Pose2>& deltas, size_t begin, size_t end,
                         const std::function<std::optional<Pose2>(size_t)>& truth_of,
-                        std::optional<size_t> unique_from, const WrongPoseTolerance& tolerance,
+                        std::optional<size_t> unique_from, const PoseTolerance& tolerance,
                         bool keep_scans) {
   Result<std::unique_ptr<Localizer>> localizer = make_localizer(map, config);
   if (!localizer.ok()) return make_error(localizer.error());
@@ -353,7 +353,7 @@ Result<IntegrityBenchSummary> run_integrity_bench(const IntegrityBenchOptions& o
       Result<RunOutcome> run = feed(
           Map(g.world->map), preset_config(options.preset, specs[i].seed), log, deltas, 0,
           log.scans.size(), [&log](size_t k) { return log.scans[k].true_pose; }, g.unique_from,
-          WrongPoseTolerance{}, keep);
+          kSimulationTolerance, keep);
       if (run.ok()) {
         sim_out[i] = std::move(run).value();
       } else {
@@ -362,8 +362,6 @@ Result<IntegrityBenchSummary> run_integrity_bench(const IntegrityBenchOptions& o
       tick();
     });
   }
-  const PoseTolerance real_tolerance;  // tools/lab/real: 0.5 m, 10 deg
-  const WrongPoseTolerance real_wrong{real_tolerance.translation_m, real_tolerance.rotation_rad};
   // One global start on a real log: scans [begin, begin + count) to a fresh localizer.
   const auto real_task = [&](size_t d, size_t k, size_t begin, size_t count, RunOutcome* out) {
     return [&, d, k, begin, count, out] {
@@ -372,10 +370,10 @@ Result<IntegrityBenchSummary> run_integrity_bench(const IntegrityBenchOptions& o
           Map(data.map), preset_config(options.preset, options.seed + k), data.log,
           data.odometry_deltas, begin, begin + count,
           [&](size_t i) -> std::optional<Pose2> {
-            if (!reference_trusted(data, i, real_tolerance)) return std::nullopt;
+            if (!reference_trusted(data, i, kReferenceTolerance)) return std::nullopt;
             return data.reference[i];
           },
-          std::nullopt, real_wrong, false);
+          std::nullopt, kReferenceTolerance, false);
       if (run.ok()) {
         *out = std::move(run).value();
       } else {
@@ -546,7 +544,7 @@ Result<IntegrityBenchSummary> run_integrity_bench(const IntegrityBenchOptions& o
       file_scans += data.referenced[i];
       contradicted += c;
       file_contradicted += c && data.referenced[i];
-      judged += reference_trusted(data, i, real_tolerance);
+      judged += reference_trusted(data, i, kReferenceTolerance);
     }
     reference_table.rows.push_back({data.name, std::to_string(data.log.scans.size()),
                                     std::to_string(file_scans), std::to_string(file_contradicted),

@@ -19,7 +19,7 @@ double nees(const Pose2& estimate, const PoseCovariance& covariance, const Pose2
 }
 
 RunScore score_run(const std::vector<JudgedScan>& scans, std::optional<size_t> unique_from,
-                   const WrongPoseTolerance& tolerance) {
+                   const PoseTolerance& tolerance) {
   RunScore score;
   score.scans = scans.size();
   for (size_t i = 0; i < scans.size(); ++i) {
@@ -38,11 +38,10 @@ RunScore score_run(const std::vector<JudgedScan>& scans, std::optional<size_t> u
     ++score.verified;
     ++score.verified_after_fix;
     if (after_unique) ++score.verified_after_unique;
-    const double dt = std::hypot(r.pose.x - s.truth.x, r.pose.y - s.truth.y);
-    const double dr = std::abs(angle_diff(r.pose.theta, s.truth.theta));
-    const bool wrong = dt > tolerance.translation_m || dr > tolerance.rotation_rad;
+    const PoseError error = pose_error(r.pose, s.truth);
+    const bool wrong = !within_tolerance(error, tolerance);
     if (wrong) ++score.wrong;
-    if (!wrong) score.error_sum_m += dt;
+    if (!wrong) score.error_sum_m += error.translation_m();
     if (!r.covariance) continue;
     const double value = nees(r.pose, *r.covariance, s.truth);
     if (!std::isfinite(value)) continue;

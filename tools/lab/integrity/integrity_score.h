@@ -9,17 +9,11 @@
 #include <optional>
 #include <vector>
 
+#include "core/eval/localization_metrics.h"
 #include "core/geometry/pose2.h"
 #include "core/localize/localizer.h"
 
 namespace psoloc {
-
-// A verified pose farther than this from the truth is wrong (issue 10: 15 cm or
-// 15 deg in simulation, 0.5 m or 10 deg on the real logs).
-struct WrongPoseTolerance {
-  double translation_m = 0.15;
-  double rotation_rad = 0.2617993877991494;  // 15 deg
-};
 
 // What the scorer needs of one scan.
 struct JudgedScan {
@@ -52,10 +46,11 @@ struct RunScore {
 // covariance is right for three degrees of freedom. NaN for a singular covariance.
 double nees(const Pose2& estimate, const PoseCovariance& covariance, const Pose2& truth);
 
-// Scores the scans in order. unique_from: the index of the first scan after which
+// Scores the scans in order; a verified pose outside `tolerance` is wrong
+// (kSimulationTolerance, kReferenceTolerance). unique_from: the index of the first scan after which
 // the data can tell the truth from every look-alike (nullopt: never, or unknown).
 RunScore score_run(const std::vector<JudgedScan>& scans, std::optional<size_t> unique_from,
-                   const WrongPoseTolerance& tolerance);
+                   const PoseTolerance& tolerance);
 
 // Sums of several runs (one report row); scans_to_fix is kept per run by the caller.
 void accumulate(RunScore& total, const RunScore& run);

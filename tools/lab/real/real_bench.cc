@@ -86,7 +86,7 @@ ReportTable maps_table(const std::vector<LogResults>& logs) {
     size_t trusted = 0;
     std::vector<double> spread_m, spread_deg;
     for (size_t i = 0; i < r.data.reference.size(); ++i) {
-      trusted += reference_trusted(r.data, i, PoseTolerance{});
+      trusted += reference_trusted(r.data, i, kReferenceTolerance);
       if (std::isfinite(r.data.reference_spread_m[i])) {
         spread_m.push_back(r.data.reference_spread_m[i]);
         spread_deg.push_back(rad_to_deg(r.data.reference_spread_rad[i]));

@@ -85,7 +85,7 @@ Result<RealDataset> load_real_dataset(const RealDatasetSpec& spec, const RealLoa
   data.referenced.assign(n, false);
   for (size_t i = 0; i < n; ++i) data.referenced[i] = direct[i].has_value();
   Result<ReferenceFit> fit =
-      check_reference_fit(data.map, data.log, data.reference, PoseTolerance{}.rotation_rad);
+      check_reference_fit(data.map, data.log, data.reference, kReferenceTolerance.rotation_rad);
   if (!fit.ok()) return make_error(spec.reference.string() + ": " + fit.error());
   data.reference_fit = std::move(fit).value();
   return data;

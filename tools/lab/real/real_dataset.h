@@ -17,18 +17,13 @@
 #include <vector>
 
 #include "core/common/result.h"
+#include "core/eval/localization_metrics.h"
 #include "core/eval/trajectory_eval.h"
 #include "core/io/carmen_log.h"
 #include "core/map/occupancy_grid.h"
 #include "tools/lab/real/reference_fit.h"
 
 namespace psoloc {
-
-// A pose is correct within 0.5 m and 10 deg of the reference (issue 5).
-struct PoseTolerance {
-  double translation_m = 0.5;
-  double rotation_rad = 0.17453292519943295;
-};
 
 struct RealDatasetSpec {
   std::string name;                 // "intel", "aces", "fr079", "mit-csail"

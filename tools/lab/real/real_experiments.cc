@@ -34,11 +34,6 @@ LocalizationResult timed_process(Localizer& localizer, const Scan& scan, const P
   return r;
 }
 
-bool within(const Pose2& estimate, const Pose2& reference, const PoseTolerance& tolerance) {
-  const PoseError e = pose_error(estimate, reference);
-  return e.translation_m() <= tolerance.translation_m && e.dtheta_rad <= tolerance.rotation_rad;
-}
-
 }  // namespace
 
 std::string to_string(RealMethod method) {
@@ -185,7 +180,8 @@ Result<GlobalRun> run_global(const RealDataset& data, RealMethod method,
       // Only a scan whose reference is trusted can judge a pose (real_dataset.h); an
       // untrusted scan counts as correct when the session has a pose there.
       trial.fix_judged = reference_trusted(data, k, options.tolerance);
-      trial.wrong_fix = trial.fix_judged && !within(r.pose, data.reference[k], options.tolerance);
+      trial.wrong_fix =
+          trial.fix_judged && !within_tolerance(r.pose, data.reference[k], options.tolerance);
       trial.outcome = trial.wrong_fix ? "wrong fix" : "success";
       // The session must stay correct for the next follow_scans scans (stop at the first miss).
       for (size_t j = k + 1; !trial.wrong_fix && j <= k + options.follow_scans; ++j) {
@@ -197,8 +193,8 @@ Result<GlobalRun> run_global(const RealDataset& data, RealMethod method,
             timed_process(localizer, data.log.scans[j].scan, data.odometry_deltas[j]);
         const bool judged = reference_trusted(data, j, options.tolerance);
         trial.judged_after += judged;
-        const bool ok =
-            f.has_pose && (!judged || within(f.pose, data.reference[j], options.tolerance));
+        const bool ok = f.has_pose &&
+                        (!judged || within_tolerance(f.pose, data.reference[j], options.tolerance));
         if (f.status == LocalizationStatus::kLocalized && f.has_pose && !ok) {
           trial.wrong_later = true;
         }

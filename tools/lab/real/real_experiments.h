@@ -59,7 +59,7 @@ struct GlobalOptions {
   size_t follow_scans = 200;           // the session must stay correct this long after the fix
   size_t max_acquisition_scans = 300;  // no verified pose by then: a failure
   uint64_t seed = 1;                   // picks the start scans; the localizer's seed too
-  PoseTolerance tolerance;
+  PoseTolerance tolerance = kReferenceTolerance;
   std::string config_yaml;  // see real_method_config
 };
 

@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "core/config/config_presets.h"
+#include "core/eval/localization_metrics.h"
 #include "core/eval/trajectory_eval.h"
 #include "core/geometry/angle.h"
 #include "core/io/carmen_log.h"
@@ -17,9 +18,6 @@
 namespace psoloc {
 namespace {
 
-// A verified pose is wrong beyond these (issue 10: real logs).
-constexpr double kWrongTranslationM = 0.5;
-constexpr double kWrongRotationRad = 10.0 * kPi / 180.0;
 // Raw FLASER timestamps match the reference table's to the microsecond.
 constexpr double kTimestampToleranceS = 1e-5;
 
@@ -51,12 +49,11 @@ Result<WallsRun> localize(const std::string& log_name, const std::string& kind, 
     const std::optional<Pose2> truth = find_pose(reference, o.timestamp_s, kTimestampToleranceS);
     if (!truth) continue;
     ++out.judged;
-    const double e = (o.result.pose.translation() - truth->translation()).norm();
-    const double r = std::abs(angle_diff(o.result.pose.theta, truth->theta));
-    sum += e;
-    out.max_error_m = std::max(out.max_error_m, e);
-    out.max_error_rad = std::max(out.max_error_rad, r);
-    out.wrong += e > kWrongTranslationM || r > kWrongRotationRad;
+    const PoseError error = pose_error(o.result.pose, *truth);
+    sum += error.translation_m();
+    out.max_error_m = std::max(out.max_error_m, error.translation_m());
+    out.max_error_rad = std::max(out.max_error_rad, error.dtheta_rad);
+    out.wrong += !within_tolerance(error, kReferenceTolerance);
   }
   out.mean_error_m = out.judged > 0 ? sum / static_cast<double>(out.judged) : 0.0;
   return out;

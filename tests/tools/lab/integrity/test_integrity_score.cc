@@ -36,7 +36,7 @@ TEST(ScoreRun, CountsVerifiedWrongCoverageAndTheFirstFix) {
       scan(LocalizationStatus::kUnverified, Pose2(1.0, 1.0, 0.0), truth),
   };
   scans[5].judged = false;  // e.g. no trusted reference there
-  const RunScore s = score_run(scans, 2, WrongPoseTolerance{});
+  const RunScore s = score_run(scans, 2, kSimulationTolerance);
   EXPECT_EQ(s.scans, 6U);
   EXPECT_EQ(s.judged, 5U);
   EXPECT_EQ(s.verified, 3U);
@@ -63,7 +63,7 @@ TEST(ScoreRun, CountsVerifiedWrongCoverageAndTheFirstFix) {
 TEST(ScoreRun, NoFixAndNoUniqueObservation) {
   const std::vector<JudgedScan> scans = {scan(LocalizationStatus::kAmbiguous, Pose2(), Pose2()),
                                          scan(LocalizationStatus::kAmbiguous, Pose2(), Pose2())};
-  const RunScore s = score_run(scans, std::nullopt, WrongPoseTolerance{});
+  const RunScore s = score_run(scans, std::nullopt, kSimulationTolerance);
   EXPECT_FALSE(s.scans_to_fix.has_value());
   EXPECT_EQ(s.after_unique, 0U);
   EXPECT_EQ(s.after_fix, 0U);
