@@ -14,7 +14,9 @@ const std::vector<ConfigPreset>& config_presets() {
        "the room-scale Algorithm 4 pair (the default before the hypothesis set): "
        "verifies from two scans, unsafe on repeated structure",
        room_preset},
-      {"building", "the default's former name (it was the building-scale preset)", building_preset},
+      // The name of the scripts and docs of earlier releases: the default is the
+      // building-scale machinery, on every map.
+      {"building", "the default's former name (it was the building-scale preset)", default_preset},
   };
   return presets;
 }

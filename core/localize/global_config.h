@@ -5,7 +5,7 @@
 // covers ~13 m^2; a building is ~1000x that in (x, y, theta). This scales it up:
 // free-space seeding, a large ring-PSO swarm started on the best seeds, distinct
 // minima, and multi-hypothesis ALM over successive scans before any pose is called
-// verified. Off by default; building_preset() turns it on.
+// verified. Off in a bare GlobalSearchConfig; default_preset() turns it on.
 
 #include <string>
 

@@ -98,12 +98,6 @@ LocalizerConfig default_preset() {
   return config;
 }
 
-LocalizerConfig building_preset() {
-  // The name of the scripts and docs of earlier releases: the default is the
-  // building-scale machinery, on every map.
-  return default_preset();
-}
-
 Result<AlmCheck> parse_alm_check(const std::string& name) {
   if (name == "se2") return AlmCheck::kSe2;
   if (name == "magnitude" || name == "paper") return AlmCheck::kMagnitude;

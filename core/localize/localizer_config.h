@@ -144,8 +144,6 @@ LocalizerConfig room_preset();
 // dominant hypothesis, else AMBIGUOUS), a windowed continuous Algorithm 5 with
 // failure detection, 60 beams.
 LocalizerConfig default_preset();
-// default_preset() under its former name (building-scale maps, docs/results/real.md).
-LocalizerConfig building_preset();
 
 Result<AlmCheck> parse_alm_check(const std::string& name);
 std::string to_string(AlmCheck check);

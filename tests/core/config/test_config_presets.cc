@@ -14,8 +14,8 @@ TEST(ConfigPresets, NamesPickThePresetFunctions) {
   EXPECT_TRUE(*preset_config("default") == default_preset());
   EXPECT_TRUE(*preset_config("paper") == paper_preset());
   EXPECT_TRUE(*preset_config("room") == room_preset());
-  EXPECT_TRUE(*preset_config("building") == building_preset());
-  EXPECT_TRUE(building_preset() == default_preset()) << "building is the default's former name";
+  EXPECT_TRUE(*preset_config("building") == default_preset())
+      << "building is the default's former name";
   const Result<LocalizerConfig> fast = preset_config("fast");
   ASSERT_FALSE(fast.ok());
   EXPECT_EQ(fast.error(), "unknown preset 'fast' (expected default, paper, room or building)");

@@ -84,7 +84,7 @@ TEST(LocalizerConfigYaml, DumpReadsBackToTheSameConfig) {
 }
 
 TEST(LocalizerConfigYaml, EveryPresetDumpReadsBackExactly) {
-  for (const LocalizerConfig& preset : {default_preset(), paper_preset(), building_preset()}) {
+  for (const LocalizerConfig& preset : {default_preset(), paper_preset(), room_preset()}) {
     const auto back = parse_localizer_config(to_yaml(preset), "dump", paper_preset());
     ASSERT_TRUE(back.ok()) << back.error();
     EXPECT_TRUE(*back == preset) << to_yaml(preset);

@@ -47,7 +47,7 @@ std::vector<Step> drive(Localizer& localizer, const WallMap& map, const Pose2& s
 }
 
 LocalizerConfig building_config(uint64_t seed) {
-  LocalizerConfig config = building_preset();
+  LocalizerConfig config = default_preset();
   config.seed = seed;
   return config;
 }

@@ -19,7 +19,7 @@ namespace {
 
 struct Fixture {
   Map map = Map(::psoloc::testing::multi_room_building());
-  LocalizerConfig config = building_preset();
+  LocalizerConfig config = default_preset();
   std::unique_ptr<NearestWallDistance> distance;
   std::unique_ptr<SearchSpace> space;
   std::unique_ptr<Optimizer> swarm;
@@ -88,11 +88,11 @@ TEST(GlobalSearch, AScanWithNoPointsGivesNoHypotheses) {
 }
 
 TEST(GlobalSearchConfig, ValidateNamesTheField) {
-  LocalizerConfig config = building_preset();
+  LocalizerConfig config = default_preset();
   EXPECT_TRUE(validate(config).ok());
   config.global.copies_per_seed = 0;
   EXPECT_THAT(validate(config).error(), ::testing::HasSubstr("global.copies_per_seed"));
-  config = building_preset();
+  config = default_preset();
   config.global.drop_nats = config.global.dominance_nats - 1.0;
   EXPECT_THAT(validate(config).error(), ::testing::HasSubstr("global.drop_nats"));
   EXPECT_FALSE(parse_global_tracker("x").ok());

@@ -54,7 +54,7 @@ size_t field_bytes(const PreparedMap& prepared) {
 }
 
 TEST(PreparedMap, BuildingPresetLocalizerAllocatesNoField) {
-  const LocalizerConfig config = building_preset();
+  const LocalizerConfig config = default_preset();
   Result<std::shared_ptr<const PreparedMap>> prepared =
       prepare_map(Map(multi_room_building()), config.distance);
   ASSERT_TRUE(prepared.ok()) << prepared.error();

@@ -36,7 +36,7 @@ TEST(RealLogTracking, IntelSliceIsTrackedAtGmappingAccuracy) {
   ASSERT_TRUE(log.ok()) << log.error();
   ASSERT_EQ(log->scans.size(), 2500U);
 
-  LocalizerConfig config = building_preset();
+  LocalizerConfig config = default_preset();
   config.global.enabled = false;  // the start pose is known: tracking only
   config.tracking.start_from_initial_pose = true;
   // Scan 0 in the map frame: the reference pose of scan 169 moved back by the

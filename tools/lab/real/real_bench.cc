@@ -27,7 +27,7 @@ constexpr const char* kAssetDir = "real";
 
 struct Variant {
   std::string name;
-  std::string yaml;  // on top of building_preset()
+  std::string yaml;  // on top of default_preset()
 };
 
 // The ablation: each row removes part of the scaled search.
@@ -38,12 +38,12 @@ std::vector<Variant> ablation_variants() {
       {"free-space seeding, 1 PSO iteration (no swarm search)", "global:\n  iterations: 1\n"},
       {"seeding + ring PSO, a single tracked hypothesis",
        "global:\n  max_hypotheses: 1\n  new_hypotheses_per_search: 1\n"},
-      {"building_preset() (all of it)", ""},
+      {"default_preset() (all of it)", ""},
   };
 }
 
 // The tracking ablation: what the robust fitness, the beam subsampling and the
-// motion prior of building_preset() each buy on the real logs (people, furniture).
+// motion prior of default_preset() each buy on the real logs (people, furniture).
 std::vector<Variant> tracking_variants() {
   return {
       {"plain Eq. (3) (no truncation)", "fitness:\n  truncate_m: 0\n"},
@@ -133,7 +133,7 @@ ReportTable tracking_table(const std::vector<LogResults>& logs, bool variants) {
   for (const LogResults& r : logs) {
     if (variants) {
       if (!r.tracking.empty() && r.tracking.front().method == RealMethod::kPsoAlm) {
-        t.rows.push_back(tracking_cells(r.data.name, "PSO-ALM, building_preset()", r.tracking[0]));
+        t.rows.push_back(tracking_cells(r.data.name, "PSO-ALM, default_preset()", r.tracking[0]));
       }
       for (const TrackingVariantRun& v : r.tracking_variants) {
         t.rows.push_back(tracking_cells(r.data.name, "PSO-ALM, " + v.variant, v.run));
@@ -382,7 +382,8 @@ Result<RealBenchSummary> run_real_bench(const RealBenchOptions& options) {
     report.heading(2, "Tracking");
     report.paragraph(
         "Both methods start at the reference pose of the first scan and are fed the whole log. "
-        "PSO-ALM: `building_preset()` tracking (Algorithm 5 in a +-0.3 m / +-11.5 deg window, "
+        "PSO-ALM: the default configuration (`default_preset()`) tracking (Algorithm 5 in a +-0.3 "
+        "m / +-11.5 deg window, "
         "40 particles x 30 iterations, ALM check, kLost -> global search again). MCL: the "
         "AMCL-class baseline with nav2_amcl's defaults, initial covariance 0.5 m / 15 deg. CPU per "
         "scan: the thread CPU time of process(). Only verified (LOCALIZED) poses count. Relation "
@@ -395,7 +396,8 @@ Result<RealBenchSummary> run_real_bench(const RealBenchOptions& options) {
     if (options.ablation) {
       report.paragraph(
           "**Clutter and the tracker's parts.** The same PSO-ALM tracking with one part of "
-          "`building_preset()` removed at a time: the truncated (robust) fitness against the "
+          "the default configuration (`default_preset()`) removed at a time: the truncated "
+          "(robust) fitness against the "
           "paper's plain Eq. (3), the subsampling to 60 beams against all 180, and the motion "
           "prior. People walk through Intel and furniture moved, so these show what each buys "
           "against clutter and what it costs in CPU.");
@@ -418,7 +420,8 @@ Result<RealBenchSummary> run_real_bench(const RealBenchOptions& options) {
         std::to_string(global.max_acquisition_scans) +
         " scans. CPU to fix: the thread CPU time of the localizer's process() calls (not wall "
         "time: the machine is shared) summed over the scans up to the fix. PSO-ALM and hybrid: "
-        "`building_preset()` global search (free-space seeding, 300-particle ring PSO on the best "
+        "the default configuration (`default_preset()`) global search (free-space seeding, "
+        "300-particle ring PSO on the best "
         "seeds, multi-hypothesis ALM over successive scans, restarts every 4 scans; the fix needs "
         "3 independent observations (new viewpoints), a pose pinned down by the scans, 2 searches "
         "after the one that found it and a 1000:1 lead over every rival: "

@@ -50,7 +50,7 @@ std::string to_string(RealMethod method) {
 
 Result<LocalizerConfig> real_method_config(RealMethod method, uint64_t seed,
                                            const std::string& config_yaml) {
-  LocalizerConfig config = building_preset();
+  LocalizerConfig config = default_preset();
   config.seed = seed;
   if (method == RealMethod::kMcl) config.mcl = MclConfig{};  // nav2_amcl's defaults
   if (!config_yaml.empty()) {
@@ -88,7 +88,8 @@ Result<TrackingRun> run_tracking(const RealDataset& data, RealMethod method, uin
   Localizer& localizer = **made;
   if (method == RealMethod::kPsoAlm) {
     auto* global = dynamic_cast<GlobalLocalizer*>(&localizer);
-    if (global == nullptr) return make_error("building preset did not make a GlobalLocalizer");
+    if (global == nullptr)
+      return make_error("the default configuration did not make a GlobalLocalizer");
     global->start_tracking(start_pose);
   }
 

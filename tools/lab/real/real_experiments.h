@@ -19,9 +19,9 @@
 namespace psoloc {
 
 enum class RealMethod {
-  kPsoAlm,  // building_preset(): global search + multi-hypothesis ALM, Algorithm 5 tracking
+  kPsoAlm,  // default_preset(): global search + multi-hypothesis ALM, Algorithm 5 tracking
   kMcl,     // the AMCL-class baseline (MclConfig defaults), uniform free-space init
-  kHybrid,  // building_preset() with global.tracker mcl: PSO-ALM fix, MCL tracking
+  kHybrid,  // default_preset() with global.tracker mcl: PSO-ALM fix, MCL tracking
 };
 std::string to_string(RealMethod method);
 
