@@ -83,14 +83,15 @@ struct GlobalSearchConfig {
   double drop_nats = 13.815510557964274;
   // The fix (first verified pose): the best hypothesis must
   //  - have made evidence_min_scans independent observations (above),
-  //  - be pinned down by the scans: on evidence_min_scans consecutive scans its
-  //    scan covariance (pose_covariance.h) puts 3 sigma inside one basin
+  //  - be pinned down by the scans: on evidence_min_scans consecutive scans (the
+  //    one it was found on included, whether it led yet or not) its scan
+  //    covariance (pose_covariance.h) puts 3 sigma inside one basin
   //    (separation_m, separation_rad); a pose sliding along a corridor is in no
   //    basin yet, however far it leads,
   //  - have survived min_searches global searches after the one that found it (a
   //    swarm can miss a twin; each independent search is another chance to find
-  //    it). A candidate that is ready but for this gets its search at once, not
-  //    at the next scheduled restart,
+  //    it). A candidate that is ready but for this gets them at once, on that scan,
+  //    not one a scan or at the next scheduled restart,
   //  - be dominant: dominance_nats ahead of every other hypothesis,
   //  - be a good explanation: latest fitness <= max_fix_fitness_m.
   int min_searches = 2;

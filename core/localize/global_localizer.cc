@@ -303,11 +303,17 @@ void GlobalLocalizer::acquire(const Scan& scan, const Pose2& delta, double novel
     hypotheses_.move(delta);  // nothing to check against
   } else {
     update_hypotheses(fitness, delta, novelty, &result->evaluations);
-    count_pinned(fitness);
-    // A restart every search_every_scans scans, at once when nothing is tracked, and
-    // at once when it is all a ready candidate lacks.
+    count_pinned(fitness, best_for_pinning());
+    // A restart every search_every_scans scans, and at once when nothing is tracked.
     const bool scheduled = ++scans_since_search_ >= global.search_every_scans;
-    if (hypotheses_.empty() || scheduled || awaits_confirmation()) {
+    // A candidate that is ready but for the searches gets them at once, on this
+    // scan: each search is an independent chance (its own seed) to find a rival the
+    // others missed, and a scan later it would have no more chance, only a later
+    // fix. Every search it survives without a rival taking the lead is one more
+    // agreeing search, up to min_searches; a rival that joins close ends the run.
+    int searches = 0;
+    while (hypotheses_.empty() || (searches == 0 && scheduled) ||
+           (searches < global.min_searches && awaits_confirmation())) {
       const GlobalSearchResult found = search(scan, fitness, global.seed_samples);
       result->evaluations += found.evaluations;
       hypotheses_.count_search();
@@ -322,6 +328,12 @@ void GlobalLocalizer::acquire(const Scan& scan, const Pose2& delta, double novel
         });
       }
       scans_since_search_ = 0;
+      ++searches;
+      // The scan a place is found on pins it as much as the next one: a new best
+      // is counted on it (the one counted above already was).
+      const TrackedHypothesis* best = best_for_pinning();
+      if (best != nullptr && best->id != pinned_id_) count_pinned(fitness, best);
+      if (hypotheses_.empty()) break;  // the search found nothing: next scan
     }
   }
   result->hypotheses = hypotheses_.report();
@@ -373,7 +385,7 @@ void GlobalLocalizer::watch(const Scan& scan, const Pose2& delta, double novelty
   if (probation_) {
     // On probation (judge_track()) the track competes with every pose it may have
     // slid to since it was last verified, and those rivals join level with it.
-    count_pinned(fitness);
+    count_pinned(fitness, hypotheses_.dominant());
     if (++probation_scans_since_search_ >= global.search_every_scans) {
       const GlobalSearchResult found = search_around_track(scan, fitness, result->pose);
       result->evaluations += found.evaluations;
@@ -491,13 +503,37 @@ const TrackedHypothesis* GlobalLocalizer::fix_candidate() const {
   return best;
 }
 
+GlobalLocalizer::FixBlockers GlobalLocalizer::fix_blockers() const {
+  FixBlockers out;
+  if (tracking_) return out;
+  if (hypotheses_.empty()) {
+    out.no_hypothesis = true;
+    return out;
+  }
+  const GlobalSearchConfig& global = config_.global;
+  constexpr double kSlack = 1e-9;  // as ready_but_searches()
+  const TrackedHypothesis& best = hypotheses_.hypotheses().front();
+  out.not_dominant = hypotheses_.dominant() == nullptr;
+  out.observations = best.observations + kSlack < global.evidence_min_scans;
+  out.not_pinned = !pinned_down(best);
+  out.searches = best.searches_survived < global.min_searches;
+  out.fitness = best.fitness_m > global.max_fix_fitness_m;
+  out.free_space = !free_space_consistent(best.pose);
+  out.pinned_scans = best.id == pinned_id_ ? pinned_scans_ : 0;
+  return out;
+}
+
 bool GlobalLocalizer::ready_but_searches(const TrackedHypothesis& best) const {
   const GlobalSearchConfig& global = config_.global;
   // The observation count carries rounding from summing novelty shares.
   constexpr double kSlack = 1e-9;
   return best.observations + kSlack >= global.evidence_min_scans &&
-         best.fitness_m <= global.max_fix_fitness_m && best.id == pinned_id_ &&
-         pinned_scans_ >= global.evidence_min_scans && free_space_consistent(best.pose);
+         best.fitness_m <= global.max_fix_fitness_m && pinned_down(best) &&
+         free_space_consistent(best.pose);
+}
+
+bool GlobalLocalizer::pinned_down(const TrackedHypothesis& best) const {
+  return best.id == pinned_id_ && pinned_scans_ >= config_.global.evidence_min_scans;
 }
 
 bool GlobalLocalizer::free_space_consistent(const Pose2& pose) const {
@@ -505,15 +541,25 @@ bool GlobalLocalizer::free_space_consistent(const Pose2& pose) const {
          config_.global.max_fix_through_wall_share;
 }
 
-void GlobalLocalizer::count_pinned(const ScanFitness& fitness) {
+const TrackedHypothesis* GlobalLocalizer::best_for_pinning() const {
+  // The best, dominant or not: whether the scans pin its pose down is a question
+  // about its basin, not about its rivals, so its run of pinned scans may begin
+  // before it leads by the margin (the fix asks for both at once). Counting only
+  // once it dominated added evidence_min_scans scans to every fix after the lead
+  // was already there (office: the lead at scan 18, the fix at scan 21).
+  return hypotheses_.empty() ? nullptr : &hypotheses_.hypotheses().front();
+}
+
+void GlobalLocalizer::count_pinned(const ScanFitness& fitness, const TrackedHypothesis* best) {
   // A LOCALIZED pose is a promise about one place: one the scans cannot pin down
   // (sliding along a corridor, its covariance as wide as the search space) is in no
   // basin yet, however well it leads (office, Pepper +-5 %: fixed 20 cm off along
-  // a corridor with a 5 m sigma). Three sigma must fit inside one basin.
+  // a corridor with a 5 m sigma). Three sigma must fit inside one basin, on each
+  // scan of the run by itself: carrying the run's covariance over a scan that does
+  // not pin the pose (through the odometry and the ALM margins) fixed a newcomer
+  // 18 cm off along the office corridor, Pepper +-5 %, three scans after it was
+  // found: in its basin, but not yet as accurate as a promise must be.
   const GlobalSearchConfig& global = config_.global;
-  // With a hint the best need not dominate the whole set (hinted_fix_candidate()).
-  const TrackedHypothesis* best =
-      hint_ && !hypotheses_.empty() ? &hypotheses_.hypotheses().front() : hypotheses_.dominant();
   bool pinned = false;
   if (best != nullptr) {
     if (const std::optional<PoseCovariance> c = scan_pose_covariance(fitness, best->pose)) {
@@ -557,7 +603,7 @@ const TrackedHypothesis* GlobalLocalizer::hinted_fix_candidate(bool count_search
   // The hint stands in for the independent observations, never for the scans'
   // own verdict: enough scans, and the pose pinned down on them (count_pinned()).
   if (best.age_scans < global.evidence_min_scans) return nullptr;
-  if (best.id != pinned_id_ || pinned_scans_ < global.evidence_min_scans) return nullptr;
+  if (!pinned_down(best)) return nullptr;
   if (count_searches && best.searches_survived < global.min_searches) return nullptr;
   if (best.fitness_m > global.max_fix_fitness_m) return nullptr;
   if (!free_space_consistent(best.pose)) return nullptr;

@@ -14,10 +14,14 @@
 //    them all.
 //  - The fix: the best hypothesis becomes verified (kLocalized) only once it has
 //    made several independent observations (observation_novelty.h: new views, not
-//    repeats of one), has outlived a search after the one that found it and leads
-//    every other by the dominance margin (GlobalSearchConfig::dominance_nats,
-//    1000:1), and is free-space consistent: few of its beams cross a mapped wall
-//    before their end (free_space_check.h; the fitness alone preferred places
+//    repeats of one), is pinned down by the scans (on evidence_min_scans
+//    consecutive scans, the one it was found on included, leading or not), has
+//    outlived min_searches searches after the one that found it (run at once, on
+//    the scan it is otherwise ready: independent chances to find a rival, not a
+//    wait), leads every other by the dominance margin
+//    (GlobalSearchConfig::dominance_nats, 1000:1), and is free-space consistent:
+//    few of its beams cross a mapped wall before their end (free_space_check.h;
+//    the fitness alone preferred places
 //    20-32 m off among clutter on fr079). With two or more
 //    hypotheses and no such lead: kAmbiguous with all of them, never a pick. A
 //    symmetric building therefore stays ambiguous for as long as it looks the same.
@@ -92,6 +96,21 @@ class GlobalLocalizer final : public Localizer {
   // known start pose for a tracking benchmark.
   void start_tracking(const Pose2& pose);
 
+  // Why the latest scan was not a first fix: each fix condition (the class comment)
+  // the best hypothesis failed after that scan. All false while tracking. For
+  // diagnostics (the integrity bench's per-scan blockers).
+  struct FixBlockers {
+    bool no_hypothesis = false;  // nothing tracked
+    bool not_dominant = false;   // the runner-up within dominance_nats
+    bool observations = false;   // fewer than evidence_min_scans independent observations
+    bool not_pinned = false;     // not pinned down on evidence_min_scans scans
+    bool searches = false;       // fewer than min_searches searches survived
+    bool fitness = false;        // fit above max_fix_fitness_m
+    bool free_space = false;     // too many beams through mapped walls
+    int pinned_scans = 0;        // the best's run of pinned scans
+  };
+  FixBlockers fix_blockers() const;
+
   bool localized() const { return tracking_; }
   size_t hypothesis_count() const { return hypotheses_.size(); }
   const HypothesisSet& hypotheses() const { return hypotheses_; }
@@ -133,9 +152,13 @@ class GlobalLocalizer final : public Localizer {
   // At most max_fix_through_wall_share of the latest scan's beams cross a mapped
   // wall under `pose` (free_space_check.h).
   bool free_space_consistent(const Pose2& pose) const;
-  // Counts the scans on which the dominant hypothesis' pose is pinned down by the
-  // scan (pinned_scans_).
-  void count_pinned(const ScanFitness& fitness);
+  // Counts the consecutive scans on which `best`'s pose is pinned down by the scan
+  // (pinned_scans_; a new `best` starts a new run). Acquisition counts
+  // best_for_pinning(), probation the dominant hypothesis.
+  void count_pinned(const ScanFitness& fitness, const TrackedHypothesis* best);
+  const TrackedHypothesis* best_for_pinning() const;
+  // `best` is pinned_id_ and its run has evidence_min_scans scans.
+  bool pinned_down(const TrackedHypothesis& best) const;
   // The fix the pose hint allows (see the class comment), or nullptr; without
   // count_searches, every condition but the searches survived.
   const TrackedHypothesis* hinted_fix_candidate(bool count_searches = true) const;
@@ -171,8 +194,9 @@ class GlobalLocalizer final : public Localizer {
   int probation_searches_ = 0;  // search_around_track() runs since the probation began
   int probation_scans_since_search_ = 0;
   int scans_since_verified_ = 0;  // tracked scans since the tracker's last LOCALIZED
-  // Consecutive acquisition scans on which hypothesis pinned_id_ was dominant and its
-  // scan covariance put its 3-sigma ellipse inside one basin (separation_m, _rad).
+  // Consecutive scans on which hypothesis pinned_id_ was the best (on probation: the
+  // dominant one) and its scan covariance put its 3-sigma ellipse inside one basin
+  // (separation_m, _rad).
   uint64_t pinned_id_ = 0;
   int pinned_scans_ = 0;
   std::optional<Pose2> pending_start_;  // start_tracking() with the MCL tracker

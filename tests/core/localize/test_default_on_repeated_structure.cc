@@ -136,15 +136,20 @@ bool right(const LocalizationResult& r, const Pose2& truth) {
 }
 
 // Where one scan tells the place (the paper's room once its look-alike is ruled
-// out), the default commits after a few independent observations, not after a
-// fixed travel: the first fix within evidence_min_scans (observations, pinned
-// scans) + min_searches (confirming searches, one a scan) + 2 scans of slack of
-// the first unique observation. It took 9 scans with the former 1 m travel rule.
+// out), the default commits as soon as the fix rule allows, not after bookkeeping
+// delays: on the scan of the evidence_min_scans-th independent observation (each
+// step of the room's path is a full one) the best has been pinned down on as many
+// scans (the scan it was found on counts) and its confirming searches run on that
+// scan. So the first fix comes within evidence_min_scans - 1 scans of the first
+// unique observation, plus one scan of slack for the dominance margin. It took 9
+// scans with the former 1 m travel rule, and 4-5 while the pinned scans were
+// counted only from the second scan and only once the best dominated, and the
+// confirming searches ran one a scan.
 TEST(DefaultOnAUniqueRoom, FixesAfterAFewNewViews) {
   const Result<World> world = world_by_name("paper_room");
   ASSERT_TRUE(world.ok()) << world.error();
   const GlobalSearchConfig global = default_preset().global;
-  const size_t bound = static_cast<size_t>(global.evidence_min_scans + global.min_searches + 2);
+  const size_t bound = static_cast<size_t>(global.evidence_min_scans - 1 + 1);
   for (const std::string sensor : {"pepper", "single270"}) {
     const Result<LidarLayout> layout = lidar_layout_by_name(sensor);
     ASSERT_TRUE(layout.ok()) << layout.error();

@@ -230,6 +230,43 @@ TEST(GlobalLocalizer, FindsThePoseInAMultiRoomBuilding) {
   }
 }
 
+// Every scan without a fix says why (fix_blockers()), and the confirming searches
+// never delay a fix by a scan: a candidate ready but for them gets them on that
+// scan, so "too few searches" is never the only reason left after a scan. Each
+// 0.1 m step is one full observation (novelty_cell_m), so the observations block
+// exactly the first evidence_min_scans - 1 scans.
+TEST(GlobalLocalizer, FixBlockersSayWhyAndSearchesNeverWaitAScan) {
+  const WallMap map = multi_room_building();
+  const LocalizerConfig config = building_config(1);
+  ASSERT_DOUBLE_EQ(config.global.novelty_cell_m, 0.1);
+  Result<std::unique_ptr<Localizer>> made = make_localizer(Map(map), config);
+  ASSERT_TRUE(made.ok()) << made.error();
+  auto* global = dynamic_cast<GlobalLocalizer*>(made->get());
+  ASSERT_NE(global, nullptr);
+  const RayWorld world = RayWorld::from_walls(map);
+  const LidarLayout layout = flaser180_lidar_layout();
+  Pose2 pose(3.0, 3.0, 0.2);
+  const Pose2 step(0.1, 0.0, 0.01);
+  bool fixed = false;
+  for (int i = 0; i < 45 && !fixed; ++i) {
+    if (i > 0) pose = pose * step;
+    const LocalizationResult r =
+        global->process(simulate_scan(world, pose, layout, 0.2 * i), i == 0 ? Pose2() : step);
+    if (r.status == LocalizationStatus::kLocalized) {
+      fixed = true;
+      EXPECT_GE(i, config.global.evidence_min_scans - 1);
+      break;
+    }
+    const GlobalLocalizer::FixBlockers b = global->fix_blockers();
+    const bool other = b.no_hypothesis || b.not_dominant || b.observations || b.not_pinned ||
+                       b.fitness || b.free_space;
+    EXPECT_TRUE(other || b.searches) << "scan " << i << ": no fix and no reason";
+    EXPECT_TRUE(other) << "scan " << i << ": only the searches blocked the fix";
+    EXPECT_EQ(b.observations, i < config.global.evidence_min_scans - 1) << "scan " << i;
+  }
+  EXPECT_TRUE(fixed);
+}
+
 TEST(GlobalLocalizer, NeverVerifiesAPoseInASymmetricRoom) {
   const WallMap map = symmetric_room();
   for (uint64_t seed : {1u, 2u, 3u}) {
