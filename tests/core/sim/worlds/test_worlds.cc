@@ -6,8 +6,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <set>
 
+#include "core/localize/localizer_config.h"
 #include "core/map/search_space.h"
 #include "core/sim/lidar_simulator.h"
 
@@ -159,6 +161,47 @@ TEST(Worlds, TheCorridorsChamferIsWhatMakesItUnique) {
   walls.erase(chamfer_start + 1);
   for (const LidarLayout& layout : sensors()) {
     EXPECT_FALSE(first_unique_step(corridor, layout).has_value()) << layout.name;
+  }
+}
+
+// Can the data tell the corridor's doors apart at +-5 % range noise, or is
+// AMBIGUOUS the honest answer there? The log-likelihood ratio an exact range model
+// gives between the path and its half-turn twin (the look-alike only the chamfer
+// breaks): the simulator's noise is uniform within +-pcl of the range (sd = pcl * r
+// / sqrt 3), summed over the beams that return in both scans along the path. It
+// is far above the dominance margin with both sensors (about 145 nats with Pepper,
+// 1100 with one 270 deg laser, against ln 1000 = 6.9), so the data can decide: a
+// localizer that stays AMBIGUOUS there throws evidence away (issue 10; the default
+// held the twin at 3-4 nats).
+TEST(Worlds, TheCorridorsDoorsCanBeToldApartAtFivePercentNoise) {
+  const World corridor = door_corridor_world();
+  const RayWorld rays = RayWorld::from_walls(corridor.map);
+  const Pose2 half_turn(30.0, 2.0, kPi);
+  ASSERT_NE(std::find_if(corridor.twins.begin(), corridor.twins.end(),
+                         [&](const Pose2& t) {
+                           return std::abs(t.x - half_turn.x) < 1e-9 &&
+                                  std::abs(t.y - half_turn.y) < 1e-9 &&
+                                  std::abs(angle_diff(t.theta, half_turn.theta)) < 1e-9;
+                         }),
+            corridor.twins.end());
+  constexpr double kPcl = 0.05;
+  const double margin = default_preset().global.dominance_nats;
+  for (const LidarLayout& layout : sensors()) {
+    double llr = 0.0;
+    for (const Pose2& p : world_path_steps(corridor)) {
+      const Scan truth = simulate_scan(rays, p, layout);
+      const Scan twin = simulate_scan(rays, half_turn * p, layout);
+      for (size_t l = 0; l < truth.lasers.size(); ++l) {
+        for (size_t i = 0; i < truth.lasers[l].ranges_m.size(); ++i) {
+          if (!truth.lasers[l].is_return(i) || !twin.lasers[l].is_return(i)) continue;
+          const double r = truth.lasers[l].ranges_m[i];
+          const double sd = kPcl * r / std::sqrt(3.0);
+          const double d = r - twin.lasers[l].ranges_m[i];
+          llr += d * d / (2.0 * sd * sd);
+        }
+      }
+    }
+    EXPECT_GT(llr, 10.0 * margin) << layout.name;
   }
 }
 
