@@ -81,13 +81,20 @@ struct GlobalSearchConfig {
   // AMBIGUOUS); drop_nats = ln(10^6), a hypothesis that far behind is dropped.
   double dominance_nats = 6.907755278982137;
   double drop_nats = 13.815510557964274;
+  // The most one observation may move a hypothesis' evidence (above): a verdict of
+  // dominance_nats is never made of fewer than evidence_min_scans of them.
+  double observation_cap_nats() const { return dominance_nats / evidence_min_scans; }
   // The fix (first verified pose): the best hypothesis must
   //  - have made evidence_min_scans independent observations (above),
   //  - be pinned down by the scans: on evidence_min_scans consecutive scans (the
   //    one it was found on included, whether it led yet or not) its scan
   //    covariance (pose_covariance.h) puts 3 sigma inside one basin
   //    (separation_m, separation_rad); a pose sliding along a corridor is in no
-  //    basin yet, however far it leads,
+  //    basin yet, however far it leads; and on each scan of the run, the fix scan
+  //    included, no other hypothesis may explain the scan better by more than one
+  //    observation may count (scan_agreement.h: a capped, novelty-weighed lead can
+  //    outlast scans that each say the opposite, and fix a precise pose in the
+  //    wrong basin),
   //  - have survived min_searches global searches after the one that found it (a
   //    swarm can miss a twin; each independent search is another chance to find
   //    it). A candidate that is ready but for this gets them at once, on that scan,

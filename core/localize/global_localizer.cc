@@ -16,6 +16,7 @@
 #include "core/localize/make_localizer.h"
 #include "core/localize/monte_carlo_localizer.h"
 #include "core/localize/pose_covariance.h"
+#include "core/localize/scan_agreement.h"
 #include "core/scan/beam_selection.h"
 
 namespace psoloc {
@@ -452,12 +453,13 @@ void GlobalLocalizer::judge_track(LocalizationResult* result) {
   if (result->status != LocalizationStatus::kLocalized) return;
   // The fix rule applied to the track: dominant in the set (the rivals found around
   // it joined level), a good fit, pinned down by the scans on evidence_min_scans
-  // consecutive scans, and min_searches searches around it since it failed.
+  // consecutive scans that do not contradict it (scan_agreement.h), and
+  // min_searches searches around it since it failed.
   const TrackedHypothesis* best = hypotheses_.dominant();
-  const bool confirmed =
-      best != nullptr && best->id == track_id_ && best->fitness_m <= global.max_fix_fitness_m &&
-      pinned_id_ == track_id_ && pinned_scans_ >= global.evidence_min_scans &&
-      probation_searches_ >= global.min_searches && free_space_consistent(best->pose);
+  const bool confirmed = best != nullptr && best->id == track_id_ &&
+                         best->fitness_m <= global.max_fix_fitness_m && pinned_down(*best) &&
+                         probation_searches_ >= global.min_searches &&
+                         free_space_consistent(best->pose);
   if (!confirmed) {
     result->status = LocalizationStatus::kUnverified;
     return;
@@ -516,6 +518,7 @@ GlobalLocalizer::FixBlockers GlobalLocalizer::fix_blockers() const {
   out.not_dominant = hypotheses_.dominant() == nullptr;
   out.observations = best.observations + kSlack < global.evidence_min_scans;
   out.not_pinned = !pinned_down(best);
+  out.contradicted = contradicted(best);
   out.searches = best.searches_survived < global.min_searches;
   out.fitness = best.fitness_m > global.max_fix_fitness_m;
   out.free_space = !free_space_consistent(best.pose);
@@ -533,7 +536,12 @@ bool GlobalLocalizer::ready_but_searches(const TrackedHypothesis& best) const {
 }
 
 bool GlobalLocalizer::pinned_down(const TrackedHypothesis& best) const {
-  return best.id == pinned_id_ && pinned_scans_ >= config_.global.evidence_min_scans;
+  return best.id == pinned_id_ && pinned_scans_ >= config_.global.evidence_min_scans &&
+         !contradicted(best);
+}
+
+bool GlobalLocalizer::contradicted(const TrackedHypothesis& best) const {
+  return scan_contradicts(hypotheses_, best, config_.global);
 }
 
 bool GlobalLocalizer::free_space_consistent(const Pose2& pose) const {
@@ -568,6 +576,9 @@ void GlobalLocalizer::count_pinned(const ScanFitness& fitness, const TrackedHypo
       const double sigma_rad = std::sqrt(std::max(0.0, (*c)(2, 2)));
       pinned = 3.0 * sigma_m <= global.separation_m && 3.0 * sigma_rad <= global.separation_rad;
     }
+    // A pose the scan pins down in a basin it says is not the best one is no promise
+    // either: each scan of the run must agree (contradicted()).
+    pinned = pinned && !contradicted(*best);
   }
   if (!pinned) {
     pinned_scans_ = 0;

@@ -15,7 +15,9 @@
 //  - The fix: the best hypothesis becomes verified (kLocalized) only once it has
 //    made several independent observations (observation_novelty.h: new views, not
 //    repeats of one), is pinned down by the scans (on evidence_min_scans
-//    consecutive scans, the one it was found on included, leading or not), has
+//    consecutive scans, the one it was found on included, leading or not, and on
+//    none of them out-fitted by another hypothesis by more than one observation
+//    may count: contradicted()), has
 //    outlived min_searches searches after the one that found it (run at once, on
 //    the scan it is otherwise ready: independent chances to find a rival, not a
 //    wait), leads every other by the dominance margin
@@ -104,6 +106,7 @@ class GlobalLocalizer final : public Localizer {
     bool not_dominant = false;   // the runner-up within dominance_nats
     bool observations = false;   // fewer than evidence_min_scans independent observations
     bool not_pinned = false;     // not pinned down on evidence_min_scans scans
+    bool contradicted = false;   // a rival explains the latest scan better (contradicted())
     bool searches = false;       // fewer than min_searches searches survived
     bool fitness = false;        // fit above max_fix_fitness_m
     bool free_space = false;     // too many beams through mapped walls
@@ -157,8 +160,11 @@ class GlobalLocalizer final : public Localizer {
   // best_for_pinning(), probation the dominant hypothesis.
   void count_pinned(const ScanFitness& fitness, const TrackedHypothesis* best);
   const TrackedHypothesis* best_for_pinning() const;
-  // `best` is pinned_id_ and its run has evidence_min_scans scans.
+  // `best` is pinned_id_, its run has evidence_min_scans scans, and the latest scan
+  // does not contradict it.
   bool pinned_down(const TrackedHypothesis& best) const;
+  // The latest scan contradicts `best` (scan_agreement.h).
+  bool contradicted(const TrackedHypothesis& best) const;
   // The fix the pose hint allows (see the class comment), or nullptr; without
   // count_searches, every condition but the searches survived.
   const TrackedHypothesis* hinted_fix_candidate(bool count_searches = true) const;

@@ -115,6 +115,24 @@ TEST(RealLogIntegrity, Fr079ALostTrackIsNoWrongFix) {
   EXPECT_GE(o.verified, 400U);
 }
 
+TEST(RealLogIntegrity, Fr079ARefixAfterALostTrackAgreesWithItsScans) {
+  // The whole log, seed 1. At scan 4362 the track misfits in a fast turn and is
+  // lost; acquisition starts over. The place the slid track had fitted leads before
+  // the true one is found (scan 4369), which joins 12 nats behind (its history was
+  // judged against the slid fits) and gains a fraction of an observation a scan
+  // while the robot turns. With the fix counting its pinned run from the scan a
+  // place is found on, that place was fixed at scan 4372, 0.8 m off at fit 0.13,
+  // while the hypothesis at the true place fit 0.07 on that scan and the three
+  // before it (2 wrong LOCALIZED poses). Those scans contradict it
+  // (scan_agreement.h): the fix waits, and comes at the true place 6 scans later.
+  PSOLOC_REQUIRE_SHARED_FILE(kCorrected);
+  PSOLOC_REQUIRE_SHARED_FILE(kRaw);
+  PSOLOC_REQUIRE_SHARED_FILE(kReference);
+  const Outcome o = run_slice(0, 4934, 1);  // fr079.clf: 4934 scans
+  EXPECT_EQ(o.wrong, 0U);
+  EXPECT_GE(o.verified, 4000U);
+}
+
 constexpr const char* kCsailCorrected = "data/stachniss_gfs_corrected/csail-corrected.log.gz";
 constexpr const char* kCsailRaw = "data/kuemmerle_slam_benchmark/mit-csail.clf.xz";
 constexpr const char* kCsailReference = "data/reference_poses/mit-csail.gfs_reference.txt";
