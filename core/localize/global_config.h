@@ -94,7 +94,8 @@ struct GlobalSearchConfig {
   //    included, no other hypothesis may explain the scan better by more than one
   //    observation may count (scan_agreement.h: a capped, novelty-weighed lead can
   //    outlast scans that each say the opposite, and fix a precise pose in the
-  //    wrong basin),
+  //    wrong basin); the fit and free-space conditions below hold on each scan of
+  //    the run too, not only on the fix scan,
   //  - have survived min_searches global searches after the one that found it (a
   //    swarm can miss a twin; each independent search is another chance to find
   //    it). A candidate that is ready but for this gets them at once, on that scan,

@@ -577,8 +577,14 @@ void GlobalLocalizer::count_pinned(const ScanFitness& fitness, const TrackedHypo
       pinned = 3.0 * sigma_m <= global.separation_m && 3.0 * sigma_rad <= global.separation_rad;
     }
     // A pose the scan pins down in a basin it says is not the best one is no promise
-    // either: each scan of the run must agree (contradicted()).
-    pinned = pinned && !contradicted(*best);
+    // either: each scan of the run must agree (contradicted()), and must find it
+    // as good an explanation as the fix needs (max_fix_fitness_m, free space), not
+    // the fix scan alone. With the confirming searches run back to back on one scan
+    // those were checked on one scan only, and a lone place 23 m off among fr079's
+    // clutter (seed 2: its beams through walls on 5 of the 6 scans before, a fit of
+    // 1.08 on one) was fixed on the first scan that passed both.
+    pinned = pinned && !contradicted(*best) && best->fitness_m <= global.max_fix_fitness_m &&
+             free_space_consistent(best->pose);
   }
   if (!pinned) {
     pinned_scans_ = 0;

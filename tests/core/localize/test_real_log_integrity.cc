@@ -133,6 +133,22 @@ TEST(RealLogIntegrity, Fr079ARefixAfterALostTrackAgreesWithItsScans) {
   EXPECT_GE(o.verified, 4000U);
 }
 
+TEST(RealLogIntegrity, Fr079AFixInTheClutterHoldsOnEveryScanOfItsRun) {
+  // The bench's window at scan 437 with seed 3 (bench integrity --seed 2). Near
+  // scan 1150 the robot turns among clutter the map does not hold, and a lone
+  // place 23 m away leads. Its beams crossed mapped walls on 5 of the 6 scans
+  // before its fix and it fit 1.08 on one; the fix checked the fit and the free
+  // space on the fix scan only (the confirming searches run back to back on it),
+  // and fixed it on the first scan that passed both (15 wrong LOCALIZED poses).
+  // Every scan of the pinned run must pass them.
+  PSOLOC_REQUIRE_SHARED_FILE(kCorrected);
+  PSOLOC_REQUIRE_SHARED_FILE(kRaw);
+  PSOLOC_REQUIRE_SHARED_FILE(kReference);
+  const Outcome o = run_slice(437, 1000, 3);
+  EXPECT_EQ(o.wrong, 0U);
+  EXPECT_GE(o.verified, 600U);
+}
+
 constexpr const char* kCsailCorrected = "data/stachniss_gfs_corrected/csail-corrected.log.gz";
 constexpr const char* kCsailRaw = "data/kuemmerle_slam_benchmark/mit-csail.clf.xz";
 constexpr const char* kCsailReference = "data/reference_poses/mit-csail.gfs_reference.txt";
