@@ -86,6 +86,8 @@ void GlobalLocalizer::reset() {
   track_id_ = 0;
   pending_start_.reset();
   hint_.reset();
+  last_verified_.reset();
+  teleport_blocked_ = false;
   history_.clear();
   unverified_run_ = 0;
   scans_since_verified_ = 0;
@@ -138,6 +140,11 @@ LocalizationResult GlobalLocalizer::process(const Scan& scan, const Pose2& odome
   }
   const Pose2 delta = first ? Pose2() : odometry_delta;
   first_scan_ = false;
+  teleport_blocked_ = false;
+  if (last_verified_) {
+    last_verified_->pose = last_verified_->pose * delta;
+    ++last_verified_->scans;
+  }
   // Every scan moves the novelty's odometry frame, tracked or not.
   beams_ = select_beams(scan, config_.beams);
   std::vector<Eigen::Vector2f> points = select_wall_points(scan, config_.beams);
@@ -180,6 +187,7 @@ LocalizationResult GlobalLocalizer::process(const Scan& scan, const Pose2& odome
     attach_scan_covariance(fitness, &result);
   }
   remember(std::move(points), delta, novelty);
+  if (result.status == LocalizationStatus::kLocalized) last_verified_ = LastVerified{result.pose, 0};
   result.compute_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return result;
@@ -211,32 +219,59 @@ GlobalSearchResult GlobalLocalizer::search_hint(const Scan& scan, const ScanFitn
   return search(scan, fitness, samples, [hint](Rng& rng) { return hint.sample(rng); });
 }
 
-GlobalSearchResult GlobalLocalizer::search_around_track(const Scan& scan,
-                                                        const ScanFitness& fitness,
-                                                        const Pose2& track) {
-  // Where the track may have slid to since its last verified scan: on each scan
-  // that was not verified the pose may have moved off the odometry by up to the ALM
-  // margins (section 2.3), so the region grows by them per scan, from the tracker's
-  // own window on. fr079: 25 misfit scans, 0.4 m and 27 deg, far inside it.
-  const GlobalSearchConfig& global = config_.global;
-  const double n = static_cast<double>(scans_since_verified_);
-  const double radius_m =
-      std::max(config_.tracking.window_m, config_.alm.max_translation_error_m * n);
-  const double half_turn_rad =
+GlobalLocalizer::SlideRegion GlobalLocalizer::slide_region(const Pose2& center, int scans) const {
+  // On each scan that was not verified the pose may have moved off the odometry by
+  // up to the ALM margins (section 2.3), so the region grows by them per scan, from
+  // the tracker's own window on. fr079: 25 misfit scans, 0.4 m and 27 deg, far inside it.
+  const double n = static_cast<double>(scans);
+  SlideRegion region;
+  region.center = center;
+  region.radius_m = std::max(config_.tracking.window_m, config_.alm.max_translation_error_m * n);
+  region.half_turn_rad =
       std::min(kPi, std::max(config_.tracking.window_rad, config_.alm.max_rotation_error_rad * n));
+  return region;
+}
+
+bool GlobalLocalizer::SlideRegion::contains(const Pose2& pose) const {
+  return std::hypot(pose.x - center.x, pose.y - center.y) <= radius_m &&
+         std::abs(normalize_angle(pose.theta - center.theta)) <= half_turn_rad;
+}
+
+GlobalSearchResult GlobalLocalizer::search_region(const Scan& scan, const ScanFitness& fitness,
+                                                  const SlideRegion& region) {
+  const GlobalSearchConfig& global = config_.global;
   // The disc times the share of headings, against the whole search space.
-  const double volume = kPi * radius_m * radius_m * (half_turn_rad / kPi);
+  const double volume =
+      kPi * region.radius_m * region.radius_m * (region.half_turn_rad / kPi);
   const double share = volume / std::max(space_->area_m2(), 1e-9);
   const int samples =
       std::clamp(static_cast<int>(std::lround(global.seed_samples * std::min(share, 1.0))),
                  std::min(global.seeds, global.seed_samples), global.seed_samples);
-  return search(scan, fitness, samples, [track, radius_m, half_turn_rad](Rng& rng) {
+  return search(scan, fitness, samples, [region](Rng& rng) {
     // Uniform over the disc and the heading interval.
-    const double r = radius_m * std::sqrt(rng.uniform());
+    const double r = region.radius_m * std::sqrt(rng.uniform());
     const double a = rng.uniform(-kPi, kPi);
-    return Pose2(track.x + r * std::cos(a), track.y + r * std::sin(a),
-                 normalize_angle(track.theta + rng.uniform(-half_turn_rad, half_turn_rad)));
+    return Pose2(region.center.x + r * std::cos(a), region.center.y + r * std::sin(a),
+                 normalize_angle(region.center.theta +
+                                 rng.uniform(-region.half_turn_rad, region.half_turn_rad)));
   });
+}
+
+bool GlobalLocalizer::teleports(const Scan& scan, const ScanFitness& fitness,
+                                const TrackedHypothesis& candidate, int64_t* evaluations) {
+  if (!last_verified_) return false;
+  const SlideRegion region = slide_region(last_verified_->pose, last_verified_->scans);
+  if (region.contains(candidate.pose)) return false;
+  // Outside: the region is ruled out only when the scan contradicts every place in
+  // it that explains it best (its beams cross mapped walls). Failing to fit is no
+  // such verdict: clutter the map does not hold shortens beams and spoils the fit
+  // at the true pose, it never sends a beam through a wall.
+  const GlobalSearchResult found = search_region(scan, fitness, region);
+  *evaluations += found.evaluations;
+  return std::any_of(found.hypotheses.begin(), found.hypotheses.end(),
+                     [&](const Hypothesis& h) {
+                       return region.contains(h.pose) && free_space_consistent(h.pose);
+                     });
 }
 
 double GlobalLocalizer::past_evidence(const Hypothesis& newcomer, const Pose2& delta,
@@ -339,6 +374,10 @@ void GlobalLocalizer::acquire(const Scan& scan, const Pose2& delta, double novel
   }
   result->hypotheses = hypotheses_.report();
   const TrackedHypothesis* fix = fix_candidate();
+  // The robot cannot teleport: a re-fix outside where the odometry puts the last
+  // verified pose needs the scan to rule that region out (teleports()).
+  teleport_blocked_ = fix != nullptr && teleports(scan, fitness, *fix, &result->evaluations);
+  if (teleport_blocked_) fix = nullptr;
   if (fix == nullptr) fix = hinted_fix_candidate();
   if (fix != nullptr) {
     const Pose2 pose = fix->pose;
@@ -388,7 +427,8 @@ void GlobalLocalizer::watch(const Scan& scan, const Pose2& delta, double novelty
     // slid to since it was last verified, and those rivals join level with it.
     count_pinned(fitness, hypotheses_.dominant());
     if (++probation_scans_since_search_ >= global.search_every_scans) {
-      const GlobalSearchResult found = search_around_track(scan, fitness, result->pose);
+      const GlobalSearchResult found =
+          search_region(scan, fitness, slide_region(result->pose, scans_since_verified_));
       result->evaluations += found.evaluations;
       ++probation_searches_;
       // Judged from this scan on, without past_evidence(): the earlier scans' best
@@ -523,6 +563,7 @@ GlobalLocalizer::FixBlockers GlobalLocalizer::fix_blockers() const {
   out.fitness = best.fitness_m > global.max_fix_fitness_m;
   out.free_space = !free_space_consistent(best.pose);
   out.pinned_scans = best.id == pinned_id_ ? pinned_scans_ : 0;
+  out.teleport = teleport_blocked_;
   return out;
 }
 

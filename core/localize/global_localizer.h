@@ -111,6 +111,7 @@ class GlobalLocalizer final : public Localizer {
     bool fitness = false;        // fit above max_fix_fitness_m
     bool free_space = false;     // too many beams through mapped walls
     int pinned_scans = 0;        // the best's run of pinned scans
+    bool teleport = false;       // ready, but outside the last verified pose's region (teleports())
   };
   FixBlockers fix_blockers() const;
 
@@ -135,8 +136,24 @@ class GlobalLocalizer final : public Localizer {
                             const PoseSampler& sampler = nullptr);
   // Probation's search: the poses the track may have slid to since it was last
   // verified, with the whole-map search's sample density.
-  GlobalSearchResult search_around_track(const Scan& scan, const ScanFitness& fitness,
-                                         const Pose2& track);
+  // The poses a pose may have slid to off the odometry in `scans` unverified scans
+  // (the ALM margins per scan, from the tracker's window on), around `center`.
+  struct SlideRegion {
+    Pose2 center;
+    double radius_m = 0.0;
+    double half_turn_rad = 0.0;
+    bool contains(const Pose2& pose) const;
+  };
+  SlideRegion slide_region(const Pose2& center, int scans) const;
+  // A search of `region` with the whole-map search's sample density.
+  GlobalSearchResult search_region(const Scan& scan, const ScanFitness& fitness,
+                                   const SlideRegion& region);
+  // True when fixing `candidate` would teleport the robot: it lies outside the
+  // slide region of the last verified pose (moved by the odometry since), and a
+  // search of that region finds a place there the scan does not contradict
+  // (free_space_consistent()). Runs that search only for a candidate outside.
+  bool teleports(const Scan& scan, const ScanFitness& fitness, const TrackedHypothesis& candidate,
+                 int64_t* evaluations);
   // The hinted search of a restart, with the whole-map search's sample density.
   GlobalSearchResult search_hint(const Scan& scan, const ScanFitness& fitness);
   // A newcomer found on the latest scan (reached by `delta`), scored on the earlier
@@ -197,7 +214,7 @@ class GlobalLocalizer final : public Localizer {
   uint64_t track_id_ = 0;       // the tracker's hypothesis in hypotheses_ while tracking_
   int unverified_run_ = 0;      // consecutive tracked scans that were not LOCALIZED
   bool probation_ = false;      // judge_track()
-  int probation_searches_ = 0;  // search_around_track() runs since the probation began
+  int probation_searches_ = 0;  // search_region() runs since the probation began
   int probation_scans_since_search_ = 0;
   int scans_since_verified_ = 0;  // tracked scans since the tracker's last LOCALIZED
   // Consecutive scans on which hypothesis pinned_id_ was the best (on probation: the
@@ -207,6 +224,15 @@ class GlobalLocalizer final : public Localizer {
   int pinned_scans_ = 0;
   std::optional<Pose2> pending_start_;  // start_tracking() with the MCL tracker
   std::optional<PoseHint> hint_;        // until the next fix or reset()
+  // The latest LOCALIZED pose, moved by the odometry since, and the scans since it:
+  // after a lost track the robot is in its slide region (teleports()). Kept until
+  // reset() or a pose hint (the robot may have been carried).
+  struct LastVerified {
+    Pose2 pose;
+    int scans = 0;
+  };
+  std::optional<LastVerified> last_verified_;
+  bool teleport_blocked_ = false;  // the latest scan's fix was a teleport
   // The latest scans, newest last (at most hypotheses_.history_scans()).
   struct PastScan {
     std::vector<Eigen::Vector2f> points;  // robot frame, config.beams
