@@ -187,7 +187,8 @@ LocalizationResult GlobalLocalizer::process(const Scan& scan, const Pose2& odome
     attach_scan_covariance(fitness, &result);
   }
   remember(std::move(points), delta, novelty);
-  if (result.status == LocalizationStatus::kLocalized) last_verified_ = LastVerified{result.pose, 0};
+  if (result.status == LocalizationStatus::kLocalized)
+    last_verified_ = LastVerified{result.pose, 0};
   result.compute_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return result;
@@ -241,8 +242,7 @@ GlobalSearchResult GlobalLocalizer::search_region(const Scan& scan, const ScanFi
                                                   const SlideRegion& region) {
   const GlobalSearchConfig& global = config_.global;
   // The disc times the share of headings, against the whole search space.
-  const double volume =
-      kPi * region.radius_m * region.radius_m * (region.half_turn_rad / kPi);
+  const double volume = kPi * region.radius_m * region.radius_m * (region.half_turn_rad / kPi);
   const double share = volume / std::max(space_->area_m2(), 1e-9);
   const int samples =
       std::clamp(static_cast<int>(std::lround(global.seed_samples * std::min(share, 1.0))),
@@ -268,10 +268,9 @@ bool GlobalLocalizer::teleports(const Scan& scan, const ScanFitness& fitness,
   // at the true pose, it never sends a beam through a wall.
   const GlobalSearchResult found = search_region(scan, fitness, region);
   *evaluations += found.evaluations;
-  return std::any_of(found.hypotheses.begin(), found.hypotheses.end(),
-                     [&](const Hypothesis& h) {
-                       return region.contains(h.pose) && free_space_consistent(h.pose);
-                     });
+  return std::any_of(found.hypotheses.begin(), found.hypotheses.end(), [&](const Hypothesis& h) {
+    return region.contains(h.pose) && free_space_consistent(h.pose);
+  });
 }
 
 double GlobalLocalizer::past_evidence(const Hypothesis& newcomer, const Pose2& delta,
