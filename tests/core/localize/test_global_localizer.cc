@@ -496,5 +496,45 @@ TEST(Localizer, ThePaperPairLocalizerRefusesAPoseHintSayingWhy) {
   EXPECT_THAT(s.error(), ::testing::HasSubstr("global localizer"));
 }
 
+// The robot cannot teleport (GlobalLocalizer::teleports()): carried from the left
+// room to the top right one (24 m) while the odometry goes on, it is lost at once,
+// but a re-fix far outside where the odometry puts its last verified pose waits
+// until the scans rule that region out (no place there keeps its beams clear of
+// mapped walls) or the region has grown to it. It is never fixed wrong, and found
+// again. The rule bites here: the place is ready for a fix on some scans first.
+TEST(GlobalLocalizer, ACarriedRobotIsFixedAgainOnlyOnceItsOldRegionIsRuledOut) {
+  const WallMap map = multi_room_building();
+  const RayWorld world = RayWorld::from_walls(map);
+  const LidarLayout layout = flaser180_lidar_layout();
+  LocalizerConfig config = default_preset();
+  config.seed = 5;
+  Result<std::unique_ptr<Localizer>> made = make_localizer(Map(map), config);
+  ASSERT_TRUE(made.ok()) << made.error();
+  auto* global = static_cast<GlobalLocalizer*>(made->get());
+  const Pose2 odometry(0.1, 0.0, 0.01);  // says the robot drives on
+  Pose2 truth(3.0, 3.0, 0.2);
+  global->start_tracking(truth);
+  int blocked = 0;
+  int right_after_carry = 0;
+  for (int i = 1; i <= 200; ++i) {
+    // Carried at scan 11, then turning slowly where it was put down.
+    truth = i == 11 ? Pose2(24.0, 16.0, 0.5) : truth * Pose2(0.02, 0.0, 0.05);
+    const LocalizationResult r =
+        global->process(simulate_scan(world, truth, layout, 0.2 * i), odometry);
+    if (global->fix_blockers().teleport) {
+      ++blocked;
+      EXPECT_NE(r.status, LocalizationStatus::kLocalized) << "scan " << i;
+    }
+    if (r.status != LocalizationStatus::kLocalized) continue;
+    const bool right = std::hypot(r.pose.x - truth.x, r.pose.y - truth.y) < 0.15;
+    if (i > 10 + config.alm.lost_after_unverified) {
+      EXPECT_TRUE(right) << "scan " << i;
+      right_after_carry += right;
+    }
+  }
+  EXPECT_GT(blocked, 0) << "the fix never had to wait for the old region";
+  EXPECT_GT(right_after_carry, 0) << "never found again in the other room";
+}
+
 }  // namespace
 }  // namespace psoloc

@@ -149,6 +149,22 @@ TEST(RealLogIntegrity, Fr079AFixInTheClutterHoldsOnEveryScanOfItsRun) {
   EXPECT_GE(o.verified, 600U);
 }
 
+TEST(RealLogIntegrity, Fr079ARefixInTheClutterStaysWhereTheRobotCanBe) {
+  // The whole log's first 1300 scans, seed 2 (bench integrity --seed 2). Near scan
+  // 1150 the robot turns on the spot among clutter the map does not hold and the
+  // track is lost; no hypothesis is at the true place (it fits badly there) and the
+  // best wrong one, a lone place 22 m away, was fixed at scan 1206 (15 wrong
+  // LOCALIZED poses, scans 1206-1224), 3 m of odometry after the last verified
+  // pose. A re-fix outside where the odometry puts that pose needs the scan to rule
+  // the region out (GlobalLocalizer::teleports()).
+  PSOLOC_REQUIRE_SHARED_FILE(kCorrected);
+  PSOLOC_REQUIRE_SHARED_FILE(kRaw);
+  PSOLOC_REQUIRE_SHARED_FILE(kReference);
+  const Outcome o = run_slice(0, 1300, 2);
+  EXPECT_EQ(o.wrong, 0U);
+  EXPECT_GE(o.verified, 1000U);
+}
+
 constexpr const char* kCsailCorrected = "data/stachniss_gfs_corrected/csail-corrected.log.gz";
 constexpr const char* kCsailRaw = "data/kuemmerle_slam_benchmark/mit-csail.clf.xz";
 constexpr const char* kCsailReference = "data/reference_poses/mit-csail.gfs_reference.txt";
