@@ -108,6 +108,8 @@ struct GlobalSearchConfig {
   //    wall short of its end (free_space_check.h). The 99th percentile at the
   //    GMapping poses of the public logs: Intel 0.17, ACES 0.15, fr079 0.30 (their
   //    maximum 0.21, 0.15, 0.41); the wrong fr079 fixes it stops: 0.35-0.69.
+  //    The same share rules a region out for a re-fix outside where the odometry
+  //    puts the last verified pose (GlobalLocalizer::teleports()).
   double max_fix_through_wall_share = 0.3;
   // Failure detection while tracking: every background_search_every_scans scans a
   // global search with background_seed_samples seeds (0 = off) looks for places that

@@ -27,6 +27,14 @@
 //    20-32 m off among clutter on fr079). With two or more
 //    hypotheses and no such lead: kAmbiguous with all of them, never a pick. A
 //    symmetric building therefore stays ambiguous for as long as it looks the same.
+//  - The robot cannot teleport: once a pose was LOCALIZED, a fix (after a lost or
+//    downgraded track) outside that pose's slide region (moved by the odometry,
+//    grown by the ALM margins per scan since: slide_region()) needs the scan to
+//    rule the region out: a search of it finds no place whose beams stay clear of
+//    mapped walls (teleports()). A poor fit rules nothing out: clutter the map
+//    does not hold spoils the fit at the true pose (fr079, seed 2: no hypothesis
+//    at the true place, a place 22 m away fixed after 3 m of odometry), but never
+//    sends a beam through a wall.
 //  - Tracking: the fix is handed to the tracker (PSO-ALM Algorithm 5 or, with
 //    GlobalTracker::kMcl, the MCL baseline: the hybrid). kLost from the tracker
 //    starts a new acquisition.
