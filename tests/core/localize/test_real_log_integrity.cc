@@ -38,6 +38,13 @@ namespace {
 constexpr const char* kCorrected = "data/stachniss_gfs_corrected/freiburg-079-corrected.log.gz";
 constexpr const char* kRaw = "data/kuemmerle_slam_benchmark/fr079.clf.xz";
 constexpr const char* kReference = "data/reference_poses/fr079.gfs_reference.txt";
+// Skips the test (a macro: GTEST_SKIP returns from the test body) without fr079's files.
+#define PSOLOC_REQUIRE_FR079()              \
+  do {                                      \
+    PSOLOC_REQUIRE_SHARED_FILE(kCorrected); \
+    PSOLOC_REQUIRE_SHARED_FILE(kRaw);       \
+    PSOLOC_REQUIRE_SHARED_FILE(kReference); \
+  } while (0)
 
 struct Outcome {
   size_t verified = 0;
@@ -91,9 +98,7 @@ Outcome run_slice(size_t first, size_t count, uint64_t seed) {
 }
 
 TEST(RealLogIntegrity, Fr079FromScanZeroVerifiesNoWrongPose) {
-  PSOLOC_REQUIRE_SHARED_FILE(kCorrected);
-  PSOLOC_REQUIRE_SHARED_FILE(kRaw);
-  PSOLOC_REQUIRE_SHARED_FILE(kReference);
+  PSOLOC_REQUIRE_FR079();
   const Outcome o = run_slice(0, 1300, 1);
   EXPECT_EQ(o.wrong, 0U);
   // The robot is localized for most of the slice (the fix comes after ~20 scans;
@@ -107,9 +112,7 @@ TEST(RealLogIntegrity, Fr079ALostTrackIsNoWrongFix) {
   // following the robot (it moves 2.3 m, the track 0.3 m) and misfits; it used to
   // be lost without a rival at the true place, and a place 32 m away was fixed
   // (scans 1456-1489).
-  PSOLOC_REQUIRE_SHARED_FILE(kCorrected);
-  PSOLOC_REQUIRE_SHARED_FILE(kRaw);
-  PSOLOC_REQUIRE_SHARED_FILE(kReference);
+  PSOLOC_REQUIRE_FR079();
   const Outcome o = run_slice(874, 650, 3);
   EXPECT_EQ(o.wrong, 0U);
   EXPECT_GE(o.verified, 400U);
@@ -125,9 +128,7 @@ TEST(RealLogIntegrity, Fr079ARefixAfterALostTrackAgreesWithItsScans) {
   // while the hypothesis at the true place fit 0.07 on that scan and the three
   // before it (2 wrong LOCALIZED poses). Those scans contradict it
   // (scan_agreement.h): the fix waits, and comes at the true place 6 scans later.
-  PSOLOC_REQUIRE_SHARED_FILE(kCorrected);
-  PSOLOC_REQUIRE_SHARED_FILE(kRaw);
-  PSOLOC_REQUIRE_SHARED_FILE(kReference);
+  PSOLOC_REQUIRE_FR079();
   const Outcome o = run_slice(0, 4934, 1);  // fr079.clf: 4934 scans
   EXPECT_EQ(o.wrong, 0U);
   EXPECT_GE(o.verified, 4000U);
@@ -141,9 +142,7 @@ TEST(RealLogIntegrity, Fr079AFixInTheClutterHoldsOnEveryScanOfItsRun) {
   // space on the fix scan only (the confirming searches run back to back on it),
   // and fixed it on the first scan that passed both (15 wrong LOCALIZED poses).
   // Every scan of the pinned run must pass them.
-  PSOLOC_REQUIRE_SHARED_FILE(kCorrected);
-  PSOLOC_REQUIRE_SHARED_FILE(kRaw);
-  PSOLOC_REQUIRE_SHARED_FILE(kReference);
+  PSOLOC_REQUIRE_FR079();
   const Outcome o = run_slice(437, 1000, 3);
   EXPECT_EQ(o.wrong, 0U);
   EXPECT_GE(o.verified, 600U);
@@ -157,9 +156,7 @@ TEST(RealLogIntegrity, Fr079ARefixInTheClutterStaysWhereTheRobotCanBe) {
   // LOCALIZED poses, scans 1206-1224), 3 m of odometry after the last verified
   // pose. A re-fix outside where the odometry puts that pose needs the scan to rule
   // the region out (GlobalLocalizer::teleports()).
-  PSOLOC_REQUIRE_SHARED_FILE(kCorrected);
-  PSOLOC_REQUIRE_SHARED_FILE(kRaw);
-  PSOLOC_REQUIRE_SHARED_FILE(kReference);
+  PSOLOC_REQUIRE_FR079();
   const Outcome o = run_slice(0, 1300, 2);
   EXPECT_EQ(o.wrong, 0U);
   EXPECT_GE(o.verified, 1000U);
