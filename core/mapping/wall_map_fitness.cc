@@ -124,8 +124,8 @@ WallMapFitness measure_wall_map_fitness(const WallMap& map, const OccupancyGrid&
   // Chance explanations at wrong poses, on at most kChanceScans evenly spaced scans.
   constexpr size_t kChanceScans = 300;
   // Just outside what the real-log judge still calls right.
-  const double kWrongShiftM = kReferenceTolerance.translation_m;
-  const double kWrongTurnRad = kReferenceTolerance.rotation_rad;
+  constexpr double kWrongShiftM = kReferenceTolerance.translation_m;
+  constexpr double kWrongTurnRad = kReferenceTolerance.rotation_rad;
   const std::vector<Pose2> wrongs = {Pose2(kWrongShiftM, 0, 0),  Pose2(-kWrongShiftM, 0, 0),
                                      Pose2(0, kWrongShiftM, 0),  Pose2(0, -kWrongShiftM, 0),
                                      Pose2(0, 0, kWrongTurnRad), Pose2(0, 0, -kWrongTurnRad)};

@@ -146,7 +146,8 @@ TEST(DefaultOnAUniqueRoom, FixesAfterAFewNewViews) {
   const Result<World> world = world_by_name("paper_room");
   ASSERT_TRUE(world.ok()) << world.error();
   const GlobalSearchConfig global = default_preset().global;
-  const size_t bound = static_cast<size_t>(global.evidence_min_scans - 1 + 1);
+  // evidence_min_scans - 1 scans after the first unique observation, plus one of slack.
+  const size_t bound = static_cast<size_t>(global.evidence_min_scans) - 1 + 1;
   for (const std::string sensor : {"pepper", "single270"}) {
     const Result<LidarLayout> layout = lidar_layout_by_name(sensor);
     ASSERT_TRUE(layout.ok()) << layout.error();
