@@ -108,7 +108,7 @@ class GlobalLocalizer final : public Localizer {
 
   // Why the latest scan was not a first fix: each fix condition (the class comment)
   // the best hypothesis failed after that scan. All false while tracking. For
-  // diagnostics (the integrity bench's per-scan blockers).
+  // diagnostics: the tests assert why a fix waits; a per-scan dump can print it.
   struct FixBlockers {
     bool no_hypothesis = false;  // nothing tracked
     bool not_dominant = false;   // the runner-up within dominance_nats
