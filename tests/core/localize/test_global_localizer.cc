@@ -92,8 +92,7 @@ TEST(GlobalLocalizer, ATrackThatStopsExplainingTheScanIsNoPromise) {
   const WallMap map = multi_room_building();
   const RayWorld world = RayWorld::from_walls(map);
   const LidarLayout layout = flaser180_lidar_layout();
-  LocalizerConfig config = default_preset();
-  config.seed = 5;
+  const LocalizerConfig config = building_config(5);
   Result<std::unique_ptr<Localizer>> made = make_localizer(Map(map), config);
   ASSERT_TRUE(made.ok()) << made.error();
   auto* global = static_cast<GlobalLocalizer*>(made->get());
@@ -132,8 +131,7 @@ TEST(GlobalLocalizer, AFailedTrackEarnsLocalizedBackByTheFixRuleNotByItsOwnCheck
   const WallMap map = multi_room_building();
   const RayWorld world = RayWorld::from_walls(map);
   const LidarLayout layout = flaser180_lidar_layout();
-  LocalizerConfig config = default_preset();
-  config.seed = 5;
+  const LocalizerConfig config = building_config(5);
   const int failed = config.alm.lost_after_unverified;
   Result<std::unique_ptr<Localizer>> made = make_localizer(Map(map), config);
   ASSERT_TRUE(made.ok()) << made.error();
@@ -181,8 +179,7 @@ TEST(GlobalLocalizer, AKidnappedTrackIsDowngradedWithinAFewScansThenFoundAgain) 
   const WallMap map = multi_room_building();
   const RayWorld world = RayWorld::from_walls(map);
   const LidarLayout layout = flaser180_lidar_layout();
-  LocalizerConfig config = default_preset();
-  config.seed = 5;
+  const LocalizerConfig config = building_config(5);
   Result<std::unique_ptr<Localizer>> made = make_localizer(Map(map), config);
   ASSERT_TRUE(made.ok()) << made.error();
   auto* global = static_cast<GlobalLocalizer*>(made->get());
@@ -506,8 +503,7 @@ TEST(GlobalLocalizer, ACarriedRobotIsFixedAgainOnlyOnceItsOldRegionIsRuledOut) {
   const WallMap map = multi_room_building();
   const RayWorld world = RayWorld::from_walls(map);
   const LidarLayout layout = flaser180_lidar_layout();
-  LocalizerConfig config = default_preset();
-  config.seed = 5;
+  const LocalizerConfig config = building_config(5);
   Result<std::unique_ptr<Localizer>> made = make_localizer(Map(map), config);
   ASSERT_TRUE(made.ok()) << made.error();
   auto* global = static_cast<GlobalLocalizer*>(made->get());
