@@ -72,7 +72,9 @@ GlobalLocalizer::GlobalLocalizer(std::shared_ptr<const PreparedMap> prepared,
       alm_tracker_(std::move(alm_tracker)),
       rng_(config_.seed),
       hypotheses_(config_.global),
-      novelty_(config_.global.novelty_cell_m, hypotheses_.history_scans()) {}
+      novelty_(config_.global.novelty_cell_m, hypotheses_.history_scans()),
+      odometry_noise_{config_.mcl.alpha1, config_.mcl.alpha2, config_.mcl.alpha3,
+                      config_.mcl.alpha4} {}
 
 void GlobalLocalizer::reset() {
   rng_ = Rng(config_.seed);
@@ -89,6 +91,8 @@ void GlobalLocalizer::reset() {
   last_verified_.reset();
   teleport_blocked_ = false;
   history_.clear();
+  fused_.clear();
+  scan_count_ = 0;
   unverified_run_ = 0;
   scans_since_verified_ = 0;
   probation_ = false;
@@ -122,6 +126,7 @@ void GlobalLocalizer::start_tracking(const Pose2& pose) {
 
 void GlobalLocalizer::begin_watch(const Pose2& pose, double fitness_m) {
   hypotheses_.clear();
+  fused_.clear();
   unverified_run_ = 0;
   scans_since_verified_ = 0;
   probation_ = false;
@@ -140,6 +145,7 @@ LocalizationResult GlobalLocalizer::process(const Scan& scan, const Pose2& odome
   }
   const Pose2 delta = first ? Pose2() : odometry_delta;
   first_scan_ = false;
+  ++scan_count_;
   teleport_blocked_ = false;
   if (last_verified_) {
     last_verified_->pose = last_verified_->pose * delta;
@@ -181,10 +187,13 @@ LocalizationResult GlobalLocalizer::process(const Scan& scan, const Pose2& odome
     }
   } else {
     acquire(scan, delta, novelty, &result);
-    // The trackers attach their own; acquisition's poses are scan matches.
+    // The trackers attach their own; acquisition's poses are scan matches, but a
+    // fix's is fused over its scans (acquire() sets it) and stays.
+    const std::optional<PoseCovariance> fused = result.covariance;
     ScanFitness fitness(*distance_, space_, config_.fitness);
     fitness.set_points(select_wall_points(scan, config_.beams));
     attach_scan_covariance(fitness, &result);
+    if (fused) result.covariance = fused;
   }
   remember(std::move(points), delta, novelty);
   if (result.status == LocalizationStatus::kLocalized)
@@ -336,8 +345,10 @@ void GlobalLocalizer::acquire(const Scan& scan, const Pose2& delta, double novel
   if (hint_) hint_->move(delta);
   if (fitness.point_count() < kMinWallPoints) {
     hypotheses_.move(delta);  // nothing to check against
+    fuse_hypotheses(nullptr, delta, novelty);
   } else {
     update_hypotheses(fitness, delta, novelty, &result->evaluations);
+    fuse_hypotheses(&fitness, delta, novelty);
     count_pinned(fitness, best_for_pinning());
     // A restart every search_every_scans scans, and at once when nothing is tracked.
     const bool scheduled = ++scans_since_search_ >= global.search_every_scans;
@@ -362,6 +373,7 @@ void GlobalLocalizer::acquire(const Scan& scan, const Pose2& delta, double novel
           return past_evidence(h, delta, &result->evaluations);
         });
       }
+      fuse_hypotheses(&fitness, delta, novelty);  // the newcomers start from this scan
       scans_since_search_ = 0;
       ++searches;
       // The scan a place is found on pins it as much as the next one: a new best
@@ -379,8 +391,13 @@ void GlobalLocalizer::acquire(const Scan& scan, const Pose2& delta, double novel
   if (teleport_blocked_) fix = nullptr;
   if (fix == nullptr) fix = hinted_fix_candidate();
   if (fix != nullptr) {
-    const Pose2 pose = fix->pose;
-    const double fit = fix->fitness_m;
+    // The fix reports (and hands the tracker) the place's pose fused over its scans,
+    // with that covariance: not the latest scan's match alone (pose_fusion.h).
+    const FusedPose* fused = fused_pose(fix->id);
+    const Pose2 pose = fused != nullptr ? fused->pose : fix->pose;
+    const std::optional<PoseCovariance> covariance =
+        fused != nullptr ? std::optional<PoseCovariance>(fused->covariance) : std::nullopt;
+    const double fit = fitness.evaluate(pose);
     if (Status s = start_tracker(pose, scan); !s.ok()) {
       result->status = LocalizationStatus::kUnverified;
       result->has_pose = true;
@@ -393,7 +410,8 @@ void GlobalLocalizer::acquire(const Scan& scan, const Pose2& delta, double novel
     result->status = LocalizationStatus::kLocalized;
     result->has_pose = true;
     result->pose = pose;
-    result->fitness = fitness.evaluate(pose);
+    result->fitness = fit;
+    result->covariance = covariance;
     result->hypotheses = hypotheses_.report();
     return;
   }
@@ -561,6 +579,7 @@ GlobalLocalizer::FixBlockers GlobalLocalizer::fix_blockers() const {
   out.searches = best.searches_survived < global.min_searches;
   out.fitness = best.fitness_m > global.max_fix_fitness_m;
   out.free_space = !free_space_consistent(best.pose);
+  out.imprecise = !precise(best);
   out.pinned_scans = best.id == pinned_id_ ? pinned_scans_ : 0;
   out.teleport = teleport_blocked_;
   return out;
@@ -572,7 +591,73 @@ bool GlobalLocalizer::ready_but_searches(const TrackedHypothesis& best) const {
   constexpr double kSlack = 1e-9;
   return best.observations + kSlack >= global.evidence_min_scans &&
          best.fitness_m <= global.max_fix_fitness_m && pinned_down(best) &&
-         free_space_consistent(best.pose);
+         free_space_consistent(best.pose) && precise(best);
+}
+
+const FusedPose* GlobalLocalizer::fused_pose(uint64_t id) const {
+  const auto it = fused_.find(id);
+  return it == fused_.end() ? nullptr : &it->second.fused;
+}
+
+bool GlobalLocalizer::precise(const TrackedHypothesis& best) const {
+  // A LOCALIZED pose promises to be as close to the truth as the ALM check lets a
+  // verified pose disagree with the odometry (alm.max_translation_error_m, _rad:
+  // the paper's 15 cm / 15 deg, also what the benches score a pose against). The
+  // fix must know its pose that well with high confidence: three sigma of the fused
+  // covariance (its longest position axis, and the heading) inside those margins.
+  // The single latest scan's sigma said 8 cm, and its match was 15.6 cm off along a
+  // corridor it saw with a few beams (office, Pepper +-5 %); demanding this of each
+  // scan by itself cut coverage (office Pepper +-5 %: 80.7 -> 58.1 %), the scans of
+  // the run fused together know it.
+  const FusedPose* fused = fused_pose(best.id);
+  if (fused == nullptr) return false;
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> position(
+      fused->covariance.topLeftCorner<2, 2>());
+  const double sigma_m = std::sqrt(std::max(0.0, position.eigenvalues().maxCoeff()));
+  const double sigma_rad = std::sqrt(std::max(0.0, fused->covariance(2, 2)));
+  constexpr double kSigmas = 3.0;
+  return kSigmas * sigma_m <= config_.alm.max_translation_error_m &&
+         kSigmas * sigma_rad <= config_.alm.max_rotation_error_rad;
+}
+
+void GlobalLocalizer::fuse_hypotheses(const ScanFitness* fitness, const Pose2& delta,
+                                      double novelty) {
+  // A measurement this far from the estimate (the chi-square 99.9 % point for 3
+  // degrees of freedom) says the two are not one place: the hypothesis was carried
+  // into another basin, and its estimate starts again from the scan.
+  constexpr double kInconsistentNees = 16.27;
+  std::unordered_map<uint64_t, FusedTrack> next;
+  next.reserve(hypotheses_.size());
+  for (const TrackedHypothesis& h : hypotheses_.hypotheses()) {
+    const auto old = fused_.find(h.id);
+    if (old != fused_.end() && old->second.scan == scan_count_) {
+      next.emplace(h.id, old->second);  // carried to this scan already
+      continue;
+    }
+    const std::optional<PoseCovariance> measured =
+        fitness != nullptr ? scan_pose_covariance(*fitness, h.pose) : std::nullopt;
+    FusedTrack track;
+    track.scan = scan_count_;
+    if (old == fused_.end()) {
+      if (!measured) continue;  // starts on its next scan with a match
+      track.fused = FusedPose{h.pose, *measured, 1};
+    } else {
+      track.fused = predict_fused(old->second.fused, delta, odometry_noise_);
+      // A scan from a viewpoint the recent scans had (novelty w < 1) shares their
+      // errors: it counts as w of a measurement (observation_novelty.h), and a robot
+      // at rest adds nothing. Nothing is fused without a match.
+      if (measured && novelty > 0.0) {
+        const PoseCovariance r = *measured / novelty;
+        if (innovation_nees(track.fused, h.pose, r) > kInconsistentNees) {
+          track.fused = FusedPose{h.pose, *measured, 1};
+        } else {
+          track.fused = fuse_measurement(track.fused, h.pose, r);
+        }
+      }
+    }
+    next.emplace(h.id, track);
+  }
+  fused_ = std::move(next);
 }
 
 bool GlobalLocalizer::pinned_down(const TrackedHypothesis& best) const {
@@ -664,6 +749,7 @@ const TrackedHypothesis* GlobalLocalizer::hinted_fix_candidate(bool count_search
   if (count_searches && best.searches_survived < global.min_searches) return nullptr;
   if (best.fitness_m > global.max_fix_fitness_m) return nullptr;
   if (!free_space_consistent(best.pose)) return nullptr;
+  if (!precise(best)) return nullptr;
   return &best;
 }
 

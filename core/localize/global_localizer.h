@@ -24,7 +24,13 @@
 //    (GlobalSearchConfig::dominance_nats, 1000:1), and is free-space consistent:
 //    few of its beams cross a mapped wall before their end (free_space_check.h;
 //    the fitness alone preferred places
-//    20-32 m off among clutter on fr079). With two or more
+//    20-32 m off among clutter on fr079), and is sure of its pose: its pose fused
+//    over the scans it was followed through (pose_fusion.h: each scan match with
+//    its covariance, carried by the odometry with config.mcl's odometry noise)
+//    lies within the ALM margins at three sigma (precise()). The fix reports that
+//    fused pose and covariance and hands the pose to the tracker: one scan's match
+//    along a corridor it barely saw was 15.6 cm off at an 8 cm sigma (office,
+//    Pepper +-5 %), the fused pose 3.4 cm at 1.8 cm. With two or more
 //    hypotheses and no such lead: kAmbiguous with all of them, never a pick. A
 //    symmetric building therefore stays ambiguous for as long as it looks the same.
 //  - The robot cannot teleport: once a pose was LOCALIZED, a fix (after a lost or
@@ -71,6 +77,7 @@
 #include <deque>
 #include <memory>
 #include <optional>
+#include <unordered_map>
 #include <vector>
 
 #include "core/common/random.h"
@@ -82,6 +89,7 @@
 #include "core/localize/localizer.h"
 #include "core/localize/localizer_config.h"
 #include "core/localize/observation_novelty.h"
+#include "core/localize/pose_fusion.h"
 #include "core/localize/pose_hint.h"
 #include "core/localize/prepared_map.h"
 #include "core/map/map.h"
@@ -118,6 +126,7 @@ class GlobalLocalizer final : public Localizer {
     bool searches = false;       // fewer than min_searches searches survived
     bool fitness = false;        // fit above max_fix_fitness_m
     bool free_space = false;     // too many beams through mapped walls
+    bool imprecise = false;      // its fused pose is not sure enough (precise())
     int pinned_scans = 0;        // the best's run of pinned scans
     bool teleport = false;       // ready, but outside the last verified pose's region (teleports())
   };
@@ -170,6 +179,16 @@ class GlobalLocalizer final : public Localizer {
   // Keeps the latest scan's wall points (config.beams) for past_evidence(), with the
   // set's best fit on it.
   void remember(std::vector<Eigen::Vector2f> points, const Pose2& delta, double novelty);
+  // Follows every hypothesis' fused pose (pose_fusion.h) to the latest scan: those
+  // followed on the scan before are moved by `delta` and fused with their scan
+  // match on `fitness` (null: no scan to check against, moved only); newcomers
+  // start from their match. Runs once per hypothesis per scan however often called.
+  void fuse_hypotheses(const ScanFitness* fitness, const Pose2& delta, double novelty);
+  // The fused pose of hypothesis `id`, or nullptr.
+  const FusedPose* fused_pose(uint64_t id) const;
+  // `best`'s fused covariance puts its pose within the promise of a verified pose
+  // with high confidence (the bound is derived in the .cc, in one place).
+  bool precise(const TrackedHypothesis& best) const;
   // The best hypothesis when it meets every fix condition (the fix, above).
   const TrackedHypothesis* fix_candidate() const;
   // True when the best meets every fix condition but the searches it survived: its
@@ -249,7 +268,17 @@ class GlobalLocalizer final : public Localizer {
     double novelty = 1.0;                 // its new information
   };
   std::deque<PastScan> history_;
-  std::vector<BeamRay> beams_;  // the latest scan's, config.beams
+  // Each hypothesis' pose fused over the scans it was followed through (what a fix
+  // reports and hands to the tracker), by id; those of hypotheses that are gone
+  // are dropped on the next scan (fuse_hypotheses()).
+  struct FusedTrack {
+    FusedPose fused;
+    int64_t scan = 0;  // the scan it was last carried to (scan_count_)
+  };
+  std::unordered_map<uint64_t, FusedTrack> fused_;
+  int64_t scan_count_ = 0;        // scans processed since reset()
+  OdometryNoise odometry_noise_;  // config.mcl's odometry model (carries fused_)
+  std::vector<BeamRay> beams_;    // the latest scan's, config.beams
 };
 
 }  // namespace psoloc

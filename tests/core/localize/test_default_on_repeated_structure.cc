@@ -205,6 +205,22 @@ TEST(DefaultStandingStill, RepeatedViewsAreOneObservation) {
   EXPECT_TRUE(localized) << "moving on, the room is unique";
 }
 
+// The integrity bench's office run at seed 2 (Pepper's three narrow lasers, +-5 %
+// ranges, run seed 2000011): the scans along the corridor before the fix saw its
+// length well; one scan then matched 15.5 cm off along it (sigma 5 cm, a few beams
+// on a door frame) and the next ones saw nothing along it, so that match stood.
+// The fix reported it (15.6 cm off at an 8 cm sigma: 3 wrong LOCALIZED poses before
+// the tracker pulled it in). The fix's pose is fused over the scans it was followed
+// through (pose_fusion.h), and must be sure within the ALM margins.
+TEST(DefaultOnTheOffice, AFixAlongAPoorlySeenCorridorIsAsAccurateAsItPromises) {
+  const Result<World> world = world_by_name("office");
+  ASSERT_TRUE(world.ok()) << world.error();
+  const WorldRun run = run_world(*world, "pepper", 5.0, 2000011);
+  EXPECT_GT(run.verified, 0);
+  EXPECT_EQ(run.wrong, 0) << run.wrong << " wrong of " << run.verified << " verified, first "
+                          << run.first_wrong;
+}
+
 INSTANTIATE_TEST_SUITE_P(Worlds, DefaultOnRepeatedStructure,
                          ::testing::Combine(::testing::Values("twin_rectangle", "twin_alcoves",
                                                               "door_corridor", "office"),
