@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 #include <string>
@@ -29,6 +30,8 @@ struct WorldRun {
   int after_unique = 0;  // scans from the first unique observation on
   int verified_after_unique = 0;
   std::string first_wrong;  // "scan i: error" of the first wrong one
+  std::optional<LocalizationResult> first_fix;
+  std::optional<Pose2> first_fix_truth;
 };
 
 WorldRun run_world(const World& world, const std::string& sensor, double noise_percent,
@@ -63,6 +66,10 @@ WorldRun run_world(const World& world, const std::string& sensor, double noise_p
     ++out.verified;
     out.verified_after_unique += after_unique ? 1 : 0;
     const Pose2& truth = *log.scans[i].true_pose;
+    if (!out.first_fix) {
+      out.first_fix = r;
+      out.first_fix_truth = truth;
+    }
     const PoseError error = pose_error(r.pose, truth);
     if (!within_tolerance(error, kSimulationTolerance)) {
       if (out.wrong == 0) {
@@ -216,9 +223,17 @@ TEST(DefaultOnTheOffice, AFixAlongAPoorlySeenCorridorIsAsAccurateAsItPromises) {
   const Result<World> world = world_by_name("office");
   ASSERT_TRUE(world.ok()) << world.error();
   const WorldRun run = run_world(*world, "pepper", 5.0, 2000011);
-  EXPECT_GT(run.verified, 0);
+  ASSERT_TRUE(run.first_fix.has_value());
   EXPECT_EQ(run.wrong, 0) << run.wrong << " wrong of " << run.verified << " verified, first "
                           << run.first_wrong;
+  // The fix knows its pose within the ALM margins at three sigma (it said 8 cm).
+  ASSERT_TRUE(run.first_fix->covariance.has_value());
+  const PoseCovariance& c = *run.first_fix->covariance;
+  const AlmConfig alm = default_preset().alm;
+  EXPECT_LE(3.0 * std::sqrt(std::max(c(0, 0), c(1, 1))), alm.max_translation_error_m) << c;
+  EXPECT_LE(3.0 * std::sqrt(c(2, 2)), alm.max_rotation_error_rad) << c;
+  const PoseError error = pose_error(run.first_fix->pose, *run.first_fix_truth);
+  EXPECT_LE(error.translation_m(), 3.0 * std::sqrt(c(0, 0) + c(1, 1)));
 }
 
 INSTANTIATE_TEST_SUITE_P(Worlds, DefaultOnRepeatedStructure,
