@@ -404,7 +404,9 @@ std::vector<ConfigRow> make_schema() {
           "mcl.bin_size_deg", above(0), "KLD histogram cell, heading",
           [](C & c) -> auto& { return c.mcl.bin_size_rad; }),
       number(
-          "mcl.alpha1", "", at_least(0), "rotation noise from rotation",
+          "mcl.alpha1", "", at_least(0),
+          "rotation noise from rotation (alpha1-4: the odometry noise of MCL, of the odometry "
+          "covariance and of the global fix's fusion)",
           [](C & c) -> auto& { return c.mcl.alpha1; }),
       number(
           "mcl.alpha2", "", at_least(0), "rotation noise from translation",

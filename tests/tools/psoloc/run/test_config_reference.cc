@@ -26,7 +26,7 @@ TEST(ConfigReference, EveryKeyIsListed) {
 }
 
 // docs/config.md is `psoloc config schema --markdown`: regenerate it with
-//   build/tools/psoloc/psoloc config schema --markdown > docs/config.md
+//   build/bin/psoloc config schema --markdown > docs/config.md
 TEST(ConfigReference, DocsConfigMdIsNotStale) {
   const std::filesystem::path doc = testing::source_dir() / "docs" / "config.md";
   std::ifstream in(doc);
