@@ -21,6 +21,10 @@ constexpr double kNormalStencilM = 0.05;
 // that the information does not see: (1 km)^2.
 constexpr double kUnboundedVariance = 1e6;
 
+// A position direction is seen by a scan when at least this many points see it
+// (seen_information()).
+constexpr double kMinPointsPerDirection = 2.0;
+
 // The outer product n n^T of the nearest wall's normal at q: the Hessian of d^2 / 2
 // (exactly n n^T beside a straight wall, on either side of it), clamped to [0, I].
 Eigen::Matrix2d normal_outer_product(const NearestWallDistance& distance,
@@ -42,6 +46,26 @@ Eigen::Matrix2d normal_outer_product(const NearestWallDistance& distance,
 }
 
 }  // namespace
+
+Eigen::Matrix3d seen_information(const Eigen::Matrix3d& unit_information) {
+  // Each point's n n^T has eigenvalues in [0, 1], so an eigenvalue of the position
+  // block counts the points that see that direction. A direction one point sees is
+  // fit exactly by the search whatever the truth: that point's small residual is
+  // the search's choice, not evidence; two that fit at once are. One beam end 2 mm
+  // from a door jamb gave a 7.5 cm sigma along a corridor to a match 20 cm off it,
+  // on three scans in a row, where the truth's sigma was the whole map (office,
+  // Pepper +-5 %, run seed 4000027: fixed 22 cm off).
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> position(
+      unit_information.topLeftCorner<2, 2>());
+  Eigen::Matrix3d keep = Eigen::Matrix3d::Identity();
+  for (int k = 0; k < 2; ++k) {
+    if (position.eigenvalues()(k) >= kMinPointsPerDirection) continue;
+    Eigen::Vector3d u = Eigen::Vector3d::Zero();
+    u.head<2>() = position.eigenvectors().col(k);
+    keep -= u * u.transpose();
+  }
+  return keep * unit_information * keep;
+}
 
 ScanInformation scan_information(const NearestWallDistance& distance,
                                  std::span<const Eigen::Vector2f> robot_points, const Pose2& pose,
@@ -108,7 +132,7 @@ std::optional<PoseCovariance> scan_pose_covariance(const ScanFitness& fitness, c
       fitness.space() != nullptr
           ? uniform_prior_variance(*fitness.space())
           : Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
-  return covariance_from_information(info.unit_information / scale2, prior);
+  return covariance_from_information(seen_information(info.unit_information) / scale2, prior);
 }
 
 void attach_scan_covariance(const ScanFitness& fitness, LocalizationResult* result) {

@@ -7,7 +7,8 @@
 // at the minimum of Eq. (3). Each wall point i is a residual r_i = d(pose * p_i), the
 // distance to the nearest wall, whose Jacobian is n_i^T [I | dR/dtheta p_i] with n_i
 // the wall normal. Eq. (3) is a mean of |r_i| (an L1 fit, not least squares), so the
-// covariance is the M-estimator's: (1 / g(0)^2) (sum J_i^T J_i)^-1, where g is the
+// covariance is the M-estimator's: (1 / g(0)^2) (sum J_i^T J_i)^-1 over the directions
+// at least two points see (seen_information), where g is the
 // density of the unsigned residuals at 0, estimated from the residuals at the
 // minimum themselves (the beam noise as this scan shows it; see scan_information).
 // Directions the scan cannot see (along a corridor) are bounded by the search space:
@@ -42,6 +43,11 @@ struct ScanInformation {
 ScanInformation scan_information(const NearestWallDistance& distance,
                                  std::span<const Eigen::Vector2f> robot_points, const Pose2& pose,
                                  double truncate_m);
+
+// `unit_information` without the position directions that fewer than two points
+// see (their information dropped, the couplings with them too): what a search fits
+// exactly with one point is no evidence of where the robot is.
+Eigen::Matrix3d seen_information(const Eigen::Matrix3d& unit_information);
 
 // The prior variance of a pose known only to lie in `space`: a uniform distribution
 // over its bounding box and over all headings (var = L^2 / 12, (2 pi)^2 / 12).

@@ -236,6 +236,19 @@ TEST(DefaultOnTheOffice, AFixAlongAPoorlySeenCorridorIsAsAccurateAsItPromises) {
   EXPECT_LE(error.translation_m(), 3.0 * std::sqrt(c(0, 0) + c(1, 1)));
 }
 
+TEST(DefaultOnTheOffice, OneBeamAtADoorJambIsNoEvidenceOfWhereAlongTheCorridor) {
+  // Run seed 4000027: the true place dropped on an outlier scan, and the search
+  // found it again 20 cm along the corridor, where one beam end sat 2 mm from a door
+  // jamb on three scans in a row. That one point gave x a 7.5 cm sigma per scan and
+  // the fix 22 cm off (7 wrong); a direction one point sees is no evidence.
+  const Result<World> world = world_by_name("office");
+  ASSERT_TRUE(world.ok()) << world.error();
+  const WorldRun run = run_world(*world, "pepper", 5.0, 4000027);
+  EXPECT_EQ(run.wrong, 0) << run.wrong << " wrong of " << run.verified << " verified, first "
+                          << run.first_wrong;
+  EXPECT_GT(run.verified, 0);
+}
+
 INSTANTIATE_TEST_SUITE_P(Worlds, DefaultOnRepeatedStructure,
                          ::testing::Combine(::testing::Values("twin_rectangle", "twin_alcoves",
                                                               "door_corridor", "office"),

@@ -138,6 +138,32 @@ TEST(PoseCovariance, CorridorDirectionIsBoundedByTheSearchSpace) {
   EXPECT_LT((*c)(1, 1), 1.0);
 }
 
+TEST(PoseCovariance, ADirectionOnePointSeesIsUnseenAndTwoPointsSeeIt) {
+  // Side walls (y) seen by every point, and x by one point at a door jamb's corner
+  // (n n^T = I there): the search fits that one point exactly whatever the truth,
+  // so x is left to the search space; a second point at a corner makes it seen.
+  Eigen::Matrix3d side_walls = Eigen::Matrix3d::Zero();
+  const Eigen::Matrix2d wall_y = (Eigen::Matrix2d() << 0.0, 0.0, 0.0, 1.0).finished();
+  const Eigen::Matrix2d corner = Eigen::Matrix2d::Identity();
+  const std::vector<Eigen::Vector2d> on_walls = {
+      {0.3, 1.0}, {-0.5, 1.0}, {1.2, -1.0}, {-1.4, -1.0}};
+  for (const Eigen::Vector2d& p : on_walls) {
+    side_walls += point_jacobian(p).transpose() * wall_y * point_jacobian(p);
+  }
+  const Eigen::Vector2d jamb(2.2, 1.0);
+  const Eigen::Matrix3d one_jamb =
+      side_walls + point_jacobian(jamb).transpose() * corner * point_jacobian(jamb);
+  const Eigen::Matrix3d seen_once = seen_information(one_jamb);
+  EXPECT_NEAR(seen_once(0, 0), 0.0, 1e-12) << seen_once;
+  EXPECT_NEAR(seen_once(0, 1), 0.0, 1e-12) << seen_once;
+  EXPECT_NEAR(seen_once(0, 2), 0.0, 1e-12) << seen_once;
+  EXPECT_GT(seen_once(1, 1), 3.0);  // the side walls still say where y is
+  const Eigen::Vector2d second_jamb(-2.0, -1.0);
+  const Eigen::Matrix3d two_jambs =
+      one_jamb + point_jacobian(second_jamb).transpose() * corner * point_jacobian(second_jamb);
+  EXPECT_TRUE(seen_information(two_jambs).isApprox(two_jambs, 1e-12));
+}
+
 TEST(PoseCovariance, TooFewWallPointsGiveNone) {
   const BoxDistance box(4.0, 3.0);
   ScanFitness fitness(box, nullptr, FitnessConfig{});
