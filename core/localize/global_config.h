@@ -102,8 +102,9 @@ struct GlobalSearchConfig {
   //    not one a scan or at the next scheduled restart,
   //  - be dominant: dominance_nats ahead of every other hypothesis,
   //  - be a good explanation: latest fitness <= max_fix_fitness_m,
-  //  - be sure of its pose: the pose fused over its scans within the ALM margins
-  //    at three sigma (GlobalLocalizer::precise(); that fused pose is the fix's).
+  //  - be sure of its pose: the pose fused over its scans (at least
+  //    evidence_min_scans since the estimate last started again) within the ALM
+  //    margins at three sigma (GlobalLocalizer::precise(); that pose is the fix's).
   int min_searches = 2;
   double max_fix_fitness_m = 0.15;
   //  - be free-space consistent: at most this share of its beams crosses a mapped

@@ -611,6 +611,11 @@ bool GlobalLocalizer::precise(const TrackedHypothesis& best) const {
   // the run fused together know it.
   const FusedPose* fused = fused_pose(best.id);
   if (fused == nullptr) return false;
+  // An estimate that started again (a match its scans disagreed with beyond chance,
+  // fuse_hypotheses()) is one scan's word until as many scans as a fix needs agree
+  // with it: restarted on a match 16 cm off at a 2 cm sigma, it was fixed there on
+  // that scan (twin_alcoves, single 270 deg laser, +-5 %, run seed 4000022).
+  if (fused->measurements < config_.global.evidence_min_scans) return false;
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> position(
       fused->covariance.topLeftCorner<2, 2>());
   const double sigma_m = std::sqrt(std::max(0.0, position.eigenvalues().maxCoeff()));

@@ -249,6 +249,18 @@ TEST(DefaultOnTheOffice, OneBeamAtADoorJambIsNoEvidenceOfWhereAlongTheCorridor) 
   EXPECT_GT(run.verified, 0);
 }
 
+TEST(DefaultOnTheAlcoves, AFusedPoseThatStartedAgainWaitsForItsScans) {
+  // Run seed 4000022, the single 270 deg laser at +-5 %: scan 3's match was 16 cm
+  // off at a 2 cm sigma, too far from the scans before it, so the fused estimate
+  // started again from that one scan, and the fix came on the same scan from it.
+  const Result<World> world = world_by_name("twin_alcoves");
+  ASSERT_TRUE(world.ok()) << world.error();
+  const WorldRun run = run_world(*world, "single270", 5.0, 4000022);
+  EXPECT_EQ(run.wrong, 0) << run.wrong << " wrong of " << run.verified << " verified, first "
+                          << run.first_wrong;
+  EXPECT_GT(run.verified, 0);
+}
+
 INSTANTIATE_TEST_SUITE_P(Worlds, DefaultOnRepeatedStructure,
                          ::testing::Combine(::testing::Values("twin_rectangle", "twin_alcoves",
                                                               "door_corridor", "office"),

@@ -325,12 +325,15 @@ def check(procs):
         with recorder.lock:
             poses = {stamp: pose for _, stamp, pose, _ in recorder.poses[ns]}
         worst_m = worst_rad = 0.0
-        # tf2 answers a lookup at a sample's exact stamp by interpolating with the next
-        # sample when that one has arrived already (ratio 1), which can differ from the
-        # sample in the last bit, depending on arrival order. In a world with look-alikes
-        # PSO can turn such a bit into another status, so there the TF-odometry node is
-        # held to the truth only; the /odom node (exact samples) to offline's statuses.
-        strict = not WORLD or ns == "/topic_odom"
+        # Neither node's input is bit-identical to offline's: LaserScan carries angles and
+        # range limits as float32, and tf2 answers a lookup at a sample's exact stamp by
+        # interpolating with the next sample when that one has arrived already, which can
+        # differ in the last bit. In a world with look-alikes PSO can turn such a bit into
+        # another status (the /odom node: one scan AMBIGUOUS where offline was LOCALIZED,
+        # a fused estimate that started again a scan earlier), so there both nodes are held
+        # to the truth: every LOCALIZED pose within the simulation tolerance, as accurate
+        # as offline. In the bundled room (no look-alikes) the statuses must be offline's.
+        strict = not WORLD
         localized = anchored = mismatched = 0
         for row in offline:
             stamp = key(float(row["timestamp"]) + offset)
@@ -382,6 +385,10 @@ def check(procs):
                                               float(r["true_theta"])))
                 node_m.append(d_m)
                 node_rad.append(d_rad)
+        # A verified pose is a promise in every mode: the simulation tolerance (15 cm, 15 deg).
+        assert max(node_m) <= 0.15 and max(node_rad) <= math.radians(15.0), \
+            "%s: a LOCALIZED pose is %.3f m / %.2f deg off the truth" % (
+                ns, max(node_m), math.degrees(max(node_rad)))
         for name, mine, theirs in (("translation", node_m, off_m), ("rotation", node_rad, off_rad)):
             mean = sum(theirs) / len(theirs)
             sigma = math.sqrt(sum((v - mean) ** 2 for v in theirs) / len(theirs))
