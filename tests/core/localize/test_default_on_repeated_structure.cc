@@ -236,29 +236,30 @@ TEST(DefaultOnTheOffice, AFixAlongAPoorlySeenCorridorIsAsAccurateAsItPromises) {
   EXPECT_LE(error.translation_m(), 3.0 * std::sqrt(c(0, 0) + c(1, 1)));
 }
 
+// One run that once verified a wrong pose: now it localizes and never does.
+void expect_localized_and_never_wrong(const std::string& world_name, const std::string& sensor,
+                                      double noise_percent, uint64_t seed) {
+  const Result<World> world = world_by_name(world_name);
+  ASSERT_TRUE(world.ok()) << world.error();
+  const WorldRun run = run_world(*world, sensor, noise_percent, seed);
+  EXPECT_EQ(run.wrong, 0) << run.wrong << " wrong of " << run.verified << " verified, first "
+                          << run.first_wrong;
+  EXPECT_GT(run.verified, 0);
+}
+
 TEST(DefaultOnTheOffice, OneBeamAtADoorJambIsNoEvidenceOfWhereAlongTheCorridor) {
   // Run seed 4000027: the true place dropped on an outlier scan, and the search
   // found it again 20 cm along the corridor, where one beam end sat 2 mm from a door
   // jamb on three scans in a row. That one point gave x a 7.5 cm sigma per scan and
   // the fix 22 cm off (7 wrong); a direction one point sees is no evidence.
-  const Result<World> world = world_by_name("office");
-  ASSERT_TRUE(world.ok()) << world.error();
-  const WorldRun run = run_world(*world, "pepper", 5.0, 4000027);
-  EXPECT_EQ(run.wrong, 0) << run.wrong << " wrong of " << run.verified << " verified, first "
-                          << run.first_wrong;
-  EXPECT_GT(run.verified, 0);
+  expect_localized_and_never_wrong("office", "pepper", 5.0, 4000027);
 }
 
 TEST(DefaultOnTheAlcoves, AFusedPoseThatStartedAgainWaitsForItsScans) {
   // Run seed 4000022, the single 270 deg laser at +-5 %: scan 3's match was 16 cm
   // off at a 2 cm sigma, too far from the scans before it, so the fused estimate
   // started again from that one scan, and the fix came on the same scan from it.
-  const Result<World> world = world_by_name("twin_alcoves");
-  ASSERT_TRUE(world.ok()) << world.error();
-  const WorldRun run = run_world(*world, "single270", 5.0, 4000022);
-  EXPECT_EQ(run.wrong, 0) << run.wrong << " wrong of " << run.verified << " verified, first "
-                          << run.first_wrong;
-  EXPECT_GT(run.verified, 0);
+  expect_localized_and_never_wrong("twin_alcoves", "single270", 5.0, 4000022);
 }
 
 INSTANTIATE_TEST_SUITE_P(Worlds, DefaultOnRepeatedStructure,
