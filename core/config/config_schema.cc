@@ -407,16 +407,16 @@ std::vector<ConfigRow> make_schema() {
           "mcl.alpha1", "", at_least(0),
           "rotation noise from rotation (alpha1-4: the odometry noise of MCL, of the odometry "
           "covariance and of the global fix's fusion)",
-          [](C & c) -> auto& { return c.mcl.alpha1; }),
+          [](C & c) -> auto& { return c.mcl.odometry_noise.alpha1; }),
       number(
           "mcl.alpha2", "", at_least(0), "rotation noise from translation",
-          [](C & c) -> auto& { return c.mcl.alpha2; }),
+          [](C & c) -> auto& { return c.mcl.odometry_noise.alpha2; }),
       number(
           "mcl.alpha3", "", at_least(0), "translation noise from translation",
-          [](C & c) -> auto& { return c.mcl.alpha3; }),
+          [](C & c) -> auto& { return c.mcl.odometry_noise.alpha3; }),
       number(
           "mcl.alpha4", "", at_least(0), "translation noise from rotation",
-          [](C & c) -> auto& { return c.mcl.alpha4; }),
+          [](C & c) -> auto& { return c.mcl.odometry_noise.alpha4; }),
       number(
           "mcl.update_min_d_m", "m", at_least(0), "update_min_d: travel between updates",
           [](C & c) -> auto& { return c.mcl.update_min_d_m; }),

@@ -72,9 +72,7 @@ GlobalLocalizer::GlobalLocalizer(std::shared_ptr<const PreparedMap> prepared,
       alm_tracker_(std::move(alm_tracker)),
       rng_(config_.seed),
       hypotheses_(config_.global),
-      novelty_(config_.global.novelty_cell_m, hypotheses_.history_scans()),
-      odometry_noise_{config_.mcl.alpha1, config_.mcl.alpha2, config_.mcl.alpha3,
-                      config_.mcl.alpha4} {}
+      novelty_(config_.global.novelty_cell_m, hypotheses_.history_scans()) {}
 
 void GlobalLocalizer::reset() {
   rng_ = Rng(config_.seed);
@@ -647,7 +645,7 @@ void GlobalLocalizer::fuse_hypotheses(const ScanFitness* fitness, const Pose2& d
       if (!measured) continue;  // starts on its next scan with a match
       track.fused = FusedPose{h.pose, *measured, 1};
     } else {
-      track.fused = predict_fused(old->second.fused, delta, odometry_noise_);
+      track.fused = predict_fused(old->second.fused, delta, config_.mcl.odometry_noise);
       // A scan from a viewpoint the recent scans had (novelty w < 1) shares their
       // errors: it counts as w of a measurement (observation_novelty.h), and a robot
       // at rest adds nothing. Nothing is fused without a match.

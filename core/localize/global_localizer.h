@@ -276,9 +276,8 @@ class GlobalLocalizer final : public Localizer {
     int64_t scan = 0;  // the scan it was last carried to (scan_count_)
   };
   std::unordered_map<uint64_t, FusedTrack> fused_;
-  int64_t scan_count_ = 0;        // scans processed since reset()
-  OdometryNoise odometry_noise_;  // config.mcl's odometry model (carries fused_)
-  std::vector<BeamRay> beams_;    // the latest scan's, config.beams
+  int64_t scan_count_ = 0;      // scans processed since reset()
+  std::vector<BeamRay> beams_;  // the latest scan's, config.beams
 };
 
 }  // namespace psoloc

@@ -5,6 +5,7 @@
 // degrees (`_deg`) in the YAML.
 
 #include "core/common/result.h"
+#include "core/localize/odometry_motion_model.h"
 
 namespace psoloc {
 
@@ -17,11 +18,8 @@ struct MclConfig {
   double bin_size_m = 0.5;
   double bin_size_rad = 0.17453292519943295;
   // Differential-drive odometry noise (Probabilistic Robotics Table 5.6; amcl's
-  // "diff-corrected" model uses the alphas as variance weights).
-  double alpha1 = 0.2;  // rotation noise from rotation
-  double alpha2 = 0.2;  // rotation noise from translation
-  double alpha3 = 0.2;  // translation noise from translation
-  double alpha4 = 0.2;  // translation noise from rotation
+  // "diff-corrected" model uses the alphas as variance weights): mcl.alpha1..4.
+  OdometryNoise odometry_noise;
   // Filter updates only after this much motion (update_min_d / update_min_a).
   double update_min_d_m = 0.25;
   double update_min_a_rad = 0.2;

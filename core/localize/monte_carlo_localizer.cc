@@ -19,8 +19,7 @@ MonteCarloLocalizer::MonteCarloLocalizer(LocalizerConfig config,
     : config_(config),
       distance_(std::move(distance)),
       space_(std::move(space)),
-      rng_(config_.seed),
-      noise_{config_.mcl.alpha1, config_.mcl.alpha2, config_.mcl.alpha3, config_.mcl.alpha4} {}
+      rng_(config_.seed) {}
 
 void MonteCarloLocalizer::reset() {
   rng_ = Rng(config_.seed);
@@ -210,14 +209,16 @@ LocalizationResult MonteCarloLocalizer::process(const Scan& scan, const Pose2& o
     update = pending_motion_.translation_norm() >= mcl.update_min_d_m ||
              std::abs(pending_motion_.theta) >= mcl.update_min_a_rad;
     if (!update) {  // dead-reckon between updates
-      covariance_ = propagate_covariance(covariance_, estimate_, odometry_delta, noise_);
+      covariance_ =
+          propagate_covariance(covariance_, estimate_, odometry_delta, config_.mcl.odometry_noise);
       estimate_ = estimate_ * odometry_delta;
     }
   }
   if (update) {
     if (updates_ > 0) {
       for (Particle& particle : particles_) {
-        particle.pose = sample_odometry_motion(particle.pose, pending_motion_, noise_, rng_);
+        particle.pose = sample_odometry_motion(particle.pose, pending_motion_,
+                                               config_.mcl.odometry_noise, rng_);
       }
     }
     pending_motion_ = Pose2();

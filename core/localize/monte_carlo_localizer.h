@@ -59,7 +59,6 @@ class MonteCarloLocalizer final : public Localizer {
   std::shared_ptr<const NearestWallDistance> distance_;
   std::shared_ptr<const SearchSpace> space_;
   Rng rng_;
-  OdometryNoise noise_;
   std::vector<Particle> particles_;
   Pose2 pending_motion_;  // odometry since the last filter update
   Pose2 estimate_;

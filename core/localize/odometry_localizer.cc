@@ -10,10 +10,7 @@ namespace psoloc {
 
 OdometryLocalizer::OdometryLocalizer(LocalizerConfig config,
                                      std::shared_ptr<const NearestWallDistance> distance)
-    : config_(config),
-      distance_(std::move(distance)),
-      noise_{config_.mcl.alpha1, config_.mcl.alpha2, config_.mcl.alpha3, config_.mcl.alpha4},
-      pose_(config_.initial_pose) {}
+    : config_(config), distance_(std::move(distance)), pose_(config_.initial_pose) {}
 
 void OdometryLocalizer::reset() {
   pose_ = config_.initial_pose;
@@ -25,7 +22,8 @@ LocalizationResult OdometryLocalizer::process(const Scan& scan, const Pose2& odo
   const auto start = std::chrono::steady_clock::now();
   if (!first_scan_) {
     // Dead reckoning: the uncertainty grows with every step (the MCL's motion noise).
-    covariance_ = propagate_covariance(covariance_, pose_, odometry_delta, noise_);
+    covariance_ =
+        propagate_covariance(covariance_, pose_, odometry_delta, config_.mcl.odometry_noise);
     pose_ = pose_ * odometry_delta;
   }
   first_scan_ = false;

@@ -23,8 +23,6 @@ class OdometryLocalizer final : public Localizer {
  private:
   LocalizerConfig config_;
   std::shared_ptr<const NearestWallDistance> distance_;
-  // The MCL's odometry noise model (mcl.alpha1..4) grows the covariance.
-  OdometryNoise noise_;
   Pose2 pose_;
   PoseCovariance covariance_ = PoseCovariance::Zero();  // the initial pose is given
   bool first_scan_ = true;

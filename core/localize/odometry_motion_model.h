@@ -11,11 +11,15 @@
 
 namespace psoloc {
 
+// The variance weights (nav2_amcl's defaults). MclConfig holds the configured ones:
+// MCL, the odometry covariance and a fix's fused pose all use that one model.
 struct OdometryNoise {
   double alpha1 = 0.2;  // rotation from rotation
   double alpha2 = 0.2;  // rotation from translation
   double alpha3 = 0.2;  // translation from translation
   double alpha4 = 0.2;  // translation from rotation
+
+  bool operator==(const OdometryNoise&) const = default;
 };
 
 // The particle moved by a noisy version of `delta` (robot frame motion).

@@ -34,7 +34,7 @@ LocalizerConfig mcl_config() {
   // nav2's alphas of 0.2 diffuse the particles faster than amcl's flat likelihood
   // field (weight 10 at the true pose, 6 at 1 m off in this 4 x 3.2 m room) can
   // concentrate them within one pass of the path.
-  config.mcl.alpha1 = config.mcl.alpha2 = config.mcl.alpha3 = config.mcl.alpha4 = 0.02;
+  config.mcl.odometry_noise = {0.02, 0.02, 0.02, 0.02};
   return config;
 }
 
