@@ -19,6 +19,7 @@
 #include "core/eval/reference_check.h"
 #include "core/geometry/angle.h"
 #include "core/io/carmen_log.h"
+#include "core/io/carmen_writer.h"
 #include "core/localize/make_localizer.h"
 #include "core/sim/lidar_layout.h"
 #include "core/sim/simulation.h"
@@ -68,6 +69,13 @@ LocalizerConfig preset_config(const std::string& preset, uint64_t seed) {
   options.preset = preset;
   options.seed = seed;
   return resolve_config(options);
+}
+
+// The log as `psoloc localize` reads it from the file `psoloc simulate` writes.
+Result<CarmenLog> log_through_text(const CarmenLog& log) {
+  Result<std::string> text = format_carmen_log(log);
+  if (!text.ok()) return make_error(text.error());
+  return parse_carmen_log(*text, "simulated log");
 }
 
 // Feeds scans [begin, end) of `log`; odometry_delta[i] moves scan i-1 to scan i.
@@ -340,12 +348,16 @@ Result<IntegrityBenchSummary> run_integrity_bench(const IntegrityBenchOptions& o
       SimulationConfig sim = g.sim;
       sim.seed = specs[i].seed;
       Result<SimulationResult> made = run_simulation(sim);
-      if (!made.ok()) {
-        sim_out[i].error = made.error();
+      // The log `psoloc simulate` writes and `psoloc localize` reads: through its
+      // text, so that a run of this bench is the same run from the command line.
+      Result<CarmenLog> read = made.ok() ? log_through_text(made->log)
+                                         : Result<CarmenLog>(make_error(made.error()));
+      if (!read.ok()) {
+        sim_out[i].error = read.error();
         tick();
         return;
       }
-      const CarmenLog& log = made->log;
+      const CarmenLog& log = *read;
       const std::vector<Pose2> deltas = odometry_deltas(log);
       // The figure shows the first seed of each world with Pepper at 1 %.
       const bool keep = specs[i].seed == specs.front().seed && g.sensor == kSensors.front() &&
