@@ -350,8 +350,8 @@ Result<IntegrityBenchSummary> run_integrity_bench(const IntegrityBenchOptions& o
       Result<SimulationResult> made = run_simulation(sim);
       // The log `psoloc simulate` writes and `psoloc localize` reads: through its
       // text, so that a run of this bench is the same run from the command line.
-      Result<CarmenLog> read = made.ok() ? log_through_text(made->log)
-                                         : Result<CarmenLog>(make_error(made.error()));
+      Result<CarmenLog> read =
+          made.ok() ? log_through_text(made->log) : Result<CarmenLog>(make_error(made.error()));
       if (!read.ok()) {
         sim_out[i].error = read.error();
         tick();
