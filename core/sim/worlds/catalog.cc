@@ -3,8 +3,8 @@
 namespace psoloc {
 
 std::vector<World> all_worlds() {
-  return {twin_rectangle_world(), twin_alcoves_world(), door_corridor_world(), office_world(),
-          paper_room_world()};
+  return {twin_rectangle_world(), twin_alcoves_world(), door_corridor_world(),
+          office_world(),         paper_room_world(),   shelf_aisles_world()};
 }
 
 std::vector<std::string> world_names() {

@@ -28,6 +28,9 @@ World door_corridor_world();
 World office_world();
 // The paper's 4 x 3.2 m room (core/sim/bundled_workspace.h) along M1..M7.
 World paper_room_world();
+// A 14 x 10 m warehouse: four identical shelf rows at a 2.8 m pitch, a charging
+// dock and a door; the robot starts in the middle of the centre aisle.
+World shelf_aisles_world();
 
 // Every world above, in this order.
 std::vector<World> all_worlds();

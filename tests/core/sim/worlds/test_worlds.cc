@@ -125,11 +125,13 @@ TEST(Worlds, EachDisambiguableWorldStartsAmbiguousAndLaterIsUnique) {
     }
   }
   // Short-range sensors start ambiguous in every repeated world.
-  for (const World& world : {twin_alcoves_world(), door_corridor_world(), office_world()}) {
+  for (const World& world :
+       {twin_alcoves_world(), door_corridor_world(), office_world(), shelf_aisles_world()}) {
     EXPECT_GT(first_unique_step(world, pepper_lidar_layout()).value_or(0), 0u) << world.name;
   }
-  // A wide laser too in the corridor and the office, whose repetition outlasts its range.
-  for (const World& world : {door_corridor_world(), office_world()}) {
+  // A wide laser too in the corridor, the office and the warehouse, whose repetition
+  // outlasts its range.
+  for (const World& world : {door_corridor_world(), office_world(), shelf_aisles_world()}) {
     EXPECT_GT(first_unique_step(world, single270_lidar_layout()).value_or(0), 0u) << world.name;
   }
 }
@@ -145,6 +147,47 @@ TEST(Worlds, EveryTwinIsBrokenBySomeWall) {
       }
       EXPECT_EQ(broken, world.name != "twin_rectangle") << world.name;
     }
+  }
+}
+
+TEST(Worlds, TheShelfRowsRepeatAtTheAislePitch) {
+  // Every shelf wall maps onto a shelf wall under the pitch shift (the rows but the
+  // last) and under the half turn; the hall's walls and the door and dock do not,
+  // which is what breaks the twins.
+  const World warehouse = shelf_aisles_world();
+  ASSERT_EQ(warehouse.map.polygons.size(), 5u);  // the hall and four rows
+  const Pose2 pitch(2.8, 0.0, 0.0);
+  const Pose2 half_turn(14.0, 10.0, kPi);
+  size_t shelf_walls = 0;
+  for (size_t row = 1; row < warehouse.map.polygons.size(); ++row) {
+    const Polygon& corners = warehouse.map.polygons[row];
+    for (size_t i = 0; i < corners.size(); ++i) {
+      const Segment wall{corners[i], corners[(i + 1) % corners.size()]};
+      ++shelf_walls;
+      EXPECT_TRUE(maps_onto_a_wall(warehouse.map, wall, half_turn)) << "row " << row;
+      if (row + 1 < warehouse.map.polygons.size()) {
+        EXPECT_TRUE(maps_onto_a_wall(warehouse.map, wall, pitch)) << "row " << row;
+      }
+    }
+  }
+  EXPECT_EQ(shelf_walls, 16u);
+  // Every twin keeps the start in an aisle that looks the same, with both sensors.
+  const Pose2 start = world_path_steps(warehouse).front();
+  for (const Pose2& twin : warehouse.twins) {
+    for (const LidarLayout& layout : sensors()) {
+      EXPECT_TRUE(scans_look_alike(warehouse, layout, start, twin * start))
+          << layout.name << " twin " << twin.x << " " << twin.y << " " << twin.theta;
+    }
+  }
+}
+
+TEST(Worlds, TheWarehousesDockAndDoorAreWhatMakeItUnique) {
+  // Without the dock and the door the hall is half-turn symmetric: the path's start
+  // and its half-turn twin never differ.
+  World warehouse = shelf_aisles_world();
+  warehouse.map.polygons.front() = {{0.0, 0.0}, {14.0, 0.0}, {14.0, 10.0}, {0.0, 10.0}};
+  for (const LidarLayout& layout : sensors()) {
+    EXPECT_FALSE(first_unique_step(warehouse, layout).has_value()) << layout.name;
   }
 }
 
