@@ -32,7 +32,12 @@ struct WorldRun {
   std::string first_wrong;  // "scan i: error" of the first wrong one
   std::optional<LocalizationResult> first_fix;
   std::optional<Pose2> first_fix_truth;
+  std::optional<size_t> first_fix_scan;
 };
+
+// A look-alike that agrees with the truth within 1 mm on every beam: far below the
+// range noise (1 % of a metre is 1 cm), so the data hold no evidence between them.
+constexpr LookAlikeTolerance kIdenticalScans{0.001, 1};
 
 WorldRun run_world(const World& world, const std::string& sensor, double noise_percent,
                    uint64_t seed) {
@@ -69,6 +74,7 @@ WorldRun run_world(const World& world, const std::string& sensor, double noise_p
     if (!out.first_fix) {
       out.first_fix = r;
       out.first_fix_truth = truth;
+      out.first_fix_scan = i;
     }
     const PoseError error = pose_error(r.pose, truth);
     if (!within_tolerance(error, kSimulationTolerance)) {
@@ -83,7 +89,28 @@ WorldRun run_world(const World& world, const std::string& sensor, double noise_p
   return out;
 }
 
-// Every world with repeated structure, both sensors of issue 10, several seeds.
+// The scan before which some twin has seen exactly what the truth saw (nullopt:
+// one always does). A LOCALIZED pose before it is a pick between places the data
+// cannot tell apart, right or not.
+std::optional<size_t> first_scan_the_data_differ(const World& world, const std::string& sensor) {
+  const Result<LidarLayout> layout = lidar_layout_by_name(sensor);
+  EXPECT_TRUE(layout.ok()) << layout.error();
+  if (!layout.ok()) return std::nullopt;
+  return first_unique_step(world, *layout, kIdenticalScans);
+}
+
+void expect_no_fix_before_the_data_differ(const World& world, const std::string& sensor,
+                                          const WorldRun& run) {
+  const std::optional<size_t> differ_from = first_scan_the_data_differ(world, sensor);
+  if (!run.first_fix_scan) return;
+  ASSERT_TRUE(differ_from.has_value())
+      << world.name << " / " << sensor << ": LOCALIZED where a twin always sees the same";
+  EXPECT_GE(*run.first_fix_scan, *differ_from)
+      << world.name << " / " << sensor << ": LOCALIZED at scan " << *run.first_fix_scan
+      << " while a twin had seen the same up to scan " << *differ_from;
+}
+
+// Every world of the catalog, both sensors of issue 10, several seeds.
 class DefaultOnRepeatedStructure
     : public ::testing::TestWithParam<std::tuple<std::string, std::string>> {};
 
@@ -101,6 +128,7 @@ TEST_P(DefaultOnRepeatedStructure, NeverVerifiesAWrongPose) {
     EXPECT_EQ(run.wrong, 0) << world_name << " / " << sensor << " seed " << seed << ": "
                             << run.wrong << " wrong of " << run.verified << " verified, first "
                             << run.first_wrong;
+    expect_no_fix_before_the_data_differ(*world, sensor, run);
     total.verified += run.verified;
     total.after_unique += run.after_unique;
     total.verified_after_unique += run.verified_after_unique;
@@ -236,15 +264,16 @@ TEST(DefaultOnTheOffice, AFixAlongAPoorlySeenCorridorIsAsAccurateAsItPromises) {
   EXPECT_LE(error.translation_m(), 3.0 * std::sqrt(c(0, 0) + c(1, 1)));
 }
 
-// One run that once verified a wrong pose: now it localizes and never does.
+// One run: it localizes, never while a twin has seen the same, and never wrong.
 void expect_localized_and_never_wrong(const std::string& world_name, const std::string& sensor,
                                       double noise_percent, uint64_t seed) {
   const Result<World> world = world_by_name(world_name);
   ASSERT_TRUE(world.ok()) << world.error();
   const WorldRun run = run_world(*world, sensor, noise_percent, seed);
-  EXPECT_EQ(run.wrong, 0) << run.wrong << " wrong of " << run.verified << " verified, first "
-                          << run.first_wrong;
-  EXPECT_GT(run.verified, 0);
+  EXPECT_EQ(run.wrong, 0) << sensor << " seed " << seed << ": " << run.wrong << " wrong of "
+                          << run.verified << " verified, first " << run.first_wrong;
+  EXPECT_GT(run.verified, 0) << sensor << " seed " << seed;
+  expect_no_fix_before_the_data_differ(*world, sensor, run);
 }
 
 TEST(DefaultOnTheOffice, OneBeamAtADoorJambIsNoEvidenceOfWhereAlongTheCorridor) {
@@ -262,9 +291,21 @@ TEST(DefaultOnTheAlcoves, AFusedPoseThatStartedAgainWaitsForItsScans) {
   expect_localized_and_never_wrong("twin_alcoves", "single270", 5.0, 4000022);
 }
 
+// A world none of the default's rules was tuned on, the one labs meet most: a
+// warehouse whose shelf rows repeat at a regular pitch (core/sim/worlds/shelf_aisles.cc).
+// At +-5 % ranges the dock and the door that break the repetition are a few beams
+// at several metres, weak evidence: the default must wait for it, and when it
+// commits, be right.
+TEST(DefaultInTheWarehouse, WaitsForTheDockOrTheDoorAndIsNeverWrong) {
+  for (const std::string sensor : {"pepper", "single270"}) {
+    for (uint64_t seed = 201; seed < 201 + kSeeds; ++seed) {
+      expect_localized_and_never_wrong("shelf_aisles", sensor, 5.0, seed);
+    }
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Worlds, DefaultOnRepeatedStructure,
-                         ::testing::Combine(::testing::Values("twin_rectangle", "twin_alcoves",
-                                                              "door_corridor", "office"),
+                         ::testing::Combine(::testing::ValuesIn(world_names()),
                                             ::testing::Values("pepper", "single270")),
                          [](const auto& param_info) {
                            return std::get<0>(param_info.param) + "_" +

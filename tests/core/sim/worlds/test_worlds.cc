@@ -171,11 +171,12 @@ TEST(Worlds, TheShelfRowsRepeatAtTheAislePitch) {
     }
   }
   EXPECT_EQ(shelf_walls, 16u);
-  // Every twin keeps the start in an aisle that looks the same, with both sensors.
+  // Every twin puts the start in an aisle that looks exactly the same (every beam
+  // within 1 mm), with both sensors.
   const Pose2 start = world_path_steps(warehouse).front();
   for (const Pose2& twin : warehouse.twins) {
     for (const LidarLayout& layout : sensors()) {
-      EXPECT_TRUE(scans_look_alike(warehouse, layout, start, twin * start))
+      EXPECT_TRUE(scans_look_alike(warehouse, layout, start, twin * start, {0.001, 1}))
           << layout.name << " twin " << twin.x << " " << twin.y << " " << twin.theta;
     }
   }
