@@ -276,6 +276,19 @@ void expect_localized_and_never_wrong(const std::string& world_name, const std::
   expect_no_fix_before_the_data_differ(*world, sensor, run);
 }
 
+// A world none of the default's rules was tuned on, the one labs meet most: a
+// warehouse whose shelf rows repeat at a regular pitch (core/sim/worlds/shelf_aisles.cc).
+// At +-5 % ranges the dock and the door that break the repetition are a few beams
+// at several metres, weak evidence: the default must wait for it, and when it
+// commits, be right.
+TEST(DefaultInTheWarehouse, WaitsForTheDockOrTheDoorAndIsNeverWrong) {
+  for (const std::string sensor : {"pepper", "single270"}) {
+    for (uint64_t seed = 201; seed < 201 + kSeeds; ++seed) {
+      expect_localized_and_never_wrong("shelf_aisles", sensor, 5.0, seed);
+    }
+  }
+}
+
 TEST(DefaultOnTheOffice, OneBeamAtADoorJambIsNoEvidenceOfWhereAlongTheCorridor) {
   // Run seed 4000027: the true place dropped on an outlier scan, and the search
   // found it again 20 cm along the corridor, where one beam end sat 2 mm from a door
@@ -289,19 +302,6 @@ TEST(DefaultOnTheAlcoves, AFusedPoseThatStartedAgainWaitsForItsScans) {
   // off at a 2 cm sigma, too far from the scans before it, so the fused estimate
   // started again from that one scan, and the fix came on the same scan from it.
   expect_localized_and_never_wrong("twin_alcoves", "single270", 5.0, 4000022);
-}
-
-// A world none of the default's rules was tuned on, the one labs meet most: a
-// warehouse whose shelf rows repeat at a regular pitch (core/sim/worlds/shelf_aisles.cc).
-// At +-5 % ranges the dock and the door that break the repetition are a few beams
-// at several metres, weak evidence: the default must wait for it, and when it
-// commits, be right.
-TEST(DefaultInTheWarehouse, WaitsForTheDockOrTheDoorAndIsNeverWrong) {
-  for (const std::string sensor : {"pepper", "single270"}) {
-    for (uint64_t seed = 201; seed < 201 + kSeeds; ++seed) {
-      expect_localized_and_never_wrong("shelf_aisles", sensor, 5.0, seed);
-    }
-  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Worlds, DefaultOnRepeatedStructure,
