@@ -40,6 +40,7 @@ std::string command_line(const BenchIntegrityOptions& o) {
   if (o.bench.window_scans > 0) line += " --window-scans " + std::to_string(o.bench.window_scans);
   if (o.no_whole_logs) line += " --no-whole-logs";
   if (o.bench.preset != "default") line += " --preset " + o.bench.preset;
+  if (o.bench.odometry_error) line += " --odom-error";
   line += " --seed " + std::to_string(o.bench.seed) + " --jobs " + std::to_string(o.bench.jobs);
   return line;
 }
@@ -107,6 +108,9 @@ void add_bench_integrity_subcommand(CLI::App& bench) {
                    "Configuration measured (default: what psoloc runs without flags)")
       ->check(CLI::IsMember({"default", "paper", "room", "building"}))
       ->capture_default_str();
+  command->add_flag("--odom-error", options->bench.odometry_error,
+                    "Simulated odometry with wheel slip and drift (psoloc simulate --odom-slip "
+                    "--odom-drift) instead of exact odometry");
   command->add_option("--jobs", options->bench.jobs, "Runs in parallel")->check(CLI::Range(1, 64));
   command->add_flag("--quiet", options->quiet, "No progress bar");
   command->callback([options] { run_bench_integrity(*options); });

@@ -252,6 +252,8 @@ Result<IntegrityBenchSummary> run_integrity_bench(const IntegrityBenchOptions& o
         g.sim.layout = *layout;
         g.sim.path = world_path_steps(world);
         g.sim.pcl_percent = noise;
+        g.sim.odometry.slip = options.odometry_error;
+        g.sim.odometry.drift = options.odometry_error;
         groups.push_back(std::move(g));
       }
     }
@@ -564,6 +566,11 @@ Result<IntegrityBenchSummary> run_integrity_bench(const IntegrityBenchOptions& o
         "**--quick: indicative only.** A few seeds, starts and scans; the numbers below are "
         "not the benchmark's.");
   }
+  if (options.odometry_error) {
+    report.paragraph(
+        "**--odom-error: the simulated odometry slips and drifts** (core/sim/odometry_noise.h, "
+        "`psoloc simulate --odom-slip --odom-drift`); the real logs keep their own odometry.");
+  }
   report.paragraph("Command: `" + options.command_line + "`  \nWall time: " +
                    fixed(summary.wall_s, 1) + " s on " + std::to_string(std::max(1, options.jobs)) +
                    " thread(s)  \nMachine: " + machine_load_line("") + " (at the end of the run)");
@@ -573,9 +580,11 @@ Result<IntegrityBenchSummary> run_integrity_bench(const IntegrityBenchOptions& o
   report.paragraph(
       "Simulation: " + std::to_string(seeds) +
       " seeds per row; each run is the world's whole "
-      "path (`psoloc simulate --world NAME --lasers SENSOR --pcl NOISE --seed S`: the map is the "
-      "world, no corner perturbation, no odometry noise) through a fresh localizer with the "
-      "configuration `psoloc localize --preset " +
+      "path (`psoloc simulate --world NAME --lasers SENSOR --pcl NOISE --seed S" +
+      std::string(options.odometry_error ? " --odom-slip --odom-drift" : "") +
+      "`: the map is the world, no corner perturbation, " +
+      (options.odometry_error ? "odometry with slip and drift" : "no odometry noise") +
+      ") through a fresh localizer with the configuration `psoloc localize --preset " +
       options.preset +
       "` uses (`default`: no flags; seeded per run). A verified pose is a "
       "LOCALIZED one; it is wrong beyond 15 cm or 15 deg. Coverage after the first unique "

@@ -43,6 +43,9 @@ struct IntegrityBenchOptions {
   bool whole_logs = true;          // also each whole log from scan 0 (not with --quick)
   uint64_t seed = 1;               // master seed: simulation and localizer seeds
   std::string preset = "default";  // `psoloc localize --preset`: what is measured
+  // Simulated odometry with wheel slip and drift (core/sim/odometry_noise.h, what
+  // `psoloc simulate --odom-slip --odom-drift` writes) instead of exact odometry.
+  bool odometry_error = false;
   int jobs = 1;                    // runs in parallel (results do not depend on it)
   std::string command_line;        // written at the top of the report
   std::FILE* progress = stderr;    // null = silent; a bar only on a terminal
