@@ -46,9 +46,9 @@ struct IntegrityBenchOptions {
   // Simulated odometry with wheel slip and drift (core/sim/odometry_noise.h, what
   // `psoloc simulate --odom-slip --odom-drift` writes) instead of exact odometry.
   bool odometry_error = false;
-  int jobs = 1;                    // runs in parallel (results do not depend on it)
-  std::string command_line;        // written at the top of the report
-  std::FILE* progress = stderr;    // null = silent; a bar only on a terminal
+  int jobs = 1;                  // runs in parallel (results do not depend on it)
+  std::string command_line;      // written at the top of the report
+  std::FILE* progress = stderr;  // null = silent; a bar only on a terminal
 };
 
 struct IntegrityBenchSummary {
