@@ -92,6 +92,7 @@ void GlobalLocalizer::reset() {
   teleport_blocked_ = false;
   history_.clear();
   fused_.clear();
+  unmatched_.clear();
   scan_count_ = 0;
   unverified_run_ = 0;
   scans_since_verified_ = 0;
@@ -293,17 +294,20 @@ double GlobalLocalizer::past_evidence(const Hypothesis& newcomer, const Pose2& d
   fits.reserve(history_.size());
   ScanFitness fitness(*distance_, space_, config_.fitness);
   // Followed backwards like a tracked hypothesis forwards: moved by the odometry,
-  // refined in its basin (real odometry drifts), ALM-checked.
-  Pose2 later = newcomer.pose;
-  Pose2 step = delta;  // odometry from the scan before to the one `later` is on
+  // refined in its basin (real odometry drifts), ALM-checked against the latest
+  // pose a scan matched (`anchor`; the newcomer's own at first).
+  Pose2 anchor = newcomer.pose;
+  Pose2 to_anchor;     // odometry from the scan weighed to the anchor's scan
+  int unmatched = 0;   // odometry steps from the scan weighed to the anchor's
+  Pose2 step = delta;  // odometry from the scan before to the next later one
   double evidence = 0.0;
   for (auto it = history_.rbegin(); it != history_.rend(); ++it) {
-    const Pose2 predicted = later * step.inverse();
-    const Pose2 odometry = step;
+    to_anchor = step * to_anchor;
+    ++unmatched;
+    const Pose2 predicted = anchor * to_anchor.inverse();
     step = it->delta;
     if (it->points.size() < kMinWallPoints || !std::isfinite(it->best_fitness_m)) {
       fits.push_back({0.0, std::numeric_limits<double>::quiet_NaN(), it->novelty});
-      later = predicted;
       continue;
     }
     fitness.set_points(it->points);
@@ -315,9 +319,23 @@ double GlobalLocalizer::past_evidence(const Hypothesis& newcomer, const Pose2& d
     // such a scan as unexplained rejected the true place's return after it had
     // vanished once, and left a lone wrong survivor to be fixed (door corridor,
     // Pepper +-5 %: 12 wrong verified poses in one of 20 runs).
-    const bool consistent = check_motion(refined.pose, later, odometry, config_.alm).passed;
+    // The ALM margins bound the odometry's error over one step; over n steps from
+    // the anchor the pose may be n margins off it (as slide_region() grows). Checked
+    // step by step against the unmatched prediction, a newcomer found 17 cm off the
+    // truth (its scan's noise minimum) kept that offset on every earlier scan, each
+    // match there was "inconsistent" with it, it was judged 17 cm off on all of
+    // them and joined 10 nats behind its half-turn twin, which was fixed 18-20 m off
+    // (door corridor, single 270 deg laser, +-5 %, run seeds 8000033 and 8000035).
+    AlmConfig margins = config_.alm;
+    margins.max_translation_error_m *= unmatched;
+    margins.max_rotation_error_rad *= unmatched;
+    const bool consistent = check_motion(refined.pose, anchor, to_anchor, margins).passed;
     const Hypothesis& h = consistent ? refined : at_prediction;
-    later = h.pose;
+    if (consistent) {
+      anchor = refined.pose;
+      to_anchor = Pose2();
+      unmatched = 0;
+    }
     fits.push_back({h.fitness, it->best_fitness_m, it->novelty});
     evidence = hypotheses_.past_evidence(fits);
     // Too far behind to join already: the rest cannot bring it back (<= 0 each).
@@ -533,6 +551,9 @@ void GlobalLocalizer::update_hypotheses(const ScanFitness& fitness, const Pose2&
   refinement.iterations = global.refine_iterations;
   refinement.initial_step_m = 0.05;
   refinement.initial_step_rad = 0.02;
+  // The previous scan's unmatched steps; this scan's are counted afresh.
+  std::unordered_map<uint64_t, int> unmatched;
+  unmatched.swap(unmatched_);
   const auto observe = [&](const TrackedHypothesis& t) -> std::optional<Hypothesis> {
     if (track_id != 0 && t.id == track_id) {
       // The tracker placed and checked it already. It is scored like its rivals, by
@@ -545,12 +566,31 @@ void GlobalLocalizer::update_hypotheses(const ScanFitness& fitness, const Pose2&
       return Hypothesis{track, h.fitness};
     }
     const Pose2 predicted = t.pose * delta;
-    Hypothesis h{predicted, fitness.evaluate(predicted)};
+    const Hypothesis at_prediction{predicted, fitness.evaluate(predicted)};
     ++*evaluations;
-    h = refine_pose(fitness, h, refinement, evaluations);
-    // The ALM check of section 2.3: the refined motion must agree with the odometry.
-    if (!check_motion(t.pose, h.pose, delta, config_.alm).passed) return std::nullopt;
-    return h;
+    const Hypothesis h = refine_pose(fitness, at_prediction, refinement, evaluations);
+    // The ALM check of section 2.3: the refined motion must agree with the odometry,
+    // over the steps since the scans last matched this place (below).
+    const auto since = unmatched.find(t.id);
+    const int steps = 1 + (since == unmatched.end() ? 0 : since->second);
+    AlmConfig margins = config_.alm;
+    margins.max_translation_error_m *= steps;
+    margins.max_rotation_error_rad *= steps;
+    if (check_motion(t.pose, h.pose, delta, margins).passed) return h;
+    // A match that slid off the odometry is no measurement of this place: the check
+    // compares two scans' matches, and one scan's noise minimum beyond the margin
+    // (or two matches' errors adding up) says where that scan fits best, not that
+    // the robot cannot be here. The place stays where the odometry puts it and is
+    // judged by its fit there, as past_evidence() judges a newcomer: a wrong place
+    // loses its evidence scan by scan (drop_nats), and over n such steps the pose
+    // may be n margins off the odometry (as slide_region() grows). Dropped at once,
+    // the true place and its half-turn twin failed one scan's check together, a
+    // search (12 of ~20 look-alike minima) found the twin again but not the truth,
+    // and the twin, alone, was fixed 18 m off (door corridor, single 270 deg laser,
+    // +-5 %, run seed 9000036); or the true place was found again behind its
+    // lead and its twin fixed (run seeds 8000033, 8000035).
+    unmatched_[t.id] = steps;
+    return at_prediction;
   };
   hypotheses_.update(observe, novelty);
 }
@@ -593,6 +633,8 @@ bool GlobalLocalizer::ready_but_searches(const TrackedHypothesis& best) const {
          best.fitness_m <= global.max_fix_fitness_m && pinned_down(best) &&
          free_space_consistent(best.pose) && precise(best);
 }
+
+bool GlobalLocalizer::matched(uint64_t id) const { return unmatched_.count(id) == 0; }
 
 const FusedPose* GlobalLocalizer::fused_pose(uint64_t id) const {
   const auto it = fused_.find(id);
@@ -640,7 +682,7 @@ void GlobalLocalizer::fuse_hypotheses(const ScanFitness* fitness, const Pose2& d
       continue;
     }
     const std::optional<PoseCovariance> measured =
-        fitness != nullptr ? scan_pose_covariance(*fitness, h.pose) : std::nullopt;
+        fitness != nullptr && matched(h.id) ? scan_pose_covariance(*fitness, h.pose) : std::nullopt;
     FusedTrack track;
     track.scan = scan_count_;
     if (old == fused_.end()) {
@@ -699,7 +741,8 @@ void GlobalLocalizer::count_pinned(const ScanFitness& fitness, const TrackedHypo
   // found: in its basin, but not yet as accurate as a promise must be.
   const GlobalSearchConfig& global = config_.global;
   bool pinned = false;
-  if (best != nullptr) {
+  // A place its scan did not match (update_hypotheses()) is not pinned by it.
+  if (best != nullptr && matched(best->id)) {
     if (const std::optional<PoseCovariance> c = scan_pose_covariance(fitness, best->pose)) {
       const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> position(c->topLeftCorner<2, 2>());
       const double sigma_m = std::sqrt(std::max(0.0, position.eigenvalues().maxCoeff()));

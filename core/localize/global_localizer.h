@@ -4,10 +4,12 @@
 //  - Acquisition: a global search (global_search.h) on the first scan and again
 //    every search_every_scans scans (restarts). Its distinct minima join a set of
 //    tracked hypotheses (hypothesis_set.h). Multi-hypothesis ALM: on every scan each
-//    hypothesis is moved by the odometry, refined on the scan, and kept only if the
-//    refined pose passes the ALM check of section 2.3 against the odometry
-//    (Algorithm 4's test, applied to every scan instead of one pair); each gathers
-//    evidence from how well it explains the scans.
+//    hypothesis is moved by the odometry and refined on the scan; the refined pose
+//    is its match only if it passes the ALM check of section 2.3 against the
+//    odometry (Algorithm 4's test, applied to every scan instead of one pair), else
+//    the hypothesis stays where the odometry puts it, unmatched on that scan. Each
+//    gathers evidence from how well it explains the scans, and goes when that
+//    evidence falls drop_nats behind.
 //    A newcomer is also scored on the recent scans it was not followed through
 //    (moved back along the odometry: HypothesisSet::past_evidence()), so a place
 //    that explains only the latest scan cannot join level with one that explained
@@ -146,7 +148,8 @@ class GlobalLocalizer final : public Localizer {
   // background search when due, and downgrades `result` when the track is beaten.
   void watch(const Scan& scan, const Pose2& delta, double novelty, LocalizationResult* result);
   // Moves and re-fits every hypothesis except `track_id` (the tracker's own, placed
-  // at `track`); drops those failing the ALM check.
+  // at `track`); one whose match fails the ALM check is carried by the odometry
+  // (unmatched_).
   void update_hypotheses(const ScanFitness& fitness, const Pose2& delta, double novelty,
                          int64_t* evaluations, uint64_t track_id = 0, const Pose2& track = Pose2());
   GlobalSearchResult search(const Scan& scan, const ScanFitness& fitness, int seed_samples,
@@ -184,6 +187,9 @@ class GlobalLocalizer final : public Localizer {
   // match on `fitness` (null: no scan to check against, moved only); newcomers
   // start from their match. Runs once per hypothesis per scan however often called.
   void fuse_hypotheses(const ScanFitness* fitness, const Pose2& delta, double novelty);
+  // False when hypothesis `id`'s match on the latest scan failed the ALM check and
+  // it was carried by the odometry instead (update_hypotheses()).
+  bool matched(uint64_t id) const;
   // The fused pose of hypothesis `id`, or nullptr.
   const FusedPose* fused_pose(uint64_t id) const;
   // `best`'s fused covariance puts its pose within the promise of a verified pose
@@ -276,6 +282,10 @@ class GlobalLocalizer final : public Localizer {
     int64_t scan = 0;  // the scan it was last carried to (scan_count_)
   };
   std::unordered_map<uint64_t, FusedTrack> fused_;
+  // The hypotheses whose match on the latest update_hypotheses() scan failed the
+  // ALM check, by id: the consecutive scans each has been carried by the odometry
+  // since a scan last matched it (neither fused nor pinned on those scans).
+  std::unordered_map<uint64_t, int> unmatched_;
   int64_t scan_count_ = 0;        // scans processed since reset()
   OdometryNoise odometry_noise_;  // config.mcl's odometry model (carries fused_)
   std::vector<BeamRay> beams_;    // the latest scan's, config.beams

@@ -262,6 +262,67 @@ TEST(DefaultOnTheAlcoves, AFusedPoseThatStartedAgainWaitsForItsScans) {
   expect_localized_and_never_wrong("twin_alcoves", "single270", 5.0, 4000022);
 }
 
+// The true place stays a hypothesis of its own (in its basin: the set's
+// separation_m, _rad) on every scan from the first unique observation on, and no
+// LOCALIZED pose is wrong.
+void expect_true_place_kept(const std::string& world_name, const std::string& sensor,
+                            double noise_percent, uint64_t seed) {
+  const Result<World> world = world_by_name(world_name);
+  ASSERT_TRUE(world.ok()) << world.error();
+  const Result<LidarLayout> layout = lidar_layout_by_name(sensor);
+  ASSERT_TRUE(layout.ok()) << layout.error();
+  const std::optional<size_t> unique_from = first_unique_step(*world, *layout);
+  ASSERT_TRUE(unique_from.has_value());
+  SimulationConfig sim;
+  sim.workspace = world->map;
+  sim.layout = *layout;
+  sim.path = world_path_steps(*world);
+  sim.pcl_percent = noise_percent;
+  sim.seed = seed;
+  const Result<SimulationResult> made = run_simulation(sim);
+  ASSERT_TRUE(made.ok()) << made.error();
+  LocalizerConfig config = default_preset();
+  config.seed = seed;
+  Result<std::unique_ptr<Localizer>> localizer = make_localizer(Map(world->map), config);
+  ASSERT_TRUE(localizer.ok()) << localizer.error();
+  const CarmenLog& log = made->log;
+  const std::vector<Pose2> deltas = odometry_deltas(log);
+  const PoseTolerance basin{config.global.separation_m, config.global.separation_rad};
+  int wrong = 0;
+  int lost = 0;  // scans from the first unique observation on without the true place
+  std::string first_lost;
+  for (size_t i = 0; i < log.scans.size(); ++i) {
+    const LocalizationResult r =
+        (*localizer)->process(log.scans[i].scan, i == 0 ? Pose2() : deltas[i]);
+    const Pose2& truth = *log.scans[i].true_pose;
+    if (r.status == LocalizationStatus::kLocalized && !right(r, truth)) ++wrong;
+    if (i < *unique_from) continue;
+    const bool kept =
+        (r.has_pose && within_tolerance(r.pose, truth, basin)) ||
+        std::any_of(r.hypotheses.begin(), r.hypotheses.end(), [&](const PoseHypothesis& h) {
+          return within_tolerance(h.pose, truth, basin);
+        });
+    if (!kept && lost++ == 0) first_lost = "scan " + std::to_string(i);
+  }
+  EXPECT_EQ(wrong, 0) << world_name << " / " << sensor << " seed " << seed;
+  EXPECT_EQ(lost, 0) << world_name << " / " << sensor << " seed " << seed
+                     << ": the true place was missing from the set on " << lost << " scans, first "
+                     << first_lost;
+}
+
+TEST(DefaultOnTheDoorCorridor, ATruePlaceWhoseMatchSlidOffTheOdometryStaysInTheSet) {
+  // The single 270 deg laser at +-5 %. Run seed 9000036: on one scan the true
+  // place's match and its half-turn twin's were 15.3 cm off the odometry (two
+  // matches' errors adding up), both failed the ALM check and were dropped, a
+  // search found the twin again but not the truth (12 of ~20 look-alike minima),
+  // and the lone twin was fixed 18 m off (20 wrong). Run seed 8000033: the true
+  // place's match slid 17.6 cm to a noise minimum, it was dropped and found again
+  // 10 nats behind the twin, which was fixed (53 wrong). A match that slid is no
+  // measurement: the place is carried by the odometry and judged by its fit there.
+  expect_true_place_kept("door_corridor", "single270", 5.0, 9000036);
+  expect_true_place_kept("door_corridor", "single270", 5.0, 8000033);
+}
+
 INSTANTIATE_TEST_SUITE_P(Worlds, DefaultOnRepeatedStructure,
                          ::testing::Combine(::testing::Values("twin_rectangle", "twin_alcoves",
                                                               "door_corridor", "office"),
