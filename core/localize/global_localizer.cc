@@ -734,20 +734,34 @@ void GlobalLocalizer::count_pinned(const ScanFitness& fitness, const TrackedHypo
   // A LOCALIZED pose is a promise about one place: one the scans cannot pin down
   // (sliding along a corridor, its covariance as wide as the search space) is in no
   // basin yet, however well it leads (office, Pepper +-5 %: fixed 20 cm off along
-  // a corridor with a 5 m sigma). Three sigma must fit inside one basin, on each
-  // scan of the run by itself: carrying the run's covariance over a scan that does
-  // not pin the pose (through the odometry and the ALM margins) fixed a newcomer
-  // 18 cm off along the office corridor, Pepper +-5 %, three scans after it was
-  // found: in its basin, but not yet as accurate as a promise must be.
+  // a corridor with a 5 m sigma). Three sigma must fit inside one basin: of the
+  // scan's own covariance, or of the place's pose fused over the scans it was
+  // followed through (pose_fusion.h), which is what those scans know together. A
+  // narrow sensor sees along a corridor with a door jamb on one scan and a corner
+  // on the next, never with two points on every scan (the one-point rule,
+  // seen_information()): demanding it of each scan by itself held office fixes
+  // with Pepper back by about 30 scans after the first unique observation
+  // (coverage after it 51-58 %). How accurate the fix is stays precise()'s test
+  // (three sigma of the fused covariance inside the ALM margins, on enough scans
+  // since its estimate last started); carrying the run's covariance through the
+  // ALM margins instead fixed a newcomer 18 cm off along that corridor, three
+  // scans after it was found.
   const GlobalSearchConfig& global = config_.global;
   bool pinned = false;
   // A place its scan did not match (update_hypotheses()) is not pinned by it.
   if (best != nullptr && matched(best->id)) {
-    if (const std::optional<PoseCovariance> c = scan_pose_covariance(fitness, best->pose)) {
-      const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> position(c->topLeftCorner<2, 2>());
+    const auto in_one_basin = [&](const PoseCovariance& c) {
+      const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> position(c.topLeftCorner<2, 2>());
       const double sigma_m = std::sqrt(std::max(0.0, position.eigenvalues().maxCoeff()));
-      const double sigma_rad = std::sqrt(std::max(0.0, (*c)(2, 2)));
-      pinned = 3.0 * sigma_m <= global.separation_m && 3.0 * sigma_rad <= global.separation_rad;
+      const double sigma_rad = std::sqrt(std::max(0.0, c(2, 2)));
+      return 3.0 * sigma_m <= global.separation_m && 3.0 * sigma_rad <= global.separation_rad;
+    };
+    if (const std::optional<PoseCovariance> c = scan_pose_covariance(fitness, best->pose)) {
+      pinned = in_one_basin(*c);
+    }
+    const auto fused = fused_.find(best->id);
+    if (!pinned && fused != fused_.end() && fused->second.scan == scan_count_) {
+      pinned = in_one_basin(fused->second.fused.covariance);
     }
     // A pose the scan pins down in a basin it says is not the best one is no promise
     // either: each scan of the run must agree (contradicted()), and must find it

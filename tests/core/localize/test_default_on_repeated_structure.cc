@@ -236,6 +236,28 @@ TEST(DefaultOnTheOffice, AFixAlongAPoorlySeenCorridorIsAsAccurateAsItPromises) {
   EXPECT_LE(error.translation_m(), 3.0 * std::sqrt(c(0, 0) + c(1, 1)));
 }
 
+// Pepper's narrow lasers see along the office corridor with a door jamb on one scan
+// and a corner on another, never with two points on every scan: the scans pin the
+// place down together (its fused pose), not each by itself. Demanding it of each
+// scan held the fix back about 30 scans after the first unique observation
+// (coverage after it 51-58 % in the integrity bench at seed 1; 95 % is issue 10's
+// target).
+TEST(DefaultOnTheOffice, ACorridorTheScansPinDownTogetherIsFixedSoonAfterTheUniqueView) {
+  const Result<World> world = world_by_name("office");
+  ASSERT_TRUE(world.ok()) << world.error();
+  WorldRun total;
+  for (uint64_t seed = 101; seed < 101 + kSeeds; ++seed) {
+    const WorldRun run = run_world(*world, "pepper", 1.0, seed);
+    EXPECT_EQ(run.wrong, 0) << "seed " << seed << ": first " << run.first_wrong;
+    total.after_unique += run.after_unique;
+    total.verified_after_unique += run.verified_after_unique;
+  }
+  ASSERT_GT(total.after_unique, 0);
+  EXPECT_GE(100.0 * total.verified_after_unique / total.after_unique, 95.0)
+      << total.verified_after_unique << " of " << total.after_unique
+      << " scans verified after the first unique observation";
+}
+
 // One run that once verified a wrong pose: now it localizes and never does.
 void expect_localized_and_never_wrong(const std::string& world_name, const std::string& sensor,
                                       double noise_percent, uint64_t seed) {
