@@ -264,6 +264,28 @@ TEST(DefaultOnTheOffice, AFixAlongAPoorlySeenCorridorIsAsAccurateAsItPromises) {
   EXPECT_LE(error.translation_m(), 3.0 * std::sqrt(c(0, 0) + c(1, 1)));
 }
 
+// Pepper's narrow lasers see along the office corridor with a door jamb on one scan
+// and a corner on another, never with two points on every scan: the scans pin the
+// place down together (its fused pose), not each by itself. Demanding it of each
+// scan held the fix back about 30 scans after the first unique observation
+// (coverage after it 51-58 % in the integrity bench at seed 1; 95 % is issue 10's
+// target).
+TEST(DefaultOnTheOffice, ACorridorTheScansPinDownTogetherIsFixedSoonAfterTheUniqueView) {
+  const Result<World> world = world_by_name("office");
+  ASSERT_TRUE(world.ok()) << world.error();
+  WorldRun total;
+  for (uint64_t seed = 101; seed < 101 + kSeeds; ++seed) {
+    const WorldRun run = run_world(*world, "pepper", 1.0, seed);
+    EXPECT_EQ(run.wrong, 0) << "seed " << seed << ": first " << run.first_wrong;
+    total.after_unique += run.after_unique;
+    total.verified_after_unique += run.verified_after_unique;
+  }
+  ASSERT_GT(total.after_unique, 0);
+  EXPECT_GE(100.0 * total.verified_after_unique / total.after_unique, 95.0)
+      << total.verified_after_unique << " of " << total.after_unique
+      << " scans verified after the first unique observation";
+}
+
 // One run: it localizes, never while a twin has seen the same, and never wrong.
 void expect_localized_and_never_wrong(const std::string& world_name, const std::string& sensor,
                                       double noise_percent, uint64_t seed) {
@@ -289,6 +311,35 @@ TEST(DefaultInTheWarehouse, WaitsForTheDockOrTheDoorAndIsNeverWrong) {
   }
 }
 
+// The same warehouse along a path that follows the cross aisle east, away from the
+// dock, down the east wall aisle and west towards the door. In the wall aisle at
+// +-5 % ranges the scans barely see where along it the robot is (its ends are 6-9 m
+// away). The single 270 deg laser, run seed 7004, and Pepper's lasers, run seed
+// 8004, fixed the half-turn twin 11.6 m off (54 and 52 wrong verified). Traced on
+// the same path's run 7005 through `psoloc localize`: the true place's match slid
+// more than the ALM margin off the odometry and it was dropped, on scans 98, 103
+// and 105; found again by the searches, it joined 13.5 nats behind the twin on the
+// earlier scans' evidence (judged where the odometry put it), and the twin, alone
+// within the margin, was fixed.
+TEST(DefaultInTheWarehouse, ATruePlaceWhoseMatchSlidesAlongAWallAisleIsNotDropped) {
+  World world = shelf_aisles_world();
+  world.waypoints = {
+      {7.0, 5.0, deg_to_rad(90.0)},   {7.0, 9.0, deg_to_rad(90.0)},
+      {7.0, 9.0, deg_to_rad(0.0)},    {12.8, 9.0, deg_to_rad(0.0)},
+      {12.8, 9.0, deg_to_rad(-90.0)}, {12.8, 3.0, deg_to_rad(-90.0)},
+      {12.8, 1.0, deg_to_rad(180.0)}, {9.0, 1.0, deg_to_rad(180.0)},
+  };
+  ASSERT_TRUE(validate(world).ok()) << validate(world).error();
+  for (const auto& [sensor, seed] : {std::pair<std::string, uint64_t>{"single270", 7004},
+                                     std::pair<std::string, uint64_t>{"pepper", 8004}}) {
+    const WorldRun run = run_world(world, sensor, 5.0, seed);
+    EXPECT_EQ(run.wrong, 0) << sensor << " seed " << seed << ": " << run.wrong << " wrong of "
+                            << run.verified << " verified, first " << run.first_wrong;
+    EXPECT_GT(run.verified, 0) << sensor << " seed " << seed;
+    expect_no_fix_before_the_data_differ(world, sensor, run);
+  }
+}
+
 TEST(DefaultOnTheOffice, OneBeamAtADoorJambIsNoEvidenceOfWhereAlongTheCorridor) {
   // Run seed 4000027: the true place dropped on an outlier scan, and the search
   // found it again 20 cm along the corridor, where one beam end sat 2 mm from a door
@@ -302,6 +353,67 @@ TEST(DefaultOnTheAlcoves, AFusedPoseThatStartedAgainWaitsForItsScans) {
   // off at a 2 cm sigma, too far from the scans before it, so the fused estimate
   // started again from that one scan, and the fix came on the same scan from it.
   expect_localized_and_never_wrong("twin_alcoves", "single270", 5.0, 4000022);
+}
+
+// The true place stays a hypothesis of its own (in its basin: the set's
+// separation_m, _rad) on every scan from the first unique observation on, and no
+// LOCALIZED pose is wrong.
+void expect_true_place_kept(const std::string& world_name, const std::string& sensor,
+                            double noise_percent, uint64_t seed) {
+  const Result<World> world = world_by_name(world_name);
+  ASSERT_TRUE(world.ok()) << world.error();
+  const Result<LidarLayout> layout = lidar_layout_by_name(sensor);
+  ASSERT_TRUE(layout.ok()) << layout.error();
+  const std::optional<size_t> unique_from = first_unique_step(*world, *layout);
+  ASSERT_TRUE(unique_from.has_value());
+  SimulationConfig sim;
+  sim.workspace = world->map;
+  sim.layout = *layout;
+  sim.path = world_path_steps(*world);
+  sim.pcl_percent = noise_percent;
+  sim.seed = seed;
+  const Result<SimulationResult> made = run_simulation(sim);
+  ASSERT_TRUE(made.ok()) << made.error();
+  LocalizerConfig config = default_preset();
+  config.seed = seed;
+  Result<std::unique_ptr<Localizer>> localizer = make_localizer(Map(world->map), config);
+  ASSERT_TRUE(localizer.ok()) << localizer.error();
+  const CarmenLog& log = made->log;
+  const std::vector<Pose2> deltas = odometry_deltas(log);
+  const PoseTolerance basin{config.global.separation_m, config.global.separation_rad};
+  int wrong = 0;
+  int lost = 0;  // scans from the first unique observation on without the true place
+  std::string first_lost;
+  for (size_t i = 0; i < log.scans.size(); ++i) {
+    const LocalizationResult r =
+        (*localizer)->process(log.scans[i].scan, i == 0 ? Pose2() : deltas[i]);
+    const Pose2& truth = *log.scans[i].true_pose;
+    if (r.status == LocalizationStatus::kLocalized && !right(r, truth)) ++wrong;
+    if (i < *unique_from) continue;
+    const bool kept =
+        (r.has_pose && within_tolerance(r.pose, truth, basin)) ||
+        std::any_of(r.hypotheses.begin(), r.hypotheses.end(), [&](const PoseHypothesis& h) {
+          return within_tolerance(h.pose, truth, basin);
+        });
+    if (!kept && lost++ == 0) first_lost = "scan " + std::to_string(i);
+  }
+  EXPECT_EQ(wrong, 0) << world_name << " / " << sensor << " seed " << seed;
+  EXPECT_EQ(lost, 0) << world_name << " / " << sensor << " seed " << seed
+                     << ": the true place was missing from the set on " << lost << " scans, first "
+                     << first_lost;
+}
+
+TEST(DefaultOnTheDoorCorridor, ATruePlaceWhoseMatchSlidOffTheOdometryStaysInTheSet) {
+  // The single 270 deg laser at +-5 %. Run seed 9000036: on one scan the true
+  // place's match and its half-turn twin's were 15.3 cm off the odometry (two
+  // matches' errors adding up), both failed the ALM check and were dropped, a
+  // search found the twin again but not the truth (12 of ~20 look-alike minima),
+  // and the lone twin was fixed 18 m off (20 wrong). Run seed 8000033: the true
+  // place's match slid 17.6 cm to a noise minimum, it was dropped and found again
+  // 10 nats behind the twin, which was fixed (53 wrong). A match that slid is no
+  // measurement: the place is carried by the odometry and judged by its fit there.
+  expect_true_place_kept("door_corridor", "single270", 5.0, 9000036);
+  expect_true_place_kept("door_corridor", "single270", 5.0, 8000033);
 }
 
 INSTANTIATE_TEST_SUITE_P(Worlds, DefaultOnRepeatedStructure,
