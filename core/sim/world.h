@@ -66,10 +66,14 @@ bool scans_look_alike(const World& world, const LidarLayout& layout, const Pose2
 std::optional<size_t> first_unique_step(const World& world, const LidarLayout& layout,
                                         const LookAlikeTolerance& tolerance = {});
 
+// The least distance, m, the worlds' paths keep from every wall: about a robot's
+// radius and a margin.
+inline constexpr double kMinClearanceM = 0.3;
+
 // Checks the definition: a valid map, at least one waypoint, positive steps,
 // every scan pose in the map's free space and at least min_clearance_m from every
 // wall, and no straight move between scan poses crossing a wall. The message
 // names the world and the offending step.
-Status validate(const World& world, double min_clearance_m = 0.3);
+Status validate(const World& world, double min_clearance_m = kMinClearanceM);
 
 }  // namespace psoloc
