@@ -31,6 +31,7 @@ std::string command_line(const BenchIntegrityOptions& o) {
   line += " --out " + o.out_dir + " --data " + o.data_dir;
   if (o.bench.seeds > 0) line += " --seeds " + std::to_string(o.bench.seeds);
   for (const std::string& w : o.bench.worlds) line += " --world " + w;
+  if (o.bench.random_paths) line += " --random-paths";
   if (o.no_sim) line += " --no-sim";
   if (o.no_real) line += " --no-real";
   for (const std::string& l : o.bench.logs) line += " --log " + l;
@@ -79,6 +80,9 @@ void add_bench_integrity_subcommand(CLI::App& bench) {
   command->add_option("--seeds", options->bench.seeds, "Seeds per simulation row (default 20)")
       ->check(CLI::Range(1, 100000));
   command->add_option("--world", options->bench.worlds, "Worlds to run (default: all)");
+  command->add_flag("--random-paths", options->bench.random_paths,
+                    "Each simulated run drives the random path of its own run seed "
+                    "(psoloc simulate --random-path SEED) instead of the world's hand path");
   command->add_flag("--no-sim", options->no_sim, "Skip the simulated worlds");
   command->add_flag("--no-real", options->no_real, "Skip the real logs");
   command

@@ -22,6 +22,7 @@
 #include "core/io/carmen_writer.h"
 #include "core/localize/make_localizer.h"
 #include "core/sim/lidar_layout.h"
+#include "core/sim/random_path.h"
 #include "core/sim/simulation.h"
 #include "core/sim/worlds/worlds.h"
 #include "tools/lab/integrity/hypotheses_figure.h"
@@ -54,6 +55,8 @@ struct RunOutcome {
   double cpu_ms = 0.0;            // process() CPU time over the run
   std::vector<JudgedScan> scans;  // kept for the figure's run only
   std::string error;
+  // Simulation: the path step from which no look-alike explains the scans.
+  std::optional<size_t> unique_from;
 };
 
 double thread_cpu_ms() {
@@ -347,6 +350,18 @@ Result<IntegrityBenchSummary> run_integrity_bench(const IntegrityBenchOptions& o
       const SimGroup& g = groups[spec_group[i]];
       SimulationConfig sim = g.sim;
       sim.seed = specs[i].seed;
+      std::optional<size_t> unique_from = g.unique_from;
+      if (options.random_paths) {
+        // The random path of the run's own seed (`psoloc simulate --random-path S`).
+        Result<World> world = with_random_path(*g.world, specs[i].seed);
+        if (!world.ok()) {
+          sim_out[i].error = world.error();
+          tick();
+          return;
+        }
+        sim.path = world_path_steps(*world);
+        unique_from = first_unique_step(*world, sim.layout);
+      }
       Result<SimulationResult> made = run_simulation(sim);
       // The log `psoloc simulate` writes and `psoloc localize` reads: through its
       // text, so that a run of this bench is the same run from the command line.
@@ -364,13 +379,14 @@ Result<IntegrityBenchSummary> run_integrity_bench(const IntegrityBenchOptions& o
                         g.noise == kNoisePercent.front();
       Result<RunOutcome> run = feed(
           Map(g.world->map), preset_config(options.preset, specs[i].seed), log, deltas, 0,
-          log.scans.size(), [&log](size_t k) { return log.scans[k].true_pose; }, g.unique_from,
+          log.scans.size(), [&log](size_t k) { return log.scans[k].true_pose; }, unique_from,
           kSimulationTolerance, keep);
       if (run.ok()) {
         sim_out[i] = std::move(run).value();
       } else {
         sim_out[i].error = run.error();
       }
+      sim_out[i].unique_from = unique_from;
       tick();
     });
   }
@@ -429,21 +445,16 @@ Result<IntegrityBenchSummary> run_integrity_bench(const IntegrityBenchOptions& o
   ReportTable runs_table{"integrity_runs",
                          {"world / log", "sensor", "range noise", "seed / start scan", "scans",
                           "verified", "wrong verified", "AMBIGUOUS", "scans to first fix",
-                          "NEES sum (correct verified)", "NEES count"},
+                          "NEES sum (correct verified)", "NEES count", "first unique scan"},
                          {}};
   for (size_t gi = 0; gi < groups.size(); ++gi) {
     const SimGroup& g = groups[gi];
-    Row row{g.world->name,
-            g.sensor,
-            "+-" + fixed(g.noise, 0) + " %",
-            0,
-            {},
-            {},
-            0.0,
-            g.unique_from ? "" : "n/a (never unique)"};
+    Row row{g.world->name,       g.sensor, "+-" + fixed(g.noise, 0) + " %", 0, {}, {}, 0.0,
+            "n/a (never unique)"};
     for (size_t i = 0; i < specs.size(); ++i) {
       if (spec_group[i] != gi) continue;
       const RunOutcome& o = sim_out[i];
+      if (o.unique_from) row.unique.clear();
       ++row.runs;
       accumulate(row.total, o.score);
       if (o.score.scans_to_fix) row.scans_to_fix.push_back(*o.score.scans_to_fix);
@@ -453,7 +464,8 @@ Result<IntegrityBenchSummary> run_integrity_bench(const IntegrityBenchOptions& o
            std::to_string(o.score.scans), std::to_string(o.score.verified),
            std::to_string(o.score.wrong), std::to_string(o.score.ambiguous),
            o.score.scans_to_fix ? std::to_string(*o.score.scans_to_fix) : "none",
-           fixed(o.score.nees_sum, 3), std::to_string(o.score.nees_count)});
+           fixed(o.score.nees_sum, 3), std::to_string(o.score.nees_count),
+           o.unique_from ? std::to_string(*o.unique_from) : "never"});
     }
     summary.sim_verified += row.total.verified;
     summary.sim_wrong += row.total.wrong;
@@ -481,7 +493,7 @@ Result<IntegrityBenchSummary> run_integrity_bench(const IntegrityBenchOptions& o
            std::to_string(o.score.scans), std::to_string(o.score.verified),
            std::to_string(o.score.wrong), std::to_string(o.score.ambiguous),
            o.score.scans_to_fix ? std::to_string(*o.score.scans_to_fix) : "none",
-           fixed(o.score.nees_sum, 3), std::to_string(o.score.nees_count)});
+           fixed(o.score.nees_sum, 3), std::to_string(o.score.nees_count), "n/a"});
     }
     summary.real_verified += row.total.verified;
     summary.real_wrong += row.total.wrong;
@@ -570,7 +582,7 @@ Result<IntegrityBenchSummary> run_integrity_bench(const IntegrityBenchOptions& o
   report.heading(1, "Integrity: is a verified pose ever wrong? (" +
                         (options.preset == "default" ? std::string("default configuration")
                                                      : "--preset " + options.preset) +
-                        ")");
+                        (options.random_paths && !worlds.empty() ? ", random paths" : "") + ")");
   if (options.quick) {
     report.paragraph(
         "**--quick: indicative only.** A few seeds, starts and scans; the numbers below are "
@@ -582,17 +594,31 @@ Result<IntegrityBenchSummary> run_integrity_bench(const IntegrityBenchOptions& o
   ReportTable table{"integrity", kRowHeaders, {}};
   for (const Row& r : rows) table.rows.push_back(row_cells(r));
   report.table(table);
+  const std::string path_note =
+      options.random_paths
+          ? "the random path of its own run seed S, not the world's hand-drawn one "
+            "(`psoloc simulate --world NAME --lasers SENSOR --pcl NOISE --seed S --random-path S`, "
+            "core/sim/random_path.h: a start uniform in the free space, then straight legs and "
+            "turns on the spot, about the hand path's length, 0.3 m from every wall"
+          : "the world's whole hand-drawn path (`psoloc simulate --world NAME --lasers SENSOR "
+            "--pcl NOISE --seed S`";
+  const std::string unique_note =
+      options.random_paths
+          ? " The world's look-alikes are spelled for its hand path's start; on a random path "
+            "one that does not apply there is ruled out at once, and one that applies but is not "
+            "listed is missed, so this coverage is an upper estimate there; wrong verified poses "
+            "are judged against the truth and stay exact."
+          : "";
   report.paragraph(
-      "Simulation: " + std::to_string(seeds) +
-      " seeds per row; each run is the world's whole "
-      "path (`psoloc simulate --world NAME --lasers SENSOR --pcl NOISE --seed S`: the map is the "
-      "world, no corner perturbation, no odometry noise) through a fresh localizer with the "
-      "configuration `psoloc localize --preset " +
+      "Simulation: " + std::to_string(seeds) + " seeds per row; each run drives " + path_note +
+      ": the map is the world, no corner perturbation, no odometry noise) through a fresh "
+      "localizer with the configuration `psoloc localize --preset " +
       options.preset +
       "` uses (`default`: no flags; seeded per run). A verified pose is a "
       "LOCALIZED one; it is wrong beyond 15 cm or 15 deg. Coverage after the first unique "
       "observation counts the scans from the first scan after which no look-alike of the world "
-      "(core/sim/world.h) explains the scans; the symmetric rectangle has none.");
+      "(core/sim/world.h) explains the scans; the symmetric rectangle has none." +
+      unique_note);
   report.paragraph(
       "Real logs: " + std::to_string(starts) +
       " global starts per log, evenly spaced along the "

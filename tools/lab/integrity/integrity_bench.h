@@ -30,11 +30,12 @@ struct IntegrityBenchOptions {
   int seeds = 0;                    // per simulation row; 0 = 20 (quick: 2)
   std::vector<std::string> worlds;  // empty: every world
   bool simulation = true;           // run the worlds at all
-  bool real = true;                 // run the real logs (skipped with a note when absent)
-  std::vector<std::string> logs;    // empty: intel, aces and fr079
-  int real_starts = 0;              // per log; 0 = 20 (quick: 2)
-  size_t real_scans = 0;            // scans fed from each start; 0 = 150 (quick: 100: the
-                                    // default needs tens of scans to a fix on Intel)
+  bool random_paths = false;      // each run drives the random path of its seed, not the hand path
+  bool real = true;               // run the real logs (skipped with a note when absent)
+  std::vector<std::string> logs;  // empty: intel, aces and fr079
+  int real_starts = 0;            // per log; 0 = 20 (quick: 2)
+  size_t real_scans = 0;          // scans fed from each start; 0 = 150 (quick: 100: the
+                                  // default needs tens of scans to a fix on Intel)
   // Global-start windows (issue 10's targets): the raw log cut at evenly spaced
   // starts, window_scans scans each, the first start at scan 0 and the last ending
   // at the log's end.

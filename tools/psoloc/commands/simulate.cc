@@ -1,6 +1,7 @@
 // `psoloc simulate`: the paper's simulator (section 3.2) as a command. Drives the
 // robot along M1..M7 (or --poses) through the corner-perturbed bundled workspace,
-// or along the path of one of the worlds with repeated structure (--world), and
+// or along the path of one of the worlds with repeated structure (--world: its
+// hand-drawn path, or with --random-path SEED a random one through it), and
 // writes a CARMEN log (ODOM, ROBOTLASER1 per laser, TRUEPOS) and, on request, the
 // *unperturbed* map the localizer should get and the ground truth as TUM.
 
@@ -10,12 +11,14 @@
 #include <cstdio>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
 
 #include "core/eval/trajectory_eval.h"
 #include "core/io/carmen_writer.h"
 #include "core/io/wall_map_yaml.h"
+#include "core/sim/random_path.h"
 #include "core/sim/simulation.h"
 #include "core/sim/worlds/worlds.h"
 #include "tools/psoloc/commands/commands.h"
@@ -31,6 +34,7 @@ struct SimulateOptions {
   std::string map_out_path;
   std::string truth_out_path;
   std::string world;
+  std::optional<uint64_t> random_path;  // the seed of a random path through the world
   uint64_t seed = 1;
   double pcl_percent = 0.0;
   double pcc_percent = 0.0;
@@ -71,14 +75,17 @@ std::vector<Pose2> read_poses(const std::string& path) {
 }
 
 std::string describe(const SimulateOptions& o) {
-  char buffer[256];
-  std::snprintf(buffer, sizeof buffer,
-                "psoloc simulate%s%s --seed %llu --pcl %g --pcc %g --lasers %s --steps-between %d "
-                "--obstacle %s --obstacle-distance %g%s%s",
-                o.world.empty() ? "" : " --world ", o.world.c_str(),
-                static_cast<unsigned long long>(o.seed), o.pcl_percent, o.pcc_percent,
-                o.lasers.c_str(), o.steps_between, o.obstacle.c_str(), o.obstacle_distance_m,
-                o.odom_slip ? " --odom-slip" : "", o.odom_drift ? " --odom-drift" : "");
+  const std::string random_path =
+      o.random_path ? " --random-path " + std::to_string(*o.random_path) : "";
+  char buffer[512];
+  std::snprintf(
+      buffer, sizeof buffer,
+      "psoloc simulate%s%s%s --seed %llu --pcl %g --pcc %g --lasers %s --steps-between %d "
+      "--obstacle %s --obstacle-distance %g%s%s",
+      o.world.empty() ? "" : " --world ", o.world.c_str(), random_path.c_str(),
+      static_cast<unsigned long long>(o.seed), o.pcl_percent, o.pcc_percent, o.lasers.c_str(),
+      o.steps_between, o.obstacle.c_str(), o.obstacle_distance_m, o.odom_slip ? " --odom-slip" : "",
+      o.odom_drift ? " --odom-drift" : "");
   return buffer;
 }
 
@@ -104,9 +111,20 @@ void run_simulate(const SimulateOptions& options) {
   if (!options.world.empty()) {
     Result<World> world = world_by_name(options.world);
     if (!world.ok()) throw CommandError("--world: " + world.error());
+    if (options.random_path) {
+      Result<World> random = with_random_path(*world, *options.random_path);
+      if (!random.ok()) throw CommandError("--random-path: " + random.error());
+      world = std::move(random).value();
+    }
     config.workspace = world->map;
     config.path = world_path_steps(*world);
     where = "simulated in world " + world->name + ": " + world->summary;
+    if (options.random_path) {
+      where += "; random path " + std::to_string(*options.random_path) + " (" +
+               std::to_string(world->waypoints.size()) + " waypoints, " +
+               std::to_string(path_length_m(world->waypoints)) +
+               " m; the look-alikes are the hand path's)";
+    }
     const std::optional<size_t> unique = first_unique_step(*world, config.layout);
     // The path's own scans; --steps-between adds scans between them.
     const size_t scan = unique ? *unique * static_cast<size_t>(config.steps_between + 1) : 0;
@@ -159,6 +177,13 @@ void add_simulate_command(CLI::App& app) {
   CLI::Option* world = command->add_option(
       "--world", options->world,
       "Simulate this world with repeated structure and drive its path: " + names);
+  command
+      ->add_option("--random-path", options->random_path,
+                   "With --world: drive the random path of this seed through the world "
+                   "(straight legs, turns on the spot, about the hand path's length) instead of "
+                   "its hand-drawn path")
+      ->check(whole_number_of<uint64_t>())
+      ->needs(world);
   command->add_option("--map-out", options->map_out_path,
                       "Write the unperturbed wall map (YAML) here: the bundled room or the world");
   command->add_option("--truth-out", options->truth_out_path,
