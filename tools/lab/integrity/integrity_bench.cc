@@ -599,7 +599,8 @@ Result<IntegrityBenchSummary> run_integrity_bench(const IntegrityBenchOptions& o
           ? "the random path of its own run seed S, not the world's hand-drawn one "
             "(`psoloc simulate --world NAME --lasers SENSOR --pcl NOISE --seed S --random-path S`, "
             "core/sim/random_path.h: a start uniform in the free space, then straight legs and "
-            "turns on the spot, about the hand path's length, 0.3 m from every wall"
+            "turns on the spot, about the hand path's length, " +
+                fixed(kMinClearanceM, 1) + " m from every wall"
           : "the world's whole hand-drawn path (`psoloc simulate --world NAME --lasers SENSOR "
             "--pcl NOISE --seed S`";
   const std::string unique_note =
