@@ -1,4 +1,5 @@
-// `psoloc simulate --world`: the world's path, its map and the truth as TUM.
+// `psoloc simulate --world`: the world's path (or --random-path SEED), its map and the
+// truth as TUM.
 
 #include <gtest/gtest.h>
 #include <CLI/CLI.hpp>
@@ -12,6 +13,7 @@
 #include "core/eval/trajectory_eval.h"
 #include "core/io/carmen_log.h"
 #include "core/io/map_file.h"
+#include "core/sim/random_path.h"
 #include "core/sim/worlds/worlds.h"
 #include "tests/support/pose_matchers.h"
 #include "tools/psoloc/commands/commands.h"
@@ -65,6 +67,40 @@ TEST_F(SimulateCommand, WorldWritesItsPathMapAndTruth) {
   ASSERT_TRUE(map.ok()) << map.error();
   ASSERT_TRUE(std::holds_alternative<WallMap>(*map));
   EXPECT_EQ(std::get<WallMap>(*map).walls().size(), world.map.walls().size());
+}
+
+// --random-path SEED drives random_waypoints(world, SEED) through the world: the
+// log's truth is that path's steps, and the seed alone (not --seed) picks it.
+TEST_F(SimulateCommand, RandomPathDrivesTheSeedsPath) {
+  run_cli({"--world", "shelf_aisles", "--random-path", "42", "--seed", "3", "--out", path("a.log"),
+           "--truth-out", path("a.tum")});
+  run_cli(
+      {"--world", "shelf_aisles", "--random-path", "42", "--seed", "4", "--out", path("b.log")});
+  run_cli(
+      {"--world", "shelf_aisles", "--random-path", "43", "--seed", "3", "--out", path("c.log")});
+  const Result<World> world = with_random_path(shelf_aisles_world(), 42);
+  ASSERT_TRUE(world.ok()) << world.error();
+  const std::vector<Pose2> steps = world_path_steps(*world);
+  Result<CarmenLog> a = read_carmen_log(path("a.log"));
+  Result<CarmenLog> b = read_carmen_log(path("b.log"));
+  Result<CarmenLog> c = read_carmen_log(path("c.log"));
+  ASSERT_TRUE(a.ok() && b.ok() && c.ok());
+  ASSERT_EQ(a->scans.size(), steps.size());
+  ASSERT_EQ(b->scans.size(), steps.size());
+  for (size_t i = 0; i < steps.size(); ++i) {
+    EXPECT_THAT(a->scans[i].true_pose.value(), PoseNear(steps[i], 1e-6, 1e-6));
+    EXPECT_THAT(b->scans[i].true_pose.value(), PoseNear(steps[i], 1e-6, 1e-6));
+  }
+  EXPECT_GT((c->scans.front().true_pose->translation() - steps.front().translation()).norm(), 1e-3);
+  // The hand path is something else again.
+  EXPECT_GT(
+      (steps.front().translation() - shelf_aisles_world().waypoints.front().translation()).norm(),
+      1e-3);
+}
+
+TEST_F(SimulateCommand, RandomPathNeedsAWorld) {
+  EXPECT_THROW(run_cli({"--random-path", "1", "--out", path("x.log")}), CLI::RequiresError);
+  EXPECT_FALSE(std::filesystem::exists(path("x.log")));
 }
 
 TEST_F(SimulateCommand, UnknownWorldNamesTheKnownOnes) {
