@@ -117,6 +117,7 @@ psoloc_test_tier(integration
   tools/lab/link/test_link_proxy.cc           # sockets on loopback
   tools/lab/link/test_link_bench.cc           # a robot over the impaired link, 14 s
   tools/lab/real/test_real_bench.cc           # bench real --quick on the public logs
+  tools/lab/integrity/test_integrity_bench.cc # quick integrity benches on one world
 )
 psoloc_test_one_process(
   tools/lab/paper/test_bench_paper.cc         # 11 checks of one quick paper bench run
