@@ -132,6 +132,18 @@ std::string median_scans_to_fix(const std::vector<size_t>& values, size_t runs) 
          std::to_string(values.size()) + "/" + std::to_string(runs) + " fixed)";
 }
 
+// The command lines that repeat simulated run `spec` (the bench localizes the log
+// `psoloc simulate` writes, through its text, with the run's seed).
+std::string reproduce_command(const RunSpec& spec, const IntegrityBenchOptions& options) {
+  const std::string seed = std::to_string(spec.seed);
+  return "psoloc simulate --world " + spec.source + " --lasers " + spec.sensor + " --pcl " +
+         fixed(spec.noise_percent, 0) + " --seed " + seed +
+         (options.random_paths ? " --random-path " + seed : "") +
+         " --out run.log --map-out map.yaml && psoloc localize --map map.yaml --log run.log "
+         "--seed " +
+         seed + (options.preset == "default" ? "" : " --preset " + options.preset);
+}
+
 // One row of the table: several runs of one configuration.
 struct Row {
   std::string source;
@@ -687,6 +699,21 @@ Result<IntegrityBenchSummary> run_integrity_bench(const IntegrityBenchOptions& o
                       "LOCALIZED pose's; the status of every scan; the number of hypotheses and "
                       "the best one's share of the evidence)",
                   hypotheses_figure_svg(title, sim_out[i].scans));
+  }
+  ReportTable wrong_runs{
+      "integrity_wrong_runs",
+      {"world", "sensor", "range noise", "run seed", "wrong verified", "reproduce"},
+      {}};
+  for (size_t i = 0; i < specs.size(); ++i) {
+    if (sim_out[i].score.wrong == 0) continue;
+    wrong_runs.rows.push_back(
+        {specs[i].source, specs[i].sensor, "+-" + fixed(specs[i].noise_percent, 0) + " %",
+         std::to_string(specs[i].seed), std::to_string(sim_out[i].score.wrong),
+         "`" + reproduce_command(specs[i], options) + "`"});
+  }
+  if (!wrong_runs.rows.empty()) {
+    report.heading(2, "Simulated runs with a wrong verified pose");
+    report.table(wrong_runs);
   }
   report.heading(2, "Every run");
   report.table(runs_table);
