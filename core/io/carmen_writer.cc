@@ -137,6 +137,12 @@ Result<std::string> format_carmen_log(const CarmenLog& log, const CarmenWriteOpt
   return out;
 }
 
+Result<CarmenLog> carmen_round_trip(const CarmenLog& log) {
+  Result<std::string> text = format_carmen_log(log);
+  if (!text.ok()) return make_error(text.error());
+  return parse_carmen_log(*text, "formatted log");
+}
+
 Status write_carmen_log(const CarmenLog& log, const std::filesystem::path& path,
                         const CarmenWriteOptions& options) {
   Result<std::string> text = format_carmen_log(log, options);

@@ -30,6 +30,10 @@ struct CarmenWriteOptions {
 // represented, e.g. two lasers with kFlaser, or a non-finite pose.
 Result<std::string> format_carmen_log(const CarmenLog& log, const CarmenWriteOptions& options = {});
 
+// The log as read_carmen_log reads back the file write_carmen_log writes (the
+// precisions above): what `psoloc localize` gets from `psoloc simulate`.
+Result<CarmenLog> carmen_round_trip(const CarmenLog& log);
+
 // Writes format_carmen_log(log) to `path` (plain text; no compression).
 Status write_carmen_log(const CarmenLog& log, const std::filesystem::path& path,
                         const CarmenWriteOptions& options = {});

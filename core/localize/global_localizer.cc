@@ -679,8 +679,9 @@ void GlobalLocalizer::fuse_hypotheses(const ScanFitness* fitness, const Pose2& d
       next.emplace(h.id, old->second);  // carried to this scan already
       continue;
     }
-    const std::optional<PoseCovariance> measured =
-        fitness != nullptr && matched(h.id) ? scan_pose_covariance(*fitness, h.pose) : std::nullopt;
+    const std::optional<PoseCovariance> measured = fitness != nullptr && matched(h.id)
+                                                       ? match_pose_covariance(*fitness, h.pose)
+                                                       : std::nullopt;
     FusedTrack track;
     track.scan = scan_count_;
     if (old == fused_.end()) {
@@ -754,7 +755,7 @@ void GlobalLocalizer::count_pinned(const ScanFitness& fitness, const TrackedHypo
       const double sigma_rad = std::sqrt(std::max(0.0, c(2, 2)));
       return 3.0 * sigma_m <= global.separation_m && 3.0 * sigma_rad <= global.separation_rad;
     };
-    if (const std::optional<PoseCovariance> c = scan_pose_covariance(fitness, best->pose)) {
+    if (const std::optional<PoseCovariance> c = match_pose_covariance(fitness, best->pose)) {
       pinned = in_one_basin(*c);
     }
     const auto fused = fused_.find(best->id);

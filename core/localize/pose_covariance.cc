@@ -25,6 +25,18 @@ constexpr double kUnboundedVariance = 1e6;
 // (seen_information()).
 constexpr double kMinPointsPerDirection = 2.0;
 
+// How far checked_against_the_fitness() probes the scan's cost, in sigmas of the
+// Laplace covariance: far enough that the growth is above the cost's rounding,
+// within the residual scale for any direction more than four points see.
+constexpr double kProbeSigmas = 2.0;
+// A variance this large along an axis is the search space's prior, not the scan's:
+// (1 m)^2, more than any match's.
+constexpr double kUnseenVariance = 1.0;
+// A probe that moves no point farther than this measures the distance field's
+// bilinear interpolation (2 cm cells by default) and the search's precision, not
+// the scan: an axis that well seen is left to the approximation.
+constexpr double kMinProbeDisplacementM = 0.01;
+
 // The outer product n n^T of the nearest wall's normal at q: the Hessian of d^2 / 2
 // (exactly n n^T beside a straight wall, on either side of it), clamped to [0, I].
 Eigen::Matrix2d normal_outer_product(const NearestWallDistance& distance,
@@ -133,6 +145,61 @@ std::optional<PoseCovariance> scan_pose_covariance(const ScanFitness& fitness, c
           ? uniform_prior_variance(*fitness.space())
           : Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
   return covariance_from_information(seen_information(info.unit_information) / scale2, prior);
+}
+
+std::optional<PoseCovariance> match_pose_covariance(const ScanFitness& fitness, const Pose2& pose) {
+  const std::optional<PoseCovariance> laplace = scan_pose_covariance(fitness, pose);
+  if (!laplace) return std::nullopt;
+  const ScanInformation info =
+      scan_information(fitness.distance(), fitness.points(), pose, fitness.config().truncate_m);
+  const double max_variance = fitness.space() != nullptr
+                                  ? uniform_prior_variance(*fitness.space()).maxCoeff()
+                                  : kUnboundedVariance;
+  return checked_against_the_fitness(fitness, pose, *laplace, info.residual_scale_m, max_variance);
+}
+
+PoseCovariance checked_against_the_fitness(const ScanFitness& fitness, const Pose2& pose,
+                                           const PoseCovariance& laplace, double residual_scale_m,
+                                           double max_variance) {
+  // The Laplace covariance says how fast the summed distances grow around the
+  // minimum: by (a / 2) k^2 at k sigma along an axis of the covariance, a the residual
+  // scale (E|r + d| - E|r| = d^2 / (2 a) for residuals uniform in [-a, a]). Where the
+  // scan's own cost grows slower on either side, the scan cannot tell the pose from
+  // one k sigma away there: a direction only far walls see, with range noise far
+  // above the scan's median (office, 270 deg laser, +-5 %: a 1.4 cm sigma claimed
+  // where the cost was flat over 12 cm and the fix 15.4 cm off), or a pose short of
+  // the minimum. That axis gets the variance the cost's growth says, never less
+  // than the Laplace one.
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(laplace);
+  const double n = static_cast<double>(fitness.point_count());
+  const double at_pose = fitness.evaluate(pose);
+  if (!std::isfinite(at_pose) || !(n > 0.0)) return laplace;
+  const double predicted = 0.5 * residual_scale_m * kProbeSigmas * kProbeSigmas;
+  double farthest_m = 0.0;
+  for (const Eigen::Vector2f& p : fitness.points()) {
+    farthest_m = std::max(farthest_m, static_cast<double>(p.norm()));
+  }
+  Eigen::Vector3d variances = eigen.eigenvalues();
+  for (int k = 0; k < 3; ++k) {
+    const double variance = variances(k);
+    if (!(variance > 0.0) || variance >= kUnseenVariance) continue;  // unseen: the prior's
+    const Eigen::Vector3d step = kProbeSigmas * std::sqrt(variance) * eigen.eigenvectors().col(k);
+    if (step.head<2>().norm() + farthest_m * std::abs(step(2)) < kMinProbeDisplacementM) continue;
+    // The slower side: a match is a minimum of the cost, and the scan cannot tell
+    // it from any pose the cost barely grows to.
+    double grown = std::numeric_limits<double>::infinity();
+    for (const double sign : {1.0, -1.0}) {
+      const Pose2 probe(pose.x + sign * step(0), pose.y + sign * step(1),
+                        pose.theta + sign * step(2));
+      grown = std::min(grown, n * (fitness.evaluate(probe) - at_pose));
+    }
+    if (grown >= predicted) continue;
+    variances(k) = grown > 0.0 ? std::min(variance * predicted / grown, max_variance)
+                               : std::max(variance, max_variance);
+  }
+  const PoseCovariance c =
+      eigen.eigenvectors() * variances.asDiagonal() * eigen.eigenvectors().transpose();
+  return 0.5 * (c + c.transpose());
 }
 
 void attach_scan_covariance(const ScanFitness& fitness, LocalizationResult* result) {

@@ -12,7 +12,9 @@
 // density of the unsigned residuals at 0, estimated from the residuals at the
 // minimum themselves (the beam noise as this scan shows it; see scan_information).
 // Directions the scan cannot see (along a corridor) are bounded by the search space:
-// a uniform prior over it, so their variance is finite and honest.
+// a uniform prior over it, so their variance is finite and honest. A global search's
+// match is also checked against its cost (match_pose_covariance): an L1 cost can be
+// flat on one side of its minimum where the approximation says it is steep.
 //
 // MCL: the weighted spread of the particles. Dead reckoning: propagated through
 // each odometry step with the odometry noise model.
@@ -63,6 +65,17 @@ PoseCovariance covariance_from_information(const Eigen::Matrix3d& information,
 // none when fewer than three wall points count. `space` (may be null) bounds the
 // unseen directions.
 std::optional<PoseCovariance> scan_pose_covariance(const ScanFitness& fitness, const Pose2& pose);
+
+// `laplace` (the Laplace covariance of a match at `pose`, residual scale a) with
+// each axis whose two sides the scan's cost grows slower on than the approximation
+// says (at two sigma) widened to what the growth shows, up to max_variance.
+PoseCovariance checked_against_the_fitness(const ScanFitness& fitness, const Pose2& pose,
+                                           const PoseCovariance& laplace, double residual_scale_m,
+                                           double max_variance);
+
+// scan_pose_covariance of a pose that is a minimum of `fitness` (a global search's
+// match), checked against the cost around it (checked_against_the_fitness).
+std::optional<PoseCovariance> match_pose_covariance(const ScanFitness& fitness, const Pose2& pose);
 
 // Fills result->covariance (when it has a pose) and every hypothesis' covariance
 // with scan_pose_covariance on `fitness`: the one way a scan matcher says how sure

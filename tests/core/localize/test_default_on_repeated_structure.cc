@@ -13,9 +13,11 @@
 #include "core/eval/localization_metrics.h"
 #include "core/geometry/angle.h"
 #include "core/io/carmen_log.h"
+#include "core/io/carmen_writer.h"
 #include "core/localize/localizer_config.h"
 #include "core/localize/make_localizer.h"
 #include "core/sim/lidar_layout.h"
+#include "core/sim/random_path.h"
 #include "core/sim/simulation.h"
 #include "core/sim/worlds/worlds.h"
 
@@ -39,8 +41,10 @@ struct WorldRun {
 // range noise (1 % of a metre is 1 cm), so the data hold no evidence between them.
 constexpr LookAlikeTolerance kIdenticalScans{0.001, 1};
 
+// through_text: the log as `psoloc localize` reads it from `psoloc simulate`'s file,
+// as the integrity bench runs it (its last digits differ from the log in memory).
 WorldRun run_world(const World& world, const std::string& sensor, double noise_percent,
-                   uint64_t seed) {
+                   uint64_t seed, bool through_text = false) {
   WorldRun out;
   const Result<LidarLayout> layout = lidar_layout_by_name(sensor);
   EXPECT_TRUE(layout.ok()) << layout.error();
@@ -60,7 +64,10 @@ WorldRun run_world(const World& world, const std::string& sensor, double noise_p
   EXPECT_TRUE(localizer.ok()) << localizer.error();
   if (!localizer.ok()) return out;
   const std::optional<size_t> unique_from = first_unique_step(world, *layout);
-  const CarmenLog& log = made->log;
+  const Result<CarmenLog> read = through_text ? carmen_round_trip(made->log) : made->log;
+  EXPECT_TRUE(read.ok()) << read.error();
+  if (!read.ok()) return out;
+  const CarmenLog& log = *read;
   const std::vector<Pose2> deltas = odometry_deltas(log);
   for (size_t i = 0; i < log.scans.size(); ++i) {
     const LocalizationResult r =
@@ -423,6 +430,23 @@ INSTANTIATE_TEST_SUITE_P(Worlds, DefaultOnRepeatedStructure,
                            return std::get<0>(param_info.param) + "_" +
                                   std::get<1>(param_info.param);
                          });
+
+// A random path through the office (psoloc-lab bench integrity --random-paths, run
+// seed 1000007): the 270 deg laser at +-5 % starts facing along the corridor, whose
+// position along it only the far west wall and a few edges show. The scan's cost was
+// flat over 12 cm on one side of the match and steep on the other; the Laplace
+// covariance, from the near walls' small residuals, said 1.4 cm, and the fix was
+// 15.4 cm off. A match's covariance is now checked against its cost's growth.
+TEST(DefaultOnTheOffice, AMatchWhoseCostIsFlatOnOneSideDoesNotPinTheFix) {
+  const Result<World> office = world_by_name("office");
+  ASSERT_TRUE(office.ok()) << office.error();
+  const Result<World> world = with_random_path(*office, 1000007);
+  ASSERT_TRUE(world.ok()) << world.error();
+  const WorldRun run = run_world(*world, "single270", 5.0, 1000007, /*through_text=*/true);
+  EXPECT_EQ(run.wrong, 0) << run.wrong << " wrong of " << run.verified << " verified, first "
+                          << run.first_wrong;
+  EXPECT_GT(run.verified, 0);
+}
 
 }  // namespace
 }  // namespace psoloc

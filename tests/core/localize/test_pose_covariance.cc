@@ -207,6 +207,66 @@ TEST(PoseCovariance, EqThreeFitInABoxIsConsistent) {
   EXPECT_LT(mean_nees, 4.5);
 }
 
+TEST(PoseCovariance, AnAxisTheCostIsFlatAlongIsWidenedAndTheOthersKept) {
+  // A corridor seen only by its side walls, and a Laplace covariance that claims
+  // 1 cm along it: moving along the corridor costs nothing, so that axis gets the
+  // largest variance allowed; across it and in heading the cost grows faster than
+  // the claim needs, and those stay.
+  const BoxDistance corridor(40.0, 2.0);
+  const BoxSpace space(40.0, 2.0);
+  ScanFitness fitness(corridor, &space, FitnessConfig{});
+  fitness.set_points({{0.3F, 1.0F}, {-0.5F, 1.0F}, {1.2F, -1.0F}, {-1.4F, -1.0F}, {0.8F, 1.0F}});
+  const Pose2 match(20.0, 1.0, 0.0);
+  const PoseCovariance laplace = Eigen::Vector3d(1e-4, 1e-4, 1e-4).asDiagonal();
+  const double max_variance = 40.0 * 40.0 / 12.0;
+  const PoseCovariance checked =
+      checked_against_the_fitness(fitness, match, laplace, 0.01, max_variance);
+  EXPECT_NEAR(checked(0, 0), max_variance, 1e-9 * max_variance);
+  EXPECT_NEAR(checked(1, 1), 1e-4, 1e-12);
+  EXPECT_NEAR(checked(2, 2), 1e-4, 1e-12);
+}
+
+TEST(PoseCovariance, AMatchInABoxKeepsAConsistentCovariance) {
+  // The box of EqThreeFitInABoxIsConsistent: where the Laplace covariance is right,
+  // checking it against the cost must not make it inconsistent (mean NEES in the
+  // band), nor widen the matches much (the slower of two sides is below the
+  // approximation about half the time, by a little).
+  const BoxDistance box(4.0, 3.2);
+  const BoxSpace space(4.0, 3.2);
+  Rng rng(11);
+  RefinementConfig refinement;
+  refinement.iterations = 80;
+  refinement.initial_step_m = 0.02;
+  refinement.initial_step_rad = 0.02;
+  double nees_sum = 0.0;
+  double widening_sum = 0.0;
+  const int trials = 300;
+  for (int trial = 0; trial < trials; ++trial) {
+    const Pose2 truth(rng.uniform(1.0, 3.0), rng.uniform(0.8, 2.4), rng.uniform(-kPi, kPi));
+    ScanFitness fitness(box, &space, FitnessConfig{});
+    fitness.set_points(box_scan(box, truth, 90, 2.0, rng));
+    const Pose2 start(truth.x + rng.uniform(-0.03, 0.03), truth.y + rng.uniform(-0.03, 0.03),
+                      normalize_angle(truth.theta + rng.uniform(-0.03, 0.03)));
+    int64_t evaluations = 0;
+    const Hypothesis fit =
+        refine_pose(fitness, {start, fitness.evaluate(start)}, refinement, &evaluations);
+    const std::optional<PoseCovariance> laplace = scan_pose_covariance(fitness, fit.pose);
+    const std::optional<PoseCovariance> c = match_pose_covariance(fitness, fit.pose);
+    ASSERT_TRUE(c.has_value() && laplace.has_value());
+    widening_sum += std::sqrt(c->determinant() / laplace->determinant());
+    const Eigen::Vector3d e(fit.pose.x - truth.x, fit.pose.y - truth.y,
+                            angle_diff(fit.pose.theta, truth.theta));
+    nees_sum += e.dot(c->inverse() * e);
+  }
+  const double mean_nees = nees_sum / trials;
+  RecordProperty("mean_nees", std::to_string(mean_nees));
+  const double mean_widening = widening_sum / trials;
+  RecordProperty("mean_widening", std::to_string(mean_widening));
+  EXPECT_GT(mean_nees, 2.0);
+  EXPECT_LT(mean_nees, 4.5);
+  EXPECT_LT(mean_widening, 2.0);
+}
+
 TEST(PoseCovariance, WeightedSpreadOfSamplesWrapsTheHeading) {
   // Samples of a known Gaussian around a heading of pi: the differences wrap.
   Rng rng(3);

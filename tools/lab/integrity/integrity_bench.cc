@@ -74,13 +74,6 @@ LocalizerConfig preset_config(const std::string& preset, uint64_t seed) {
   return resolve_config(options);
 }
 
-// The log as `psoloc localize` reads it from the file `psoloc simulate` writes.
-Result<CarmenLog> log_through_text(const CarmenLog& log) {
-  Result<std::string> text = format_carmen_log(log);
-  if (!text.ok()) return make_error(text.error());
-  return parse_carmen_log(*text, "simulated log");
-}
-
 // Feeds scans [begin, end) of `log`; odometry_delta[i] moves scan i-1 to scan i.
 Result<RunOutcome> feed(const Map& map, const LocalizerConfig& config, const CarmenLog& log,
                         const std::vector<Pose2>& deltas, size_t begin, size_t end,
@@ -381,7 +374,7 @@ Result<IntegrityBenchSummary> run_integrity_bench(const IntegrityBenchOptions& o
       // The log `psoloc simulate` writes and `psoloc localize` reads: through its
       // text, so that a run of this bench is the same run from the command line.
       Result<CarmenLog> read =
-          made.ok() ? log_through_text(made->log) : Result<CarmenLog>(make_error(made.error()));
+          made.ok() ? carmen_round_trip(made->log) : Result<CarmenLog>(make_error(made.error()));
       if (!read.ok()) {
         sim_out[i].error = read.error();
         tick();
