@@ -175,7 +175,9 @@ TEST(PoseCovariance, EqThreeFitInABoxIsConsistent) {
   // The L1 fit of Eq. (3) on noisy scans of a box: over many scans the normalized
   // estimation error squared averages about 3 (three degrees of freedom) when the
   // covariance is right. Fails if the scale ignores the L1 fit (NEES ~ 9 for uniform
-  // noise with the least-squares sigma) or the Jacobian is wrong.
+  // noise with the least-squares sigma) or the Jacobian is wrong. Checking it against
+  // the cost (match_pose_covariance) must keep it consistent and widen it little: the
+  // slower of two sides is below the approximation about half the time, by a little.
   const BoxDistance box(4.0, 3.2);
   const BoxSpace space(4.0, 3.2);
   Rng rng(7);
@@ -184,6 +186,8 @@ TEST(PoseCovariance, EqThreeFitInABoxIsConsistent) {
   refinement.initial_step_m = 0.02;
   refinement.initial_step_rad = 0.02;
   double nees_sum = 0.0;
+  double checked_nees_sum = 0.0;
+  double widening_sum = 0.0;
   const int trials = 300;
   for (int trial = 0; trial < trials; ++trial) {
     const Pose2 truth(rng.uniform(1.0, 3.0), rng.uniform(0.8, 2.4), rng.uniform(-kPi, kPi));
@@ -196,15 +200,26 @@ TEST(PoseCovariance, EqThreeFitInABoxIsConsistent) {
     const Hypothesis fit =
         refine_pose(fitness, {start, fitness.evaluate(start)}, refinement, &evaluations);
     const std::optional<PoseCovariance> c = scan_pose_covariance(fitness, fit.pose);
-    ASSERT_TRUE(c.has_value());
+    const std::optional<PoseCovariance> checked = match_pose_covariance(fitness, fit.pose);
+    ASSERT_TRUE(c.has_value() && checked.has_value());
     const Eigen::Vector3d e(fit.pose.x - truth.x, fit.pose.y - truth.y,
                             angle_diff(fit.pose.theta, truth.theta));
     nees_sum += e.dot(c->inverse() * e);
+    checked_nees_sum += e.dot(checked->inverse() * e);
+    widening_sum += std::sqrt(checked->determinant() / c->determinant());
   }
   const double mean_nees = nees_sum / trials;
+  const double checked_nees = checked_nees_sum / trials;
+  const double mean_widening = widening_sum / trials;
   RecordProperty("mean_nees", std::to_string(mean_nees));
+  RecordProperty("checked_mean_nees", std::to_string(checked_nees));
+  RecordProperty("mean_widening", std::to_string(mean_widening));
   EXPECT_GT(mean_nees, 2.0);
   EXPECT_LT(mean_nees, 4.5);
+  EXPECT_GT(checked_nees, 2.0);
+  EXPECT_LT(checked_nees, 4.5);
+  EXPECT_GE(mean_widening, 1.0);
+  EXPECT_LT(mean_widening, 2.0);
 }
 
 TEST(PoseCovariance, AnAxisTheCostIsFlatAlongIsWidenedAndTheOthersKept) {
@@ -224,47 +239,6 @@ TEST(PoseCovariance, AnAxisTheCostIsFlatAlongIsWidenedAndTheOthersKept) {
   EXPECT_NEAR(checked(0, 0), max_variance, 1e-9 * max_variance);
   EXPECT_NEAR(checked(1, 1), 1e-4, 1e-12);
   EXPECT_NEAR(checked(2, 2), 1e-4, 1e-12);
-}
-
-TEST(PoseCovariance, AMatchInABoxKeepsAConsistentCovariance) {
-  // The box of EqThreeFitInABoxIsConsistent: where the Laplace covariance is right,
-  // checking it against the cost must not make it inconsistent (mean NEES in the
-  // band), nor widen the matches much (the slower of two sides is below the
-  // approximation about half the time, by a little).
-  const BoxDistance box(4.0, 3.2);
-  const BoxSpace space(4.0, 3.2);
-  Rng rng(11);
-  RefinementConfig refinement;
-  refinement.iterations = 80;
-  refinement.initial_step_m = 0.02;
-  refinement.initial_step_rad = 0.02;
-  double nees_sum = 0.0;
-  double widening_sum = 0.0;
-  const int trials = 300;
-  for (int trial = 0; trial < trials; ++trial) {
-    const Pose2 truth(rng.uniform(1.0, 3.0), rng.uniform(0.8, 2.4), rng.uniform(-kPi, kPi));
-    ScanFitness fitness(box, &space, FitnessConfig{});
-    fitness.set_points(box_scan(box, truth, 90, 2.0, rng));
-    const Pose2 start(truth.x + rng.uniform(-0.03, 0.03), truth.y + rng.uniform(-0.03, 0.03),
-                      normalize_angle(truth.theta + rng.uniform(-0.03, 0.03)));
-    int64_t evaluations = 0;
-    const Hypothesis fit =
-        refine_pose(fitness, {start, fitness.evaluate(start)}, refinement, &evaluations);
-    const std::optional<PoseCovariance> laplace = scan_pose_covariance(fitness, fit.pose);
-    const std::optional<PoseCovariance> c = match_pose_covariance(fitness, fit.pose);
-    ASSERT_TRUE(c.has_value() && laplace.has_value());
-    widening_sum += std::sqrt(c->determinant() / laplace->determinant());
-    const Eigen::Vector3d e(fit.pose.x - truth.x, fit.pose.y - truth.y,
-                            angle_diff(fit.pose.theta, truth.theta));
-    nees_sum += e.dot(c->inverse() * e);
-  }
-  const double mean_nees = nees_sum / trials;
-  RecordProperty("mean_nees", std::to_string(mean_nees));
-  const double mean_widening = widening_sum / trials;
-  RecordProperty("mean_widening", std::to_string(mean_widening));
-  EXPECT_GT(mean_nees, 2.0);
-  EXPECT_LT(mean_nees, 4.5);
-  EXPECT_LT(mean_widening, 2.0);
 }
 
 TEST(PoseCovariance, WeightedSpreadOfSamplesWrapsTheHeading) {
