@@ -4,12 +4,10 @@
 #include <cmath>
 #include <limits>
 
+#include "core/geometry/cross.h"
+
 namespace psoloc {
 namespace {
-
-double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  return a.x() * b.y() - a.y() * b.x();
-}
 
 // Ray/segment intersection parameter t (ray o + t d), or +inf. Parallel rays miss.
 double hit_segment(const Eigen::Vector2d& o, const Eigen::Vector2d& d, const Segment& s) {

@@ -8,6 +8,7 @@
 
 #include "core/common/random.h"
 #include "core/geometry/angle.h"
+#include "core/geometry/cross.h"
 #include "core/map/search_space.h"
 
 namespace psoloc {
@@ -23,10 +24,6 @@ constexpr int kReachBisections = 40;
 // Legs keep this much more than the clearance, so that the rounding of the scan
 // poses interpolated along them never brings one under it.
 constexpr double kClearanceMarginM = 1e-3;
-
-double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  return a.x() * b.y() - a.y() * b.x();
-}
 
 // True when segment pq and s cross or touch (collinear ones count as crossing:
 // conservative, and a random heading is never exactly collinear).
