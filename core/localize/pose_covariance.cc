@@ -135,26 +135,38 @@ PoseCovariance covariance_from_information(const Eigen::Matrix3d& information,
   return 0.5 * (c + c.transpose());  // exactly symmetric, not only up to rounding
 }
 
-std::optional<PoseCovariance> scan_pose_covariance(const ScanFitness& fitness, const Pose2& pose) {
-  const ScanInformation info =
-      scan_information(fitness.distance(), fitness.points(), pose, fitness.config().truncate_m);
+namespace {
+
+// The search space's uniform prior (unbounded without one).
+Eigen::Vector3d prior_variance_of(const ScanFitness& fitness) {
+  return fitness.space() != nullptr
+             ? uniform_prior_variance(*fitness.space())
+             : Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+}
+
+// The Laplace covariance from a scan's information, or none when too few points count.
+std::optional<PoseCovariance> laplace_covariance(const ScanInformation& info,
+                                                 const Eigen::Vector3d& prior) {
   if (info.points < 3 || !(info.residual_scale_m > 0.0)) return std::nullopt;
   const double scale2 = info.residual_scale_m * info.residual_scale_m;
-  const Eigen::Vector3d prior =
-      fitness.space() != nullptr
-          ? uniform_prior_variance(*fitness.space())
-          : Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
   return covariance_from_information(seen_information(info.unit_information) / scale2, prior);
 }
 
+}  // namespace
+
+std::optional<PoseCovariance> scan_pose_covariance(const ScanFitness& fitness, const Pose2& pose) {
+  return laplace_covariance(
+      scan_information(fitness.distance(), fitness.points(), pose, fitness.config().truncate_m),
+      prior_variance_of(fitness));
+}
+
 std::optional<PoseCovariance> match_pose_covariance(const ScanFitness& fitness, const Pose2& pose) {
-  const std::optional<PoseCovariance> laplace = scan_pose_covariance(fitness, pose);
-  if (!laplace) return std::nullopt;
   const ScanInformation info =
       scan_information(fitness.distance(), fitness.points(), pose, fitness.config().truncate_m);
-  const double max_variance = fitness.space() != nullptr
-                                  ? uniform_prior_variance(*fitness.space()).maxCoeff()
-                                  : kUnboundedVariance;
+  const Eigen::Vector3d prior = prior_variance_of(fitness);
+  const std::optional<PoseCovariance> laplace = laplace_covariance(info, prior);
+  if (!laplace) return std::nullopt;
+  const double max_variance = fitness.space() != nullptr ? prior.maxCoeff() : kUnboundedVariance;
   return checked_against_the_fitness(fitness, pose, *laplace, info.residual_scale_m, max_variance);
 }
 
@@ -165,11 +177,11 @@ PoseCovariance checked_against_the_fitness(const ScanFitness& fitness, const Pos
   // minimum: by (a / 2) k^2 at k sigma along an axis of the covariance, a the residual
   // scale (E|r + d| - E|r| = d^2 / (2 a) for residuals uniform in [-a, a]). Where the
   // scan's own cost grows slower on either side, the scan cannot tell the pose from
-  // one k sigma away there: a direction only far walls see, with range noise far
-  // above the scan's median (office, 270 deg laser, +-5 %: a 1.4 cm sigma claimed
-  // where the cost was flat over 12 cm and the fix 15.4 cm off), or a pose short of
-  // the minimum. That axis gets the variance the cost's growth says, never less
-  // than the Laplace one.
+  // one k sigma away there: an L1 cost can be flat on one side of its minimum and
+  // steep on the other (office, 270 deg laser, +-5 %: the approximation, from the
+  // near walls' small residuals, claimed 1.4 cm where the cost was flat over 12 cm
+  // and the fix was 15.4 cm off), or the pose is short of the minimum. That axis gets the variance
+  // the cost's growth says, never less than the Laplace one.
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(laplace);
   const double n = static_cast<double>(fitness.point_count());
   const double at_pose = fitness.evaluate(pose);
