@@ -22,6 +22,15 @@
 namespace psoloc {
 namespace {
 
+// The ALM margins over `steps` odometry steps with no match between: each step may
+// add one step's margins (as slide_region() grows the region).
+AlmConfig margins_over(const AlmConfig& alm, int steps) {
+  AlmConfig margins = alm;
+  margins.max_translation_error_m *= steps;
+  margins.max_rotation_error_rad *= steps;
+  return margins;
+}
+
 LocalizerConfig tracker_config(const LocalizerConfig& config) {
   LocalizerConfig tracker = config;
   tracker.global.enabled = false;
@@ -324,10 +333,8 @@ double GlobalLocalizer::past_evidence(const Hypothesis& newcomer, const Pose2& d
     // match there was "inconsistent" with it, it was judged 17 cm off on all of
     // them and joined 10 nats behind its half-turn twin, which was fixed 18-20 m off
     // (door corridor, single 270 deg laser, +-5 %, run seeds 8000033 and 8000035).
-    AlmConfig margins = config_.alm;
-    margins.max_translation_error_m *= unmatched;
-    margins.max_rotation_error_rad *= unmatched;
-    const bool consistent = check_motion(refined.pose, anchor, to_anchor, margins).passed;
+    const bool consistent =
+        check_motion(refined.pose, anchor, to_anchor, margins_over(config_.alm, unmatched)).passed;
     const Hypothesis& h = consistent ? refined : at_prediction;
     if (consistent) {
       anchor = refined.pose;
@@ -571,10 +578,7 @@ void GlobalLocalizer::update_hypotheses(const ScanFitness& fitness, const Pose2&
     // over the steps since the scans last matched this place (below).
     const auto since = unmatched.find(t.id);
     const int steps = 1 + (since == unmatched.end() ? 0 : since->second);
-    AlmConfig margins = config_.alm;
-    margins.max_translation_error_m *= steps;
-    margins.max_rotation_error_rad *= steps;
-    if (check_motion(t.pose, h.pose, delta, margins).passed) return h;
+    if (check_motion(t.pose, h.pose, delta, margins_over(config_.alm, steps)).passed) return h;
     // A match that slid off the odometry is no measurement of this place: the check
     // compares two scans' matches, and one scan's noise minimum beyond the margin
     // (or two matches' errors adding up) says where that scan fits best, not that
