@@ -58,6 +58,24 @@ void ScanFitness::evaluate_swarm(const Eigen::Ref<const Eigen::Matrix3Xd>& poses
   }
 }
 
+std::vector<float> ScanFitness::residuals(const Pose2& pose) const {
+  const float cap = config_.truncate_m > 0.0 ? static_cast<float>(config_.truncate_m)
+                                             : std::numeric_limits<float>::infinity();
+  const float c = static_cast<float>(std::cos(pose.theta));
+  const float s = static_cast<float>(std::sin(pose.theta));
+  const float tx = static_cast<float>(pose.x);
+  const float ty = static_cast<float>(pose.y);
+  std::vector<Eigen::Vector2f> transformed(points_.size());
+  for (size_t i = 0; i < points_.size(); ++i) {
+    const Eigen::Vector2f& p = points_[i];
+    transformed[i] = {tx + c * p.x() - s * p.y(), ty + s * p.x() + c * p.y()};
+  }
+  std::vector<float> out(points_.size());
+  distance_.distances(transformed, out);
+  for (float& d : out) d = std::min(d, cap);
+  return out;
+}
+
 std::vector<Eigen::Vector2d> ScanFitness::world_points(const Pose2& pose) const {
   std::vector<Eigen::Vector2d> world;
   world.reserve(points_.size());

@@ -49,6 +49,10 @@ class ScanFitness {
   // The whole swarm in one call: poses is 3 x N (x, y, theta), out has N entries.
   void evaluate_swarm(const Eigen::Ref<const Eigen::Matrix3Xd>& poses, std::span<double> out) const;
 
+  // Each point's distance at one pose, truncated as Eq. (3) sums it, in the points'
+  // order: their mean is evaluate() inside the search space (to float precision).
+  std::vector<float> residuals(const Pose2& pose) const;
+
   // The points transformed by pose into the map frame (for rendering and tests).
   std::vector<Eigen::Vector2d> world_points(const Pose2& pose) const;
 

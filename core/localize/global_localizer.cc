@@ -81,7 +81,8 @@ GlobalLocalizer::GlobalLocalizer(std::shared_ptr<const PreparedMap> prepared,
       alm_tracker_(std::move(alm_tracker)),
       rng_(config_.seed),
       hypotheses_(config_.global),
-      novelty_(config_.global.novelty_cell_m, hypotheses_.history_scans()) {}
+      novelty_(config_.global.novelty_cell_m, hypotheses_.history_scans()),
+      every_beam_(*distance_, space_, config_.fitness) {}
 
 void GlobalLocalizer::reset() {
   rng_ = Rng(config_.seed);
@@ -132,6 +133,12 @@ void GlobalLocalizer::start_tracking(const Pose2& pose) {
   begin_watch(pose, 0.0);
 }
 
+HypothesisSet::Residuals GlobalLocalizer::residuals_except(uint64_t track_id) const {
+  return [this, track_id](const TrackedHypothesis& h) {
+    return h.id != 0 && h.id == track_id ? std::vector<float>() : every_beam_.residuals(h.pose);
+  };
+}
+
 void GlobalLocalizer::begin_watch(const Pose2& pose, double fitness_m) {
   hypotheses_.clear();
   fused_.clear();
@@ -162,6 +169,9 @@ LocalizationResult GlobalLocalizer::process(const Scan& scan, const Pose2& odome
   // Every scan moves the novelty's odometry frame, tracked or not.
   beams_ = select_beams(scan, config_.beams);
   std::vector<Eigen::Vector2f> points = select_wall_points(scan, config_.beams);
+  BeamSelection every_beam = config_.beams;
+  every_beam.max_beams_per_laser = 0;
+  every_beam_.set_points(select_wall_points(scan, every_beam));
   const double novelty = novelty_.observe(points, delta);
   LocalizationResult result;
   if (tracking_ && tracker_ == nullptr && pending_start_) {
@@ -386,15 +396,17 @@ void GlobalLocalizer::acquire(const Scan& scan, const Pose2& delta, double novel
       const GlobalSearchResult found = search(scan, fitness, global.seed_samples);
       result->evaluations += found.evaluations;
       hypotheses_.count_search();
-      hypotheses_.add(found.hypotheses, 0.0, [&](const Hypothesis& h) {
-        return past_evidence(h, delta, &result->evaluations);
-      });
+      hypotheses_.add(
+          found.hypotheses, 0.0,
+          [&](const Hypothesis& h) { return past_evidence(h, delta, &result->evaluations); },
+          residuals_except(track_id_));
       if (hint_) {
         const GlobalSearchResult hinted = search_hint(scan, fitness);
         result->evaluations += hinted.evaluations;
-        hypotheses_.add(hinted.hypotheses, 0.0, [&](const Hypothesis& h) {
-          return past_evidence(h, delta, &result->evaluations);
-        });
+        hypotheses_.add(
+            hinted.hypotheses, 0.0,
+            [&](const Hypothesis& h) { return past_evidence(h, delta, &result->evaluations); },
+            residuals_except(track_id_));
       }
       fuse_hypotheses(&fitness, delta, novelty);  // the newcomers start from this scan
       scans_since_search_ = 0;
@@ -476,7 +488,7 @@ void GlobalLocalizer::watch(const Scan& scan, const Pose2& delta, double novelty
       // track that had stopped following the robot (it moved 2.3 m near scan 1405,
       // the track 0.3 m) without a rival at the true place ever leading, and then
       // fixed a place 32 m away (33 wrong poses); without it, 0 (before_after.md).
-      hypotheses_.add(found.hypotheses, 0.0);
+      hypotheses_.add(found.hypotheses, 0.0, nullptr, residuals_except(track_id_));
       probation_scans_since_search_ = 0;
     }
   }
@@ -486,9 +498,10 @@ void GlobalLocalizer::watch(const Scan& scan, const Pose2& delta, double novelty
     hypotheses_.count_search();
     // A rival must out-fit a verified track: it joins drop_nats behind, so only a
     // place that explains this scan at least as well joins at all.
-    hypotheses_.add(found.hypotheses, global.drop_nats, [&](const Hypothesis& h) {
-      return past_evidence(h, delta, &result->evaluations);
-    });
+    hypotheses_.add(
+        found.hypotheses, global.drop_nats,
+        [&](const Hypothesis& h) { return past_evidence(h, delta, &result->evaluations); },
+        residuals_except(track_id_));
     scans_since_search_ = 0;
   }
   const TrackedHypothesis* dominant = hypotheses_.dominant();
@@ -594,7 +607,7 @@ void GlobalLocalizer::update_hypotheses(const ScanFitness& fitness, const Pose2&
     unmatched_[t.id] = steps;
     return at_prediction;
   };
-  hypotheses_.update(observe, novelty);
+  hypotheses_.update(observe, novelty, residuals_except(track_id));
 }
 
 const TrackedHypothesis* GlobalLocalizer::fix_candidate() const {

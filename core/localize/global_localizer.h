@@ -288,6 +288,14 @@ class GlobalLocalizer final : public Localizer {
   std::unordered_map<uint64_t, int> unmatched_;
   int64_t scan_count_ = 0;      // scans processed since reset()
   std::vector<BeamRay> beams_;  // the latest scan's, config.beams
+  // The latest scan's wall points from every beam (config.beams without its
+  // subsampling), on which the set compares places point by point
+  // (scan_evidence.h): a feature narrower than the subsample's beam step (a
+  // chamfer 9 m away: a few of 271 beams, at most one of 60) would be invisible.
+  ScanFitness every_beam_;
+  // What every_beam_ gives the set for a hypothesis: its residuals at its pose; none
+  // for the track (`track_id`: scored by the fit refined in its basin, not at its pose).
+  HypothesisSet::Residuals residuals_except(uint64_t track_id) const;
 };
 
 }  // namespace psoloc

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "core/localize/scan_evidence.h"
+
 namespace psoloc {
 namespace {
 
@@ -15,14 +17,13 @@ bool same_basin(const Pose2& a, const Pose2& b, const GlobalSearchConfig& config
 }  // namespace
 
 double HypothesisSet::scan_evidence(double fitness_m, double best_fitness_m) const {
-  // The floor adds to the residual scale instead of clipping it: clipped, every fit
-  // below the floor was equal, so with a good sensor (+-1 %: 0.5 cm fits) a feature
-  // a few beams see (a chamfered corridor end: +2 cm on one scan) was no evidence at
-  // all, while the same feature counted at +-5 % (door corridor: 0 of 254 scans
-  // verified at +-1 %, 41 at +-5 %).
-  const double floor = config_.evidence_floor_m;
-  return -config_.evidence_beams *
-         std::log((std::max(fitness_m, 0.0) + floor) / (std::max(best_fitness_m, 0.0) + floor));
+  return fit_evidence(config_, fitness_m, best_fitness_m);
+}
+
+double HypothesisSet::scan_evidence(const TrackedHypothesis& h,
+                                    const TrackedHypothesis& reference) const {
+  return psoloc::scan_evidence(config_, h.fitness_m, h.residuals, reference.fitness_m,
+                               reference.residuals);
 }
 
 double HypothesisSet::past_evidence(const std::vector<PastFit>& newest_first) const {
@@ -51,12 +52,19 @@ size_t HypothesisSet::history_scans() const {
 }
 
 double HypothesisSet::best_fitness() const {
-  double best = std::numeric_limits<double>::infinity();
-  for (const TrackedHypothesis& h : hypotheses_) best = std::min(best, h.fitness_m);
+  const TrackedHypothesis* best = best_fit();
+  return best != nullptr ? best->fitness_m : std::numeric_limits<double>::infinity();
+}
+
+const TrackedHypothesis* HypothesisSet::best_fit() const {
+  const TrackedHypothesis* best = nullptr;
+  for (const TrackedHypothesis& h : hypotheses_) {
+    if (best == nullptr || h.fitness_m < best->fitness_m) best = &h;
+  }
   return best;
 }
 
-void HypothesisSet::update(const Observer& observe, double novelty) {
+void HypothesisSet::update(const Observer& observe, double novelty, const Residuals& residuals) {
   novelty_ = std::clamp(novelty, 0.0, 1.0);
   std::vector<TrackedHypothesis> kept;
   kept.reserve(hypotheses_.size());
@@ -69,6 +77,7 @@ void HypothesisSet::update(const Observer& observe, double novelty) {
     }
     h.pose = seen->pose;
     h.fitness_m = seen->fitness;
+    h.residuals = residuals ? residuals(h) : std::vector<float>();
     ++h.age_scans;
     h.observations += novelty_;
     kept.push_back(h);
@@ -82,14 +91,16 @@ void HypothesisSet::update(const Observer& observe, double novelty) {
     for (TrackedHypothesis& h : kept) h.searches_survived = 0;
   }
   hypotheses_ = std::move(kept);
-  const double best = best_fitness();
-  const double cap = config_.dominance_nats / config_.evidence_min_scans;
+  if (hypotheses_.empty()) return;
+  const TrackedHypothesis best = *best_fit();
+  const double cap = config_.observation_cap_nats();
   const double keep = std::pow(1.0 - 1.0 / config_.evidence_window_scans, novelty_);
   for (TrackedHypothesis& h : hypotheses_) {
-    // Only the scans' part is forgotten; the handicap stays.
+    // Only the scans' part is forgotten; the handicap stays. Beam by beam a place
+    // may out-score the best fit on the points that tell them apart (r > 0).
     const double scans = h.evidence + h.handicap_nats;
-    h.evidence = keep * scans + novelty_ * std::max(scan_evidence(h.fitness_m, best), -cap) -
-                 h.handicap_nats;
+    const double r = std::clamp(scan_evidence(h, best), -cap, cap);
+    h.evidence = keep * scans + novelty_ * r - h.handicap_nats;
   }
   settle();
 }
@@ -99,7 +110,7 @@ void HypothesisSet::move(const Pose2& delta) {
 }
 
 std::vector<uint64_t> HypothesisSet::add(const std::vector<Hypothesis>& found, double handicap_nats,
-                                         const History& history) {
+                                         const History& history, const Residuals& residuals) {
   std::vector<Hypothesis> sorted;
   for (const Hypothesis& h : found) {
     if (std::isfinite(h.fitness)) sorted.push_back(h);
@@ -110,7 +121,14 @@ std::vector<uint64_t> HypothesisSet::add(const std::vector<Hypothesis>& found, d
   if (sorted.empty()) return joined;
   // Judged against the set's best fit on the same scan; an empty set against the
   // best newcomer.
-  const double reference = hypotheses_.empty() ? sorted.front().fitness : best_fitness();
+  TrackedHypothesis reference;
+  if (hypotheses_.empty()) {
+    reference.pose = sorted.front().pose;
+    reference.fitness_m = sorted.front().fitness;
+    if (residuals) reference.residuals = residuals(reference);
+  } else {
+    reference = *best_fit();
+  }
   for (const Hypothesis& h : sorted) {
     const bool known = std::any_of(
         hypotheses_.begin(), hypotheses_.end(),
@@ -119,9 +137,10 @@ std::vector<uint64_t> HypothesisSet::add(const std::vector<Hypothesis>& found, d
     TrackedHypothesis t;
     t.pose = h.pose;
     t.fitness_m = h.fitness;
+    if (residuals) t.residuals = residuals(t);
     t.handicap_nats = handicap_nats;
     t.observations = novelty_;
-    t.evidence = novelty_ * scan_evidence(h.fitness, reference) - handicap_nats;
+    t.evidence = novelty_ * scan_evidence(t, reference) - handicap_nats;
     if (t.evidence < -config_.drop_nats) continue;
     if (history) t.evidence += history(h);
     if (t.evidence < -config_.drop_nats) continue;

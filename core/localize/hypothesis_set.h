@@ -8,8 +8,10 @@
 //  - update(): every hypothesis is observed on the new scan (moved by the odometry,
 //    refined, ALM-checked by the caller); those that fail are gone. Evidence, with
 //    w the scan's novelty (observation_novelty.h: the share of new information):
-//    E <- (1 - 1/window)^w * E + w * max(r, -cap) with r = -n * ln((f + floor) /
-//    (f_best + floor)) <= 0, then shifted so the best is at 0. Hypotheses that
+//    E <- (1 - 1/window)^w * E + w * clamp(r, -cap, cap) with r the scan's evidence
+//    against the best fit on it (scan_evidence.h: beam by beam where the residuals
+//    are known, else n * ln((f_best + floor) / (f + floor))), then shifted so the
+//    best is at 0. Hypotheses that
 //    converged into one basin merge (the better evidence stays), those behind by
 //    more than drop_nats are dropped. Best first.
 //  - add(): newcomers from a global search join, unless their basin is known, with
@@ -47,6 +49,9 @@ struct TrackedHypothesis {
   int searches_survived = 0;
   double observations = 0.0;  // independent observations since it joined: sum of novelty
   uint64_t id = 0;            // unique within the set's lifetime, to follow one hypothesis
+  // Each scan point's residual at `pose` on the latest scan (ScanFitness::residuals),
+  // for comparing places beam by beam (scan_evidence.h); empty when not given.
+  std::vector<float> residuals;
 };
 
 class HypothesisSet {
@@ -60,7 +65,11 @@ class HypothesisSet {
   // weighs the scan's evidence and its forgetting, and newcomers on this scan
   // (add()) join with it as their observations.
   using Observer = std::function<std::optional<Hypothesis>(const TrackedHypothesis&)>;
-  void update(const Observer& observe, double novelty = 1.0);
+  // `residuals`, when given, returns each scan point's residual at a hypothesis'
+  // pose on the latest scan (ScanFitness::residuals; empty: none known): the
+  // evidence then also compares places point by point (scan_evidence.h).
+  using Residuals = std::function<std::vector<float>(const TrackedHypothesis&)>;
+  void update(const Observer& observe, double novelty = 1.0, const Residuals& residuals = nullptr);
   // Moves every hypothesis by the odometry without a scan to check it against.
   void move(const Pose2& delta);
   // Newcomers found on the latest scan (fitness on that scan). Each joins with
@@ -69,7 +78,7 @@ class HypothesisSet {
   // `history`, when given, returns a newcomer's past_evidence() (<= 0).
   using History = std::function<double(const Hypothesis&)>;
   std::vector<uint64_t> add(const std::vector<Hypothesis>& found, double handicap_nats = 0.0,
-                            const History& history = nullptr);
+                            const History& history = nullptr, const Residuals& residuals = nullptr);
   // A global search ran: every hypothesis has survived one more.
   void count_search();
   void clear() {
@@ -88,8 +97,11 @@ class HypothesisSet {
   std::vector<PoseHypothesis> report() const;
 
   // The evidence one scan gives a fit f against the scan's best f_best (<= 0),
-  // before the per-scan cap.
+  // before the per-scan cap: the whole-scan statistic (scan_evidence.h).
   double scan_evidence(double fitness_m, double best_fitness_m) const;
+  // The evidence the latest scan gives `h` against `reference`, before the cap:
+  // beam by beam when both carry the scan's residuals (scan_evidence.h).
+  double scan_evidence(const TrackedHypothesis& h, const TrackedHypothesis& reference) const;
 
   // A newcomer's fit on one earlier scan, and the best fit the set had on it.
   struct PastFit {
@@ -108,7 +120,8 @@ class HypothesisSet {
 
  private:
   double best_fitness() const;
-  void settle();  // shift to best = 0, merge, drop, sort, cap the count
+  const TrackedHypothesis* best_fit() const;  // the lowest fitness on the latest scan
+  void settle();                              // shift to best = 0, merge, drop, sort, cap the count
 
   GlobalSearchConfig config_;
   std::vector<TrackedHypothesis> hypotheses_;

@@ -50,6 +50,20 @@ TEST_F(FitnessTest, TrueWallPointsScoreZeroAndRotationMatters) {
   EXPECT_GT(fitness.evaluate(Pose2(2.0, 1.6, 0.3)), 0.05);
 }
 
+TEST_F(FitnessTest, ResidualsAreEachPointsTruncatedDistanceAndAverageToTheFitness) {
+  FitnessConfig config;
+  config.truncate_m = 0.75;
+  ScanFitness fitness(*distance_, space_.get(), config);
+  fitness.set_points({{1.0f, 0.0f}, {0.0f, 0.5f}, {2.5f, 0.0f}});
+  const Pose2 pose(1.0, 1.0, 0.0);
+  const std::vector<float> residuals = fitness.residuals(pose);
+  ASSERT_EQ(residuals.size(), 3u);
+  EXPECT_NEAR(residuals[0], 0.75, 1e-6);  // 1 m to the wall, truncated
+  EXPECT_NEAR(residuals[1], 0.75, 1e-6);
+  EXPECT_NEAR(residuals[2], 0.5, 1e-6);
+  EXPECT_NEAR((residuals[0] + residuals[1] + residuals[2]) / 3.0, fitness.evaluate(pose), 1e-6);
+}
+
 TEST_F(FitnessTest, PosesOutsideTheBuildingArePenalized) {
   FitnessConfig config;
   config.outside_penalty_m = 1.0;

@@ -423,6 +423,40 @@ TEST(DefaultOnTheDoorCorridor, ATruePlaceWhoseMatchSlidOffTheOdometryStaysInTheS
   expect_true_place_kept("door_corridor", "single270", 5.0, 8000033);
 }
 
+TEST(DefaultOnTheDoorCorridor, TheChamferedEndTellsTheTruthFromItsHalfTurnTwin) {
+  // The single 270 deg laser at +-5 %: the end's chamfer is two of the search's
+  // 60 points. Averaged into the whole scan it gave the truth 0.2 nats a scan over
+  // its half-turn twin, the forgetting held the lead near 4.6 nats, and no run
+  // was fixed (bench, 20 of 20; here 0 of 3). As a wall one place sees and the
+  // other does not (scan_evidence.h) it is worth a whole residual; where the noise
+  // of the 8-10 m beams makes its points disagree it still counts for nothing, so
+  // not every run is fixed.
+  const Result<World> world = world_by_name("door_corridor");
+  ASSERT_TRUE(world.ok()) << world.error();
+  int fixed = 0;
+  for (uint64_t seed = 1; seed <= kSeeds; ++seed) {
+    const WorldRun run = run_world(*world, "single270", 5.0, seed);
+    EXPECT_EQ(run.wrong, 0) << "seed " << seed << ": first " << run.first_wrong;
+    fixed += run.first_fix.has_value() ? 1 : 0;
+  }
+  EXPECT_GE(fixed, kSeeds - 1) << fixed << " of " << kSeeds << " runs LOCALIZED";
+}
+
+TEST(DefaultOnTheDoorCorridor, AChamferNarrowerThanTheSearchsBeamStepCountsOnEveryBeam) {
+  // +-1 %: from 9-10 m the chamfer falls between the 60 points the search uses
+  // (4.5 deg apart) but not between the laser's 271 (1 deg). Compared on the 60
+  // the fix came 21 scans after the first unique observation (76.6 % of the scans
+  // after it verified, bench seed 1); on every beam, 5.
+  const Result<World> world = world_by_name("door_corridor");
+  ASSERT_TRUE(world.ok()) << world.error();
+  for (uint64_t seed = 1; seed <= kSeeds; ++seed) {
+    const WorldRun run = run_world(*world, "single270", 1.0, seed);
+    EXPECT_EQ(run.wrong, 0) << "seed " << seed << ": first " << run.first_wrong;
+    EXPECT_GE(run.verified_after_unique, 0.9 * run.after_unique)
+        << "seed " << seed << ": " << run.verified_after_unique << " of " << run.after_unique;
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Worlds, DefaultOnRepeatedStructure,
                          ::testing::Combine(::testing::ValuesIn(world_names()),
                                             ::testing::Values("pepper", "single270")),

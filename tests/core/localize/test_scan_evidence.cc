@@ -1,0 +1,100 @@
+#include "core/localize/scan_evidence.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numeric>
+#include <vector>
+
+namespace psoloc {
+namespace {
+
+double mean(const std::vector<float>& v) {  // the fit on these points
+  return std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
+}
+
+// Sixty points at 3 cm from a wall under both places, except `telling` of them,
+// 40 cm off under the place and 3 cm under the reference.
+struct Pair {
+  std::vector<float> place;
+  std::vector<float> reference;
+};
+Pair sixty_points(int telling) {
+  Pair p{std::vector<float>(60, 0.03f), std::vector<float>(60, 0.03f)};
+  for (int i = 0; i < telling; ++i) p.place[static_cast<size_t>(i)] = 0.4f;
+  return p;
+}
+
+double evidence(const GlobalSearchConfig& c, const Pair& p) {
+  return scan_evidence(c, mean(p.place), p.place, mean(p.reference), p.reference);
+}
+
+TEST(ScanEvidence, AWallTwoPointsSeeIsWorthAWholeResidualNotItsShareOfTheScan) {
+  // The door corridor's chamfered end against its half-turn twin: two of sixty
+  // points. Averaged into the scan it moved the fit by 1.2 cm (0.9 nats); as one
+  // wall one place sees and the other does not, one whole residual more.
+  const GlobalSearchConfig c;
+  const Pair p = sixty_points(2);
+  const double whole = fit_evidence(c, mean(p.place), mean(p.reference));
+  const double share = c.evidence_beams * 2.0 / 60.0;
+  const double wall = std::log((0.4 + c.evidence_floor_m) / (0.03 + c.evidence_floor_m));
+  EXPECT_NEAR(evidence(c, p), whole - (1.0 - share) * wall, 1e-5);
+  EXPECT_LT(evidence(c, p), whole - 1.5);
+}
+
+TEST(ScanEvidence, PlacesMostPointsTellApartCompareByTheWholeScan) {
+  // 12 telling points are the scan's share of one residual already (5 of 60 x 12).
+  const GlobalSearchConfig c;
+  for (int telling : {12, 30, 60}) {
+    const Pair p = sixty_points(telling);
+    EXPECT_NEAR(evidence(c, p), fit_evidence(c, mean(p.place), mean(p.reference)), 1e-9)
+        << telling << " telling points";
+  }
+}
+
+TEST(ScanEvidence, OnePointAloneTellsNothingMore) {
+  // One point fits anything (a beam end at a door jamb): only its share counts.
+  const GlobalSearchConfig c;
+  const Pair p = sixty_points(1);
+  EXPECT_NEAR(evidence(c, p), fit_evidence(c, mean(p.place), mean(p.reference)), 1e-9);
+}
+
+TEST(ScanEvidence, TellingPointsThatDisagreeAreNoiseNotAWall) {
+  // Far beams at +-5 %: both places have walls near them, at different distances,
+  // and the noise puts some points nearer one place's, some nearer the other's.
+  const GlobalSearchConfig c;
+  Pair p = sixty_points(3);
+  p.reference[20] = 0.4f;  // one telling point favours the place
+  EXPECT_NEAR(evidence(c, p), fit_evidence(c, mean(p.place), mean(p.reference)), 1e-9);
+}
+
+TEST(ScanEvidence, DifferencesWithinTheFloorTellNothingMore) {
+  const GlobalSearchConfig c;
+  Pair p = sixty_points(0);
+  for (size_t i = 0; i < 10; ++i)
+    p.place[i] = 0.03f + 0.9f * static_cast<float>(c.evidence_floor_m);
+  EXPECT_NEAR(evidence(c, p), fit_evidence(c, mean(p.place), mean(p.reference)), 1e-9);
+}
+
+TEST(ScanEvidence, IsAntisymmetric) {
+  // What the scan says for one place it says against the other.
+  const GlobalSearchConfig c;
+  const Pair p = sixty_points(3);
+  const double forward = evidence(c, p);
+  const double back = scan_evidence(c, mean(p.reference), p.reference, mean(p.place), p.place);
+  EXPECT_LT(forward, 0.0);
+  EXPECT_NEAR(back, -forward, 1e-9);
+}
+
+TEST(ScanEvidence, WithoutMatchingResidualsItIsTheWholeScanStatistic) {
+  const GlobalSearchConfig c;
+  const Pair p = sixty_points(2);
+  const double whole = fit_evidence(c, mean(p.place), mean(p.reference));
+  // No residuals, different point counts.
+  EXPECT_DOUBLE_EQ(scan_evidence(c, mean(p.place), {}, mean(p.reference), {}), whole);
+  const std::vector<float> fewer(p.reference.begin(), p.reference.end() - 1);
+  EXPECT_DOUBLE_EQ(scan_evidence(c, mean(p.place), p.place, mean(p.reference), fewer), whole);
+}
+
+}  // namespace
+}  // namespace psoloc
