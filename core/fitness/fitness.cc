@@ -26,19 +26,22 @@ double ScanFitness::distance_sum(const Pose2& pose) const {
                                              : std::numeric_limits<float>::infinity();
   if (field_ != nullptr) return field_->transformed_sum(pose.x, pose.y, pose.theta, blocked_, cap);
   // Other modes: transform in float (the lookups are float), then one batch call.
+  point_distances(pose, distances_);
+  double sum = 0.0;
+  for (float d : distances_) sum += std::min(d, cap);
+  return sum;
+}
+
+void ScanFitness::point_distances(const Pose2& pose, std::span<float> out) const {
   const float c = static_cast<float>(std::cos(pose.theta));
   const float s = static_cast<float>(std::sin(pose.theta));
   const float tx = static_cast<float>(pose.x);
   const float ty = static_cast<float>(pose.y);
-  const size_t n = points_.size();
-  for (size_t i = 0; i < n; ++i) {
+  for (size_t i = 0; i < points_.size(); ++i) {
     const Eigen::Vector2f& p = points_[i];
     transformed_[i] = {tx + c * p.x() - s * p.y(), ty + s * p.x() + c * p.y()};
   }
-  distance_.distances(transformed_, distances_);
-  double sum = 0.0;
-  for (size_t i = 0; i < n; ++i) sum += std::min(distances_[i], cap);
-  return sum;
+  distance_.distances(transformed_, out);
 }
 
 double ScanFitness::evaluate(const Pose2& pose) const {
@@ -61,17 +64,8 @@ void ScanFitness::evaluate_swarm(const Eigen::Ref<const Eigen::Matrix3Xd>& poses
 std::vector<float> ScanFitness::residuals(const Pose2& pose) const {
   const float cap = config_.truncate_m > 0.0 ? static_cast<float>(config_.truncate_m)
                                              : std::numeric_limits<float>::infinity();
-  const float c = static_cast<float>(std::cos(pose.theta));
-  const float s = static_cast<float>(std::sin(pose.theta));
-  const float tx = static_cast<float>(pose.x);
-  const float ty = static_cast<float>(pose.y);
-  std::vector<Eigen::Vector2f> transformed(points_.size());
-  for (size_t i = 0; i < points_.size(); ++i) {
-    const Eigen::Vector2f& p = points_[i];
-    transformed[i] = {tx + c * p.x() - s * p.y(), ty + s * p.x() + c * p.y()};
-  }
   std::vector<float> out(points_.size());
-  distance_.distances(transformed, out);
+  point_distances(pose, out);
   for (float& d : out) d = std::min(d, cap);
   return out;
 }

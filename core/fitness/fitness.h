@@ -59,6 +59,9 @@ class ScanFitness {
  private:
   // Sum of (truncated) distances of the points under a pose; the hot loop.
   double distance_sum(const Pose2& pose) const;
+  // Each point's distance under a pose (not truncated), through the batch lookup;
+  // uses the transformed_ scratch.
+  void point_distances(const Pose2& pose, std::span<float> out) const;
 
   const NearestWallDistance& distance_;
   // The default mode takes the fused, vectorized path (DistanceField::transformed_sum).

@@ -27,7 +27,7 @@ double HypothesisSet::scan_evidence(const TrackedHypothesis& h,
 }
 
 double HypothesisSet::past_evidence(const std::vector<PastFit>& newest_first) const {
-  const double cap = config_.dominance_nats / config_.evidence_min_scans;
+  const double cap = config_.observation_cap_nats();
   const double keep = 1.0 - 1.0 / config_.evidence_window_scans;
   double weight = 1.0;
   double later_novelty = novelty_;  // the scan after the one weighed next
