@@ -25,6 +25,14 @@ constexpr double kUnboundedVariance = 1e6;
 // (seen_information()).
 constexpr double kMinPointsPerDirection = 2.0;
 
+// Tukey's line (fit_residual_scale()) needs its outer thirds this far apart in
+// depth to tell a slope from the scatter; else every point gets one scale.
+constexpr double kMinDepthRunM = 0.1;
+
+// Eigenvalues of U below this share of its largest are the unseen directions that
+// seen_projection() removed (zero up to rounding).
+constexpr double kPseudoInverseTolerance = 1e-9;
+
 // How far checked_against_the_fitness() probes the scan's cost, in sigmas of the
 // Laplace covariance: far enough that the growth is above the cost's rounding,
 // within the residual scale for any direction more than four points see.
@@ -57,9 +65,8 @@ Eigen::Matrix2d normal_outer_product(const NearestWallDistance& distance,
   return eigen.eigenvectors() * values.asDiagonal() * eigen.eigenvectors().transpose();
 }
 
-}  // namespace
-
-Eigen::Matrix3d seen_information(const Eigen::Matrix3d& unit_information) {
+// The projection onto the directions at least kMinPointsPerDirection points see.
+Eigen::Matrix3d seen_projection(const Eigen::Matrix3d& unit_information) {
   // Each point's n n^T has eigenvalues in [0, 1], so an eigenvalue of the position
   // block counts the points that see that direction. A direction one point sees is
   // fit exactly by the search whatever the truth: that point's small residual is
@@ -76,7 +83,32 @@ Eigen::Matrix3d seen_information(const Eigen::Matrix3d& unit_information) {
     u.head<2>() = position.eigenvectors().col(k);
     keep -= u * u.transpose();
   }
+  return keep;
+}
+
+}  // namespace
+
+Eigen::Matrix3d seen_information(const Eigen::Matrix3d& unit_information) {
+  const Eigen::Matrix3d keep = seen_projection(unit_information);
   return keep * unit_information * keep;
+}
+
+Eigen::Matrix3d seen_sandwich_information(const ScanInformation& info) {
+  // Eq. (3) weighs every point alike, so its fit's covariance is the M-estimator's
+  // sandwich C^-1 U C^-1 (U = sum J^T N J, the sign's variance per point; C = sum
+  // J^T N J / a_i, the expected cost's curvature), whose inverse is C U^+ C on
+  // the seen directions. With one scale for all points it is U / a^2.
+  const Eigen::Matrix3d keep = seen_projection(info.unit_information);
+  const Eigen::Matrix3d u = keep * info.unit_information * keep;
+  const Eigen::Matrix3d curvature = keep * info.curvature * keep;
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(0.5 * (u + u.transpose()));
+  const double largest = std::max(eigen.eigenvalues().maxCoeff(), 0.0);
+  const Eigen::Vector3d inverse = eigen.eigenvalues().unaryExpr(
+      [&](double value) { return value > kPseudoInverseTolerance * largest ? 1.0 / value : 0.0; });
+  const Eigen::Matrix3d u_plus =
+      eigen.eigenvectors() * inverse.asDiagonal() * eigen.eigenvectors().transpose();
+  const Eigen::Matrix3d information = curvature * u_plus * curvature;
+  return 0.5 * (information + information.transpose());
 }
 
 ScanInformation scan_information(const NearestWallDistance& distance,
@@ -85,8 +117,13 @@ ScanInformation scan_information(const NearestWallDistance& distance,
   ScanInformation out;
   const double c = std::cos(pose.theta);
   const double s = std::sin(pose.theta);
-  std::vector<double> residuals;
-  residuals.reserve(robot_points.size());
+  struct PointTerm {
+    Eigen::Matrix3d information;  // J^T N J
+    double residual_m = 0.0;      // |r|, the distance to the nearest wall
+    double depth_m = 0.0;         // |n . offset|: the wall's distance from the robot along n
+  };
+  std::vector<PointTerm> terms;
+  terms.reserve(robot_points.size());
   for (const Eigen::Vector2f& point : robot_points) {
     const Eigen::Vector2d p = point.cast<double>();
     const Eigen::Vector2d rotated(c * p.x() - s * p.y(), s * p.x() + c * p.y());
@@ -97,18 +134,67 @@ ScanInformation scan_information(const NearestWallDistance& distance,
     // d q / d (x, y, theta) = [I | (-rotated.y, rotated.x)].
     Eigen::Matrix<double, 2, 3> jacobian;
     jacobian << 1.0, 0.0, -rotated.y(), 0.0, 1.0, rotated.x();
-    out.unit_information += jacobian.transpose() * normal_outer_product(distance, q) * jacobian;
-    residuals.push_back(d);
+    const Eigen::Matrix2d normal = normal_outer_product(distance, q);
+    terms.push_back({jacobian.transpose() * normal * jacobian, d,
+                     std::sqrt(std::max(0.0, rotated.dot(normal * rotated)))});
+    out.unit_information += terms.back().information;
   }
-  out.points = static_cast<int>(residuals.size());
-  if (residuals.empty()) return out;
-  // Density of the unsigned residuals at 0 from the share below their median: half
-  // of them lie within the median m, so g(0) ~ 0.5 / m and 1 / g(0) = 2 m. For
-  // residuals uniform in [-a, a] (the paper's Eq. 5) this is a, the L1 fit's exact
-  // asymptotic scale; for Gaussian ones it is 1.16x the exact sqrt(pi / 2) sigma.
-  const auto middle = residuals.begin() + static_cast<std::ptrdiff_t>(residuals.size() / 2);
-  std::nth_element(residuals.begin(), middle, residuals.end());
-  out.residual_scale_m = 2.0 * *middle;
+  out.points = static_cast<int>(terms.size());
+  if (terms.empty()) return out;
+  std::vector<double> residuals(terms.size());
+  std::vector<double> depths(terms.size());
+  for (size_t i = 0; i < terms.size(); ++i) {
+    residuals[i] = terms[i].residual_m;
+    depths[i] = terms[i].depth_m;
+  }
+  const ResidualScale scale = fit_residual_scale(depths, residuals);
+  out.residual_scale_m = scale.at_robot_m;
+  out.residual_scale_per_m = scale.per_depth;
+  for (const PointTerm& t : terms) {
+    out.curvature += t.information / scale.at(t.depth_m);
+  }
+  return out;
+}
+
+ResidualScale fit_residual_scale(std::span<const double> depths_m,
+                                 std::span<const double> residuals_m) {
+  // Tukey's resistant line through (depth, |r|): the slope from the medians of the
+  // outer thirds by depth, the intercept the median of what the slope leaves. Each
+  // scale is 1 / g(0), g the density of the unsigned residuals at 0: half of them
+  // lie within the median m, so g(0) ~ 0.5 / m and 1 / g(0) = 2 m. For residuals
+  // uniform in [-a, a] (the paper's Eq. 5) this is a, the L1 fit's exact asymptotic
+  // scale; for Gaussian ones 1.16x the exact sqrt(pi / 2) sigma.
+  ResidualScale out;
+  const size_t n = std::min(depths_m.size(), residuals_m.size());
+  if (n == 0) return out;
+  auto median = [](std::vector<double> v) {
+    const auto middle = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
+    std::nth_element(v.begin(), middle, v.end());
+    return *middle;
+  };
+  std::vector<size_t> order(n);
+  for (size_t i = 0; i < n; ++i) order[i] = i;
+  std::sort(order.begin(), order.end(),
+            [&](size_t a, size_t b) { return depths_m[a] < depths_m[b]; });
+  const size_t third = n / 3;
+  double slope = 0.0;
+  if (third > 0) {
+    std::vector<double> near_depth, near_residual, far_depth, far_residual;
+    for (size_t k = 0; k < third; ++k) {
+      near_depth.push_back(depths_m[order[k]]);
+      near_residual.push_back(residuals_m[order[k]]);
+      far_depth.push_back(depths_m[order[n - 1 - k]]);
+      far_residual.push_back(residuals_m[order[n - 1 - k]]);
+    }
+    const double run = median(far_depth) - median(near_depth);
+    if (run > kMinDepthRunM) {
+      slope = std::max(0.0, (median(far_residual) - median(near_residual)) / run);
+    }
+  }
+  std::vector<double> left(n);
+  for (size_t i = 0; i < n; ++i) left[i] = residuals_m[i] - slope * depths_m[i];
+  out.at_robot_m = 2.0 * std::max(0.0, median(left));
+  out.per_depth = 2.0 * slope;
   return out;
 }
 
@@ -147,9 +233,8 @@ Eigen::Vector3d prior_variance_of(const ScanFitness& fitness) {
 // The Laplace covariance from a scan's information, or none when too few points count.
 std::optional<PoseCovariance> laplace_covariance(const ScanInformation& info,
                                                  const Eigen::Vector3d& prior) {
-  if (info.points < 3 || !(info.residual_scale_m > 0.0)) return std::nullopt;
-  const double scale2 = info.residual_scale_m * info.residual_scale_m;
-  return covariance_from_information(seen_information(info.unit_information) / scale2, prior);
+  if (info.points < 3) return std::nullopt;
+  return covariance_from_information(seen_sandwich_information(info), prior);
 }
 
 }  // namespace
@@ -167,15 +252,17 @@ std::optional<PoseCovariance> match_pose_covariance(const ScanFitness& fitness, 
   const std::optional<PoseCovariance> laplace = laplace_covariance(info, prior);
   if (!laplace) return std::nullopt;
   const double max_variance = fitness.space() != nullptr ? prior.maxCoeff() : kUnboundedVariance;
-  return checked_against_the_fitness(fitness, pose, *laplace, info.residual_scale_m, max_variance);
+  const Eigen::Matrix3d keep = seen_projection(info.unit_information);
+  return checked_against_the_fitness(fitness, pose, *laplace, keep * info.curvature * keep,
+                                     max_variance);
 }
 
 PoseCovariance checked_against_the_fitness(const ScanFitness& fitness, const Pose2& pose,
-                                           const PoseCovariance& laplace, double residual_scale_m,
-                                           double max_variance) {
-  // The Laplace covariance says how fast the summed distances grow around the
-  // minimum: by (a / 2) k^2 at k sigma along an axis of the covariance, a the residual
-  // scale (E|r + d| - E|r| = d^2 / (2 a) for residuals uniform in [-a, a]). Where the
+                                           const PoseCovariance& laplace,
+                                           const Eigen::Matrix3d& curvature, double max_variance) {
+  // The curvature says how fast the summed distances grow around the minimum: by
+  // s^T C s / 2 for a step s (E|r + d| - E|r| = d^2 / (2 a) for residuals uniform
+  // in [-a, a]; (a / 2) k^2 at k sigma along an axis when every point has scale a). Where the
   // scan's own cost grows slower on either side, the scan cannot tell the pose from
   // one k sigma away there: an L1 cost can be flat on one side of its minimum and
   // steep on the other (office, 270 deg laser, +-5 %: the approximation, from the
@@ -186,7 +273,6 @@ PoseCovariance checked_against_the_fitness(const ScanFitness& fitness, const Pos
   const double n = static_cast<double>(fitness.point_count());
   const double at_pose = fitness.evaluate(pose);
   if (!std::isfinite(at_pose) || !(n > 0.0)) return laplace;
-  const double predicted = 0.5 * residual_scale_m * kProbeSigmas * kProbeSigmas;
   double farthest_m = 0.0;
   for (const Eigen::Vector2f& p : fitness.points()) {
     farthest_m = std::max(farthest_m, static_cast<double>(p.norm()));
@@ -197,6 +283,7 @@ PoseCovariance checked_against_the_fitness(const ScanFitness& fitness, const Pos
     if (!(variance > 0.0) || variance >= kUnseenVariance) continue;  // unseen: the prior's
     const Eigen::Vector3d step = kProbeSigmas * std::sqrt(variance) * eigen.eigenvectors().col(k);
     if (step.head<2>().norm() + farthest_m * std::abs(step(2)) < kMinProbeDisplacementM) continue;
+    const double predicted = 0.5 * step.dot(curvature * step);
     // The slower side: a match is a minimum of the cost, and the scan cannot tell
     // it from any pose the cost barely grows to.
     double grown = std::numeric_limits<double>::infinity();
@@ -205,7 +292,7 @@ PoseCovariance checked_against_the_fitness(const ScanFitness& fitness, const Pos
                         pose.theta + sign * step(2));
       grown = std::min(grown, n * (fitness.evaluate(probe) - at_pose));
     }
-    if (grown >= predicted) continue;
+    if (!(predicted > 0.0) || grown >= predicted) continue;
     variances(k) = grown > 0.0 ? std::min(variance * predicted / grown, max_variance)
                                : std::max(variance, max_variance);
   }

@@ -7,10 +7,16 @@
 // at the minimum of Eq. (3). Each wall point i is a residual r_i = d(pose * p_i), the
 // distance to the nearest wall, whose Jacobian is n_i^T [I | dR/dtheta p_i] with n_i
 // the wall normal. Eq. (3) is a mean of |r_i| (an L1 fit, not least squares), so the
-// covariance is the M-estimator's: (1 / g(0)^2) (sum J_i^T J_i)^-1 over the directions
-// at least two points see (seen_information), where g is the
-// density of the unsigned residuals at 0, estimated from the residuals at the
-// minimum themselves (the beam noise as this scan shows it; see scan_information).
+// covariance is the M-estimator's sandwich C^-1 (sum J_i^T J_i) C^-1, C = sum J_i^T
+// J_i / a_i, over the directions at least two points see (seen_information), where
+// a_i = 1 / g_i(0), g_i the density of point i's unsigned residual at 0. The scales
+// come from the residuals at the minimum themselves (the beam noise as this scan
+// shows it), as a line in the point's depth (ResidualScale): a range error moves a
+// far wall's point more than a near one's. One scale for all points was the near
+// walls' and made sigma about 5x too small along a corridor, which only the far
+// walls see (office, single 270 deg laser, +-1 %, random path 0.3 m from a wall, run
+// seed 3000014: NEES 28 over 161 scan matches, 23 of it along the corridor; 3.6
+// with the depth's scales; all random paths at seed 3: mean NEES 4.7 -> 2.2).
 // Directions the scan cannot see (along a corridor) are bounded by the search space:
 // a uniform prior over it, so their variance is finite and honest. A global search's
 // match is also checked against its cost (match_pose_covariance): an L1 cost can be
@@ -20,6 +26,7 @@
 // each odometry step with the odometry noise model.
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <optional>
 #include <span>
 
@@ -31,17 +38,40 @@
 
 namespace psoloc {
 
-// The information (inverse covariance) a scan gives about the pose, in units of
-// the residual scale: sum J_i^T N_i J_i over the wall points that count (not
-// truncated away), and the residual scale itself.
+// How far a scan's residuals scatter, as a function of the wall point's depth: the
+// distance of its wall's line from the robot along the wall normal, |n . (q - t)|
+// (from the robot, not the laser: the mounts are centimetres off it). A beam's range error r * e
+// (Eq. 5: e in +-pcL) moves its end along the normal by r cos(incidence) e = depth * e, so the
+// scatter grows with depth, and a constant range noise (a real scanner, the map's own error) is the
+// part at depth 0.
+struct ResidualScale {
+  double at_robot_m = 0.0;  // 1 / g(0) of a wall through the robot, m
+  double per_depth = 0.0;   // growth of 1 / g(0) per metre of depth (m/m)
+  // Never below 1 mm: a residual is not resolved finer (the float ranges, the
+  // distance field's interpolation), and one point must not weigh without limit.
+  double at(double depth_m) const { return std::max(1e-3, at_robot_m + per_depth * depth_m); }
+};
+
+// Tukey's resistant line through the (depth, |residual|) pairs, as scales 1 / g(0):
+// robust to the outliers and to the points a fit pulled to zero. O(n log n).
+ResidualScale fit_residual_scale(std::span<const double> depths_m,
+                                 std::span<const double> residuals_m);
+
+// The information a scan gives about the pose: per point i (not truncated away)
+// J_i^T N_i J_i, summed plain (unit_information: an eigenvalue counts the points that
+// see that direction) and over the point's residual scale a_i (curvature, 1/m: the
+// Hessian of the summed expected |r_i|, n x Eq. 3, at the minimum).
 struct ScanInformation {
-  Eigen::Matrix3d unit_information = Eigen::Matrix3d::Zero();  // 1/m^2 per unit scale^2
-  double residual_scale_m = 0.0;  // 1 / g(0): the L1 fit's effective residual std, m
-  int points = 0;                 // wall points that contributed
+  Eigen::Matrix3d unit_information = Eigen::Matrix3d::Zero();  // dimensionless (1/m^2 per m^2)
+  Eigen::Matrix3d curvature = Eigen::Matrix3d::Zero();         // 1/m
+  double residual_scale_m = 0.0;      // ResidualScale::at_robot_m of this scan
+  double residual_scale_per_m = 0.0;  // ResidualScale::per_depth of this scan
+  int points = 0;                     // wall points that contributed
 };
 
 // O(points): nine distance lookups per point (the wall normal from the Hessian of
-// d^2 / 2, which is smooth across the wall where d itself has a kink).
+// d^2 / 2, which is smooth across the wall where d itself has a kink), and the
+// residual scale (fit_residual_scale) from the residuals at `pose` themselves.
 ScanInformation scan_information(const NearestWallDistance& distance,
                                  std::span<const Eigen::Vector2f> robot_points, const Pose2& pose,
                                  double truncate_m);
@@ -50,6 +80,11 @@ ScanInformation scan_information(const NearestWallDistance& distance,
 // see (their information dropped, the couplings with them too): what a search fits
 // exactly with one point is no evidence of where the robot is.
 Eigen::Matrix3d seen_information(const Eigen::Matrix3d& unit_information);
+
+// The information (inverse covariance) of the Eq. (3) fit on the directions
+// seen_information() keeps: the L1 M-estimator's sandwich, curvature U^+ curvature
+// (U the unit information); curvature = U / a when every point has scale a.
+Eigen::Matrix3d seen_sandwich_information(const ScanInformation& info);
 
 // The prior variance of a pose known only to lie in `space`: a uniform distribution
 // over its bounding box and over all headings (var = L^2 / 12, (2 pi)^2 / 12).
@@ -66,12 +101,13 @@ PoseCovariance covariance_from_information(const Eigen::Matrix3d& information,
 // unseen directions.
 std::optional<PoseCovariance> scan_pose_covariance(const ScanFitness& fitness, const Pose2& pose);
 
-// `laplace` (the Laplace covariance of a match at `pose`, residual scale a) with
-// each axis whose two sides the scan's cost grows slower on than the approximation
-// says (at two sigma) widened to what the growth shows, up to max_variance.
+// `laplace` (the Laplace covariance of a match at `pose`) with each axis whose two
+// sides the scan's cost grows slower on than `curvature` (ScanInformation, on the
+// seen directions) says, at two sigma, widened to what the growth shows, up to
+// max_variance.
 PoseCovariance checked_against_the_fitness(const ScanFitness& fitness, const Pose2& pose,
-                                           const PoseCovariance& laplace, double residual_scale_m,
-                                           double max_variance);
+                                           const PoseCovariance& laplace,
+                                           const Eigen::Matrix3d& curvature, double max_variance);
 
 // scan_pose_covariance of a pose that is a minimum of `fitness` (a global search's
 // match), checked against the cost around it (checked_against_the_fitness).

@@ -87,26 +87,64 @@ TEST(PoseCovariance, QuadraticBowlGivesTheInverseHessian) {
 
 TEST(PoseCovariance, ScanInformationIsTheBowlsHessianThroughThePointJacobians) {
   // The walls' d^2 / 2 is a known bowl (Hessian A, eigenvalues in [0, 1]); at the
-  // identity pose each point adds J^T A J, and the residual scale is 2 x the median d.
+  // identity pose each point adds J^T A J, over its residual scale in the curvature,
+  // and the scale is the line fit_residual_scale() draws through (depth, d).
   Eigen::Matrix2d a;
   a << 0.8, 0.1, 0.1, 0.3;
   const BowlDistance distance(a);
   const std::vector<Eigen::Vector2f> points = {
       {0.5F, 0.1F}, {-0.3F, 0.4F}, {0.2F, -0.6F}, {0.7F, 0.7F}, {-0.4F, -0.2F}};
   const ScanInformation info = scan_information(distance, points, Pose2(), 0.0);
-  Eigen::Matrix3d expected = Eigen::Matrix3d::Zero();
   std::vector<double> d;
+  std::vector<double> depth;
   for (const Eigen::Vector2f& p : points) {
     const Eigen::Vector2d q = p.cast<double>();
-    expected += point_jacobian(q).transpose() * a * point_jacobian(q);
     d.push_back(distance.distance(q));
+    depth.push_back(std::sqrt(q.dot(a * q)));  // |n . q| with n n^T = A
+  }
+  const ResidualScale scale = fit_residual_scale(depth, d);
+  Eigen::Matrix3d expected = Eigen::Matrix3d::Zero();
+  Eigen::Matrix3d expected_curvature = Eigen::Matrix3d::Zero();
+  for (size_t i = 0; i < points.size(); ++i) {
+    const Eigen::Vector2d q = points[i].cast<double>();
+    const Eigen::Matrix3d term = point_jacobian(q).transpose() * a * point_jacobian(q);
+    expected += term;
+    expected_curvature += term / scale.at(depth[i]);
   }
   EXPECT_EQ(info.points, 5);
   EXPECT_TRUE(info.unit_information.isApprox(expected, 1e-6)) << info.unit_information;
-  std::nth_element(d.begin(), d.begin() + 2, d.end());
-  EXPECT_NEAR(info.residual_scale_m, 2.0 * d[2], 1e-12);
+  EXPECT_TRUE(info.curvature.isApprox(expected_curvature, 1e-4)) << info.curvature;
+  EXPECT_NEAR(info.residual_scale_m, scale.at_robot_m, 1e-6);
+  EXPECT_NEAR(info.residual_scale_per_m, scale.per_depth, 1e-6);
   // Truncated points are outliers: they add nothing.
   EXPECT_LT(scan_information(distance, points, Pose2(), 0.4).points, 5);
+}
+
+TEST(PoseCovariance, ResidualScaleFollowsTheDepth) {
+  // Residuals uniform in +-(a0 + k depth): the line's scales are a0 and k (1 / g(0)
+  // of a uniform is its half-width), and one constant scale when the depth says
+  // nothing; a tenth of the points far off (clutter) does not move it much.
+  Rng rng(11);
+  std::vector<double> depth;
+  std::vector<double> residual;
+  for (int i = 0; i < 3000; ++i) {
+    const double z = rng.uniform(0.2, 6.0);
+    depth.push_back(z);
+    const double half_width = 0.004 + 0.01 * z;
+    residual.push_back(i % 10 == 0 ? rng.uniform(0.0, 0.5)
+                                   : std::abs(rng.uniform(-half_width, half_width)));
+  }
+  const ResidualScale proportional = fit_residual_scale(depth, residual);
+  EXPECT_NEAR(proportional.at_robot_m, 0.004, 0.003);
+  EXPECT_NEAR(proportional.per_depth, 0.01, 0.002);
+  std::vector<double> constant;
+  for (size_t i = 0; i < depth.size(); ++i) constant.push_back(std::abs(rng.uniform(-0.02, 0.02)));
+  const ResidualScale flat = fit_residual_scale(depth, constant);
+  EXPECT_NEAR(flat.at(0.5), 0.02, 0.003);
+  EXPECT_NEAR(flat.at(5.0), 0.02, 0.003);
+  EXPECT_GE(
+      fit_residual_scale(std::vector<double>{1.0, 1.0}, std::vector<double>{0.0, 0.0}).at(1.0),
+      1e-3);  // never below the floor
 }
 
 // The points of a 360 deg scan from `pose` in the box, ranges scaled by (1 + pct * u)
@@ -222,6 +260,49 @@ TEST(PoseCovariance, EqThreeFitInABoxIsConsistent) {
   EXPECT_LT(mean_widening, 2.0);
 }
 
+TEST(PoseCovariance, ACorridorSeenAlongByFarWallsIsConsistent) {
+  // A 12 x 2 m corridor, the robot 0.3 m from one side wall, ranges scaled by
+  // (1 + 1 % u) (Eq. 5): the near wall's points scatter by millimetres and are most
+  // of the scan, so one residual scale from all points is theirs; along the corridor
+  // only the end walls, 3-9 m off, see the pose, and scatter by centimetres. With
+  // that one scale the along-corridor sigma was 4-8x too small (office, single 270
+  // deg laser, +-1 %, random path: NEES 28 over 161 scans, 23 of it along the
+  // corridor); each point's scale from its depth makes the fit consistent.
+  const BoxDistance corridor(12.0, 2.0);
+  const BoxSpace space(12.0, 2.0);
+  Rng rng(5);
+  RefinementConfig refinement;
+  refinement.iterations = 80;
+  refinement.initial_step_m = 0.02;
+  refinement.initial_step_rad = 0.02;
+  double nees_sum = 0.0;
+  double along_sum = 0.0;
+  const int trials = 300;
+  for (int trial = 0; trial < trials; ++trial) {
+    const Pose2 truth(rng.uniform(3.0, 9.0), rng.uniform(0.3, 0.35), rng.uniform(-0.3, 0.3));
+    ScanFitness fitness(corridor, &space, FitnessConfig{});
+    fitness.set_points(box_scan(corridor, truth, 90, 1.0, rng));
+    const Pose2 start(truth.x + rng.uniform(-0.01, 0.01), truth.y + rng.uniform(-0.005, 0.005),
+                      normalize_angle(truth.theta + rng.uniform(-0.005, 0.005)));
+    int64_t evaluations = 0;
+    const Hypothesis fit =
+        refine_pose(fitness, {start, fitness.evaluate(start)}, refinement, &evaluations);
+    const std::optional<PoseCovariance> c = scan_pose_covariance(fitness, fit.pose);
+    ASSERT_TRUE(c.has_value());
+    const Eigen::Vector3d e(fit.pose.x - truth.x, fit.pose.y - truth.y,
+                            angle_diff(fit.pose.theta, truth.theta));
+    nees_sum += e.dot(c->inverse() * e);
+    along_sum += e.x() * e.x() / (*c)(0, 0);
+  }
+  const double mean_nees = nees_sum / trials;
+  const double mean_along = along_sum / trials;
+  RecordProperty("mean_nees", std::to_string(mean_nees));
+  RecordProperty("mean_along_corridor", std::to_string(mean_along));
+  EXPECT_GT(mean_nees, 2.0);
+  EXPECT_LT(mean_nees, 4.5);
+  EXPECT_LT(mean_along, 2.0);  // one degree of freedom: 1 is right
+}
+
 TEST(PoseCovariance, AnAxisTheCostIsFlatAlongIsWidenedAndTheOthersKept) {
   // A corridor seen only by its side walls, and a Laplace covariance that claims
   // 1 cm along it: moving along the corridor costs nothing, so that axis gets the
@@ -233,9 +314,11 @@ TEST(PoseCovariance, AnAxisTheCostIsFlatAlongIsWidenedAndTheOthersKept) {
   fitness.set_points({{0.3F, 1.0F}, {-0.5F, 1.0F}, {1.2F, -1.0F}, {-1.4F, -1.0F}, {0.8F, 1.0F}});
   const Pose2 match(20.0, 1.0, 0.0);
   const PoseCovariance laplace = Eigen::Vector3d(1e-4, 1e-4, 1e-4).asDiagonal();
+  // The curvature such a claim comes from with one residual scale of 1 cm: a C^-1.
+  const Eigen::Matrix3d curvature = 0.01 * laplace.inverse();
   const double max_variance = 40.0 * 40.0 / 12.0;
   const PoseCovariance checked =
-      checked_against_the_fitness(fitness, match, laplace, 0.01, max_variance);
+      checked_against_the_fitness(fitness, match, laplace, curvature, max_variance);
   EXPECT_NEAR(checked(0, 0), max_variance, 1e-9 * max_variance);
   EXPECT_NEAR(checked(1, 1), 1e-4, 1e-12);
   EXPECT_NEAR(checked(2, 2), 1e-4, 1e-12);
