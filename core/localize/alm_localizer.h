@@ -30,6 +30,7 @@
 #include "core/localize/alm_window.h"
 #include "core/localize/localizer.h"
 #include "core/localize/localizer_config.h"
+#include "core/localize/odometry_noise_scale.h"
 #include "core/localize/pose_search.h"
 #include "core/map/search_space.h"
 #include "core/optimize/optimizer.h"
@@ -44,8 +45,10 @@ class AlmLocalizer final : public Localizer {
   LocalizationResult process(const Scan& scan, const Pose2& odometry_delta) override;
   void reset() override;
   // Hook for GlobalLocalizer: track from a pose verified elsewhere (Algorithm 5
-  // from `pose`; the next scan's odometry delta moves on from it).
-  void start_tracking(const Pose2& pose);
+  // from `pose`; the next scan's odometry delta moves on from it), with its
+  // covariance when known (the motion prior's prediction starts from it).
+  void start_tracking(const Pose2& pose,
+                      const std::optional<PoseCovariance>& covariance = std::nullopt);
 
  private:
   struct Anchor {
@@ -59,6 +62,11 @@ class AlmLocalizer final : public Localizer {
   void process_tracking(const ScanFitness& fitness, LocalizationResult* result);
   void process_continuous(const ScanFitness& fitness, const Pose2& delta,
                           LocalizationResult* result);
+  // Continuous tracking: result->covariance (and track_covariance_) for the track's
+  // pose, moved on from `previous` by `delta`; `matched`: the pose is a scan match
+  // with the motion prior (else dead reckoning).
+  void track_covariance(const ScanFitness& fitness, const Pose2& previous, const Pose2& delta,
+                        bool matched, LocalizationResult* result);
   void accept_verified(const Hypothesis& h, const ScanFitness& fitness, LocalizationResult* result);
   void record(const PoseSearchResult& search, LocalizationResult* result) const;
   void count_unverified(LocalizationResult* result);
@@ -81,6 +89,12 @@ class AlmLocalizer final : public Localizer {
   // Continuous tracking: the last reported pose, and whether last_verified_ is a
   // re-anchored (unverified) pose that must be confirmed like an Algorithm 4 pair.
   Pose2 track_;
+  // The covariance of track_ (TrackedFit::pose_covariance), none when not known: the
+  // motion prior's prediction is track_ * odometry with this moved along.
+  std::optional<PoseCovariance> track_covariance_;
+  // How much of mcl.odometry_noise this track's corrections show (the prediction's
+  // noise in track_covariance_).
+  OdometryNoiseScale odometry_scale_;
   bool reanchored_ = false;
   int reanchors_ = 0;  // re-anchors since the last verified pose
   // The track's poses of the last alm.window_scans scans (ALM over a window).

@@ -433,7 +433,7 @@ void GlobalLocalizer::acquire(const Scan& scan, const Pose2& delta, double novel
     const std::optional<PoseCovariance> covariance =
         fused != nullptr ? std::optional<PoseCovariance>(fused->covariance) : std::nullopt;
     const double fit = fitness.evaluate(pose);
-    if (Status s = start_tracker(pose, scan); !s.ok()) {
+    if (Status s = start_tracker(pose, covariance, scan); !s.ok()) {
       result->status = LocalizationStatus::kUnverified;
       result->has_pose = true;
       result->pose = pose;
@@ -831,10 +831,12 @@ const TrackedHypothesis* GlobalLocalizer::hinted_fix_candidate(bool count_search
   return &best;
 }
 
-Status GlobalLocalizer::start_tracker(const Pose2& pose, const Scan& scan) {
+Status GlobalLocalizer::start_tracker(const Pose2& pose,
+                                      const std::optional<PoseCovariance>& covariance,
+                                      const Scan& scan) {
   if (config_.global.tracker == GlobalTracker::kAlm) {
     alm_tracker_->reset();
-    static_cast<AlmLocalizer*>(alm_tracker_.get())->start_tracking(pose);
+    static_cast<AlmLocalizer*>(alm_tracker_.get())->start_tracking(pose, covariance);
     tracker_ = alm_tracker_.get();
     tracking_ = true;
     return Status::Ok();

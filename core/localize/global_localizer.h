@@ -223,8 +223,9 @@ class GlobalLocalizer final : public Localizer {
   // LOCALIZED, starts the probation and holds the track's LOCALIZED back until it
   // meets the fix rule again.
   void judge_track(LocalizationResult* result);
-  // Hands a verified pose of `scan` to the tracker.
-  Status start_tracker(const Pose2& pose, const Scan& scan);
+  // Hands a verified pose of `scan` to the tracker, with its covariance when known.
+  Status start_tracker(const Pose2& pose, const std::optional<PoseCovariance>& covariance,
+                       const Scan& scan);
   // Builds the hybrid's MCL around `pose` and weighs `scan` with it.
   Status start_mcl(const Pose2& pose, const Scan& scan, LocalizationResult* result);
 

@@ -301,6 +301,38 @@ PoseCovariance checked_against_the_fitness(const ScanFitness& fitness, const Pos
   return 0.5 * (c + c.transpose());
 }
 
+std::optional<TrackedFit> tracked_fit(const ScanFitness& fitness, const Pose2& pose,
+                                      const MotionPrior& prior) {
+  if (prior.weight_m <= 0.0) return std::nullopt;
+  const ScanInformation info =
+      scan_information(fitness.distance(), fitness.points(), pose, fitness.config().truncate_m);
+  if (info.points < 3) return std::nullopt;
+  const Eigen::Matrix3d keep = seen_projection(info.unit_information);
+  TrackedFit fit;
+  fit.sign_variance = keep * info.unit_information * keep;
+  fit.curvature = keep * info.curvature * keep;
+  // The prior adds weight_m * (|dt|^2 / sigma_m^2 + dtheta^2 / sigma_rad^2) to the
+  // mean over the n points: n x its Hessian.
+  const double n = static_cast<double>(fitness.point_count());
+  const double position = 2.0 * n * prior.weight_m / (prior.sigma_m * prior.sigma_m);
+  const double heading = 2.0 * n * prior.weight_m / (prior.sigma_rad * prior.sigma_rad);
+  fit.prior = Eigen::Vector3d(position, position, heading).asDiagonal();
+  fit.inverse = (fit.curvature + fit.prior).ldlt().solve(Eigen::Matrix3d::Identity());
+  return fit;
+}
+
+PoseCovariance TrackedFit::pose_covariance(const PoseCovariance& prediction) const {
+  const PoseCovariance c =
+      inverse * (sign_variance + prior * prediction * prior) * inverse.transpose();
+  return 0.5 * (c + c.transpose());
+}
+
+PoseCovariance TrackedFit::correction_covariance(const PoseCovariance& prediction) const {
+  const PoseCovariance c =
+      inverse * (sign_variance + curvature * prediction * curvature) * inverse.transpose();
+  return 0.5 * (c + c.transpose());
+}
+
 void attach_scan_covariance(const ScanFitness& fitness, LocalizationResult* result) {
   if (result->has_pose) result->covariance = scan_pose_covariance(fitness, result->pose);
   for (PoseHypothesis& h : result->hypotheses) {

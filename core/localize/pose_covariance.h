@@ -16,11 +16,16 @@
 // walls' and made sigma about 5x too small along a corridor, which only the far
 // walls see (office, single 270 deg laser, +-1 %, random path 0.3 m from a wall, run
 // seed 3000014: NEES 28 over 161 scan matches, 23 of it along the corridor; 3.6
-// with the depth's scales; all random paths at seed 3: mean NEES 4.7 -> 2.2).
+// with the depth's scales; all random paths at seed 3: mean NEES 4.7 -> 2.1).
 // Directions the scan cannot see (along a corridor) are bounded by the search space:
 // a uniform prior over it, so their variance is finite and honest. A global search's
 // match is also checked against its cost (match_pose_covariance): an L1 cost can be
 // flat on one side of its minimum where the approximation says it is steep.
+//
+// Continuous tracking (Eq. 3 + a motion prior): the scan's information and the
+// prediction's covariance together (TrackedFit), the prediction moved on with the
+// share of the odometry noise model the track's corrections show
+// (odometry_noise_scale.h).
 //
 // MCL: the weighted spread of the particles. Dead reckoning: propagated through
 // each odometry step with the odometry noise model.
@@ -33,6 +38,7 @@
 #include "core/fitness/fitness.h"
 #include "core/geometry/pose2.h"
 #include "core/localize/localizer.h"
+#include "core/localize/motion_prior.h"
 #include "core/localize/odometry_motion_model.h"
 #include "core/map/search_space.h"
 
@@ -112,6 +118,29 @@ PoseCovariance checked_against_the_fitness(const ScanFitness& fitness, const Pos
 // scan_pose_covariance of a pose that is a minimum of `fitness` (a global search's
 // match), checked against the cost around it (checked_against_the_fitness).
 std::optional<PoseCovariance> match_pose_covariance(const ScanFitness& fitness, const Pose2& pose);
+
+// A tracked pose: the minimum of Eq. (3) + `prior` (motion_prior.h), the prior
+// around a prediction whose error has covariance S. Linearized at the minimum, n x
+// the objective's gradient is -s + (C + P) e - P e_pred, with s the scan's sign term
+// (variance U), C its curvature and P = n x the prior's Hessian, so the pose's error
+// is e = (C + P)^-1 (s + P e_pred) and its correction of the prediction e - e_pred =
+// (C + P)^-1 (s - C e_pred). A direction the scan does not see keeps the prediction's.
+struct TrackedFit {
+  Eigen::Matrix3d sign_variance;  // U, on the directions seen_information() keeps
+  Eigen::Matrix3d curvature;      // C, on the same
+  Eigen::Matrix3d prior;          // P
+  Eigen::Matrix3d inverse;        // (C + P)^-1
+
+  // (C + P)^-1 (U + P S P) (C + P)^-1.
+  PoseCovariance pose_covariance(const PoseCovariance& prediction) const;
+  // The covariance of pose - prediction: (C + P)^-1 (U + C S C) (C + P)^-1.
+  PoseCovariance correction_covariance(const PoseCovariance& prediction) const;
+};
+
+// The linearized fit of a tracked pose at `pose`; none with the prior off (the pose
+// is then a plain scan match: scan_pose_covariance) or fewer than three wall points.
+std::optional<TrackedFit> tracked_fit(const ScanFitness& fitness, const Pose2& pose,
+                                      const MotionPrior& prior);
 
 // Fills result->covariance (when it has a pose) and every hypothesis' covariance
 // with scan_pose_covariance on `fitness`: the one way a scan matcher says how sure

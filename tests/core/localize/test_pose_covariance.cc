@@ -11,6 +11,9 @@
 #include "core/common/random.h"
 #include "core/geometry/angle.h"
 #include "core/localize/local_refinement.h"
+#include "core/localize/localizer_config.h"
+#include "core/localize/motion_prior.h"
+#include "core/localize/odometry_noise_scale.h"
 
 namespace psoloc {
 namespace {
@@ -301,6 +304,118 @@ TEST(PoseCovariance, ACorridorSeenAlongByFarWallsIsConsistent) {
   EXPECT_GT(mean_nees, 2.0);
   EXPECT_LT(mean_nees, 4.5);
   EXPECT_LT(mean_along, 2.0);  // one degree of freedom: 1 is right
+}
+
+// A corridor tracker as AlmLocalizer's: Eq. (3) + a motion prior around the last
+// pose moved by odometry that has `odometry`'s error, the tracked covariance moved
+// on with the noise `model` scaled as OdometryNoiseScale measures. Mean NEES after
+// the first ten scans of each run, of the scan's own covariance and the tracked one.
+struct TrackedNees {
+  double scan = 0.0;
+  double tracked = 0.0;
+  double last_scale = 0.0;  // the scale of the last run's last scan
+};
+
+TrackedNees track_a_corridor(const OdometryNoise& odometry, const OdometryNoise& model,
+                             bool measure_scale) {
+  const BoxDistance corridor(12.0, 2.0);
+  const BoxSpace space(12.0, 2.0);
+  Rng rng(9);
+  RefinementConfig refinement;
+  refinement.iterations = 80;
+  refinement.initial_step_m = 0.02;
+  refinement.initial_step_rad = 0.02;
+  const Pose2 step(0.1, 0.0, 0.0);
+  TrackedNees out;
+  int count = 0;
+  for (int run = 0; run < 10; ++run) {
+    Pose2 truth(2.5, rng.uniform(0.3, 0.35), 0.0);
+    Pose2 estimate = truth;
+    std::optional<PoseCovariance> covariance;
+    OdometryNoiseScale scale;
+    for (int scan = 0; scan < 60; ++scan) {
+      const Pose2 previous = estimate;
+      truth = truth * step;
+      const Pose2 odometry_step = sample_odometry_motion(Pose2(), step, odometry, rng);
+      ScanFitness fitness(corridor, &space, FitnessConfig{});
+      fitness.set_points(box_scan(corridor, truth, 90, 1.0, rng));
+      const MotionPrior prior{previous * odometry_step, 0.003, 0.05, 0.05};
+      int64_t evaluations = 0;
+      const Pose2 start = prior.prediction;
+      estimate = refine_pose(fitness, {start, fitness.evaluate(start) + prior.penalty(start)},
+                             refinement, &evaluations, &prior)
+                     .pose;
+      const std::optional<PoseCovariance> scan_only = scan_pose_covariance(fitness, estimate);
+      const std::optional<TrackedFit> fit = tracked_fit(fitness, estimate, prior);
+      if (!scan_only || !fit) {
+        ADD_FAILURE() << "no covariance at run " << run << " scan " << scan;
+        return out;
+      }
+      if (covariance) {
+        const PoseCovariance moved = propagate_covariance(*covariance, previous, odometry_step,
+                                                          OdometryNoise{0.0, 0.0, 0.0, 0.0});
+        const PoseCovariance noise =
+            propagate_covariance(PoseCovariance::Zero(), previous, odometry_step, model);
+        const Eigen::Vector3d correction(estimate.x - prior.prediction.x,
+                                         estimate.y - prior.prediction.y,
+                                         angle_diff(estimate.theta, prior.prediction.theta));
+        const double without_noise = fit->correction_covariance(moved).trace();
+        scale.add(correction.squaredNorm(), without_noise,
+                  fit->correction_covariance(moved + noise).trace() - without_noise);
+        const double k = measure_scale ? scale.scale() : 1.0;
+        covariance = fit->pose_covariance(moved + k * noise);
+      } else {
+        covariance = scan_only;
+      }
+      out.last_scale = scale.scale();
+      if (scan < 10) continue;  // past the start, where the prior knew nothing yet
+      const Eigen::Vector3d e(estimate.x - truth.x, estimate.y - truth.y,
+                              angle_diff(estimate.theta, truth.theta));
+      out.scan += e.dot(scan_only->inverse() * e);
+      out.tracked += e.dot(covariance->inverse() * e);
+      ++count;
+    }
+  }
+  out.scan /= count;
+  out.tracked /= count;
+  return out;
+}
+
+TEST(PoseCovariance, ATrackedPoseCarriesItsMotionPriorWithTheOdometryNoiseItsCorrectionsShow) {
+  // Along the corridor the end walls see the pose poorly and the prior averages
+  // the scans, so the pose is better than its scan's covariance says (NEES below 2,
+  // as the default's tracked poses on the hand paths: 2.0). Carrying the prediction
+  // with the model's full noise (amcl's 0.2, ~20x this odometry's variance) is wider
+  // still; with the share of it the corrections show, the tracked covariance is
+  // consistent, for a slipping odometry and for an exact one.
+  const OdometryNoise model;  // mcl.alpha1-4's defaults
+  const OdometryNoise slipping{1.3e-3, 4e-4, 5e-4, 1e-4};
+  const TrackedNees full = track_a_corridor(slipping, model, false);
+  const TrackedNees measured = track_a_corridor(slipping, model, true);
+  const TrackedNees exact = track_a_corridor(OdometryNoise{0.0, 0.0, 0.0, 0.0}, model, true);
+  RecordProperty("scan_nees", std::to_string(measured.scan));
+  RecordProperty("full_model_nees", std::to_string(full.tracked));
+  RecordProperty("measured_nees", std::to_string(measured.tracked));
+  RecordProperty("measured_scale", std::to_string(measured.last_scale));
+  RecordProperty("exact_odometry_nees", std::to_string(exact.tracked));
+  EXPECT_LT(measured.scan, 2.0);
+  EXPECT_LT(full.tracked, 2.0);
+  EXPECT_LT(measured.last_scale, 0.1);
+  EXPECT_GT(measured.tracked, 2.0);
+  EXPECT_LT(measured.tracked, 4.5);
+  EXPECT_GT(exact.tracked, 2.0);
+  EXPECT_LT(exact.tracked, 4.5);
+}
+
+TEST(PoseCovariance, ATrackedFitWithoutAPriorIsNone) {
+  const BoxDistance corridor(12.0, 2.0);
+  const BoxSpace space(12.0, 2.0);
+  Rng rng(9);
+  const Pose2 pose(6.0, 0.3, 0.1);
+  ScanFitness fitness(corridor, &space, FitnessConfig{});
+  fitness.set_points(box_scan(corridor, pose, 90, 1.0, rng));
+  EXPECT_FALSE(tracked_fit(fitness, pose, MotionPrior{pose, 0.0, 0.05, 0.05}).has_value());
+  EXPECT_TRUE(tracked_fit(fitness, pose, MotionPrior{pose, 0.003, 0.05, 0.05}).has_value());
 }
 
 TEST(PoseCovariance, AnAxisTheCostIsFlatAlongIsWidenedAndTheOthersKept) {
