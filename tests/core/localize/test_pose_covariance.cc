@@ -72,6 +72,20 @@ class BoxSpace final : public SearchSpace {
   Eigen::Vector2d high_;
 };
 
+// The pattern search the NEES tests refine a match with, to the millimetre.
+RefinementConfig fine_refinement() {
+  RefinementConfig refinement;
+  refinement.iterations = 80;
+  refinement.initial_step_m = 0.02;
+  refinement.initial_step_rad = 0.02;
+  return refinement;
+}
+
+// (x, y, theta) of `estimate` - `truth`, the heading wrapped.
+Eigen::Vector3d error_vector(const Pose2& estimate, const Pose2& truth) {
+  return {estimate.x - truth.x, estimate.y - truth.y, angle_diff(estimate.theta, truth.theta)};
+}
+
 Eigen::Matrix<double, 2, 3> point_jacobian(const Eigen::Vector2d& p) {
   Eigen::Matrix<double, 2, 3> j;
   j << 1.0, 0.0, -p.y(), 0.0, 1.0, p.x();
@@ -222,10 +236,7 @@ TEST(PoseCovariance, EqThreeFitInABoxIsConsistent) {
   const BoxDistance box(4.0, 3.2);
   const BoxSpace space(4.0, 3.2);
   Rng rng(7);
-  RefinementConfig refinement;
-  refinement.iterations = 80;
-  refinement.initial_step_m = 0.02;
-  refinement.initial_step_rad = 0.02;
+  const RefinementConfig refinement = fine_refinement();
   double nees_sum = 0.0;
   double checked_nees_sum = 0.0;
   double widening_sum = 0.0;
@@ -243,8 +254,7 @@ TEST(PoseCovariance, EqThreeFitInABoxIsConsistent) {
     const std::optional<PoseCovariance> c = scan_pose_covariance(fitness, fit.pose);
     const std::optional<PoseCovariance> checked = match_pose_covariance(fitness, fit.pose);
     ASSERT_TRUE(c.has_value() && checked.has_value());
-    const Eigen::Vector3d e(fit.pose.x - truth.x, fit.pose.y - truth.y,
-                            angle_diff(fit.pose.theta, truth.theta));
+    const Eigen::Vector3d e = error_vector(fit.pose, truth);
     nees_sum += e.dot(c->inverse() * e);
     checked_nees_sum += e.dot(checked->inverse() * e);
     widening_sum += std::sqrt(checked->determinant() / c->determinant());
@@ -274,10 +284,7 @@ TEST(PoseCovariance, ACorridorSeenAlongByFarWallsIsConsistent) {
   const BoxDistance corridor(12.0, 2.0);
   const BoxSpace space(12.0, 2.0);
   Rng rng(5);
-  RefinementConfig refinement;
-  refinement.iterations = 80;
-  refinement.initial_step_m = 0.02;
-  refinement.initial_step_rad = 0.02;
+  const RefinementConfig refinement = fine_refinement();
   double nees_sum = 0.0;
   double along_sum = 0.0;
   const int trials = 300;
@@ -292,8 +299,7 @@ TEST(PoseCovariance, ACorridorSeenAlongByFarWallsIsConsistent) {
         refine_pose(fitness, {start, fitness.evaluate(start)}, refinement, &evaluations);
     const std::optional<PoseCovariance> c = scan_pose_covariance(fitness, fit.pose);
     ASSERT_TRUE(c.has_value());
-    const Eigen::Vector3d e(fit.pose.x - truth.x, fit.pose.y - truth.y,
-                            angle_diff(fit.pose.theta, truth.theta));
+    const Eigen::Vector3d e = error_vector(fit.pose, truth);
     nees_sum += e.dot(c->inverse() * e);
     along_sum += e.x() * e.x() / (*c)(0, 0);
   }
@@ -321,10 +327,7 @@ TrackedNees track_a_corridor(const OdometryNoise& odometry, const OdometryNoise&
   const BoxDistance corridor(12.0, 2.0);
   const BoxSpace space(12.0, 2.0);
   Rng rng(9);
-  RefinementConfig refinement;
-  refinement.iterations = 80;
-  refinement.initial_step_m = 0.02;
-  refinement.initial_step_rad = 0.02;
+  const RefinementConfig refinement = fine_refinement();
   const Pose2 step(0.1, 0.0, 0.0);
   TrackedNees out;
   int count = 0;
@@ -356,9 +359,7 @@ TrackedNees track_a_corridor(const OdometryNoise& odometry, const OdometryNoise&
                                                           OdometryNoise{0.0, 0.0, 0.0, 0.0});
         const PoseCovariance noise =
             propagate_covariance(PoseCovariance::Zero(), previous, odometry_step, model);
-        const Eigen::Vector3d correction(estimate.x - prior.prediction.x,
-                                         estimate.y - prior.prediction.y,
-                                         angle_diff(estimate.theta, prior.prediction.theta));
+        const Eigen::Vector3d correction = error_vector(estimate, prior.prediction);
         const double without_noise = fit->correction_covariance(moved).trace();
         scale.add(correction.squaredNorm(), without_noise,
                   fit->correction_covariance(moved + noise).trace() - without_noise);
@@ -369,8 +370,7 @@ TrackedNees track_a_corridor(const OdometryNoise& odometry, const OdometryNoise&
       }
       out.last_scale = scale.scale();
       if (scan < 10) continue;  // past the start, where the prior knew nothing yet
-      const Eigen::Vector3d e(estimate.x - truth.x, estimate.y - truth.y,
-                              angle_diff(estimate.theta, truth.theta));
+      const Eigen::Vector3d e = error_vector(estimate, truth);
       out.scan += e.dot(scan_only->inverse() * e);
       out.tracked += e.dot(covariance->inverse() * e);
       ++count;
