@@ -112,13 +112,13 @@ LocalizationResult AlmLocalizer::process(const Scan& scan, const Pose2& odometry
   } else {
     process_initial(fitness, scan.timestamp_s, &result);
   }
-  attach_scan_covariance(fitness, &result);
   if (localized_ && config_.tracking.continuous && result.has_pose) {
     track_covariance(fitness, previous_track, delta, tracked, &result);
   } else {
     track_covariance_.reset();
     odometry_scale_.reset();
   }
+  attach_scan_covariance(fitness, &result);
   result.compute_ms = elapsed_ms(start);
   return result;
 }
@@ -135,7 +135,7 @@ void AlmLocalizer::track_covariance(const ScanFitness& fitness, const Pose2& pre
   // full (amcl's 0.2) gave 1.0.
   if (!track_covariance_) {
     // No covariance to predict from: the scan's own, from which the next moves on.
-    track_covariance_ = result->covariance;
+    track_covariance_ = result->covariance = scan_pose_covariance(fitness, result->pose);
     return;
   }
   const PoseCovariance moved =
@@ -151,7 +151,7 @@ void AlmLocalizer::track_covariance(const ScanFitness& fitness, const Pose2& pre
               : std::nullopt;
   if (matched && !fit) {
     // No prior: the pose is the scan's match, and its covariance the scan's.
-    track_covariance_ = result->covariance;
+    track_covariance_ = result->covariance = scan_pose_covariance(fitness, result->pose);
     return;
   }
   if (fit) {

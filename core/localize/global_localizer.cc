@@ -207,11 +207,9 @@ LocalizationResult GlobalLocalizer::process(const Scan& scan, const Pose2& odome
     acquire(scan, delta, novelty, &result);
     // The trackers attach their own; acquisition's poses are scan matches, but a
     // fix's is fused over its scans (acquire() sets it) and stays.
-    const std::optional<PoseCovariance> fused = result.covariance;
     ScanFitness fitness(*distance_, space_, config_.fitness);
     fitness.set_points(select_wall_points(scan, config_.beams));
     attach_scan_covariance(fitness, &result);
-    if (fused) result.covariance = fused;
   }
   remember(std::move(points), delta, novelty);
   if (result.status == LocalizationStatus::kLocalized)

@@ -334,7 +334,9 @@ PoseCovariance TrackedFit::correction_covariance(const PoseCovariance& predictio
 }
 
 void attach_scan_covariance(const ScanFitness& fitness, LocalizationResult* result) {
-  if (result->has_pose) result->covariance = scan_pose_covariance(fitness, result->pose);
+  if (result->has_pose && !result->covariance) {
+    result->covariance = scan_pose_covariance(fitness, result->pose);
+  }
   for (PoseHypothesis& h : result->hypotheses) {
     h.covariance = scan_pose_covariance(fitness, h.pose).value_or(PoseCovariance::Zero());
   }

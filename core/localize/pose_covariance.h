@@ -142,9 +142,10 @@ struct TrackedFit {
 std::optional<TrackedFit> tracked_fit(const ScanFitness& fitness, const Pose2& pose,
                                       const MotionPrior& prior);
 
-// Fills result->covariance (when it has a pose) and every hypothesis' covariance
-// with scan_pose_covariance on `fitness`: the one way a scan matcher says how sure
-// each of its poses is.
+// Fills every hypothesis' covariance, and result->covariance when it has a pose
+// and none yet, with scan_pose_covariance on `fitness`: the one way a scan matcher
+// says how sure each of its poses is. A covariance already set (a fix's fused one, a
+// track's with its prediction) knows more than the scan and stays.
 void attach_scan_covariance(const ScanFitness& fitness, LocalizationResult* result);
 
 // The weighted covariance of poses around `mean` (theta differences wrapped). The
