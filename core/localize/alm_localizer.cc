@@ -143,12 +143,8 @@ void AlmLocalizer::track_covariance(const ScanFitness& fitness, const Pose2& pre
   const PoseCovariance model_noise =
       propagate_covariance(PoseCovariance::Zero(), previous, delta, config_.mcl.odometry_noise);
   const Pose2 prediction = previous * delta;
-  const TrackingConfig& tracking = config_.tracking;
   const std::optional<TrackedFit> fit =
-      matched ? tracked_fit(fitness, result->pose,
-                            MotionPrior{prediction, tracking.prior_weight_m, tracking.prior_sigma_m,
-                                        tracking.prior_sigma_rad})
-              : std::nullopt;
+      matched ? tracked_fit(fitness, result->pose, motion_prior(prediction)) : std::nullopt;
   if (matched && !fit) {
     // No prior: the pose is the scan's match, and its covariance the scan's.
     track_covariance_ = result->covariance = scan_pose_covariance(fitness, result->pose);
@@ -165,6 +161,11 @@ void AlmLocalizer::track_covariance(const ScanFitness& fitness, const Pose2& pre
   // Dead reckoning through a scan without wall points: the odometry's word only.
   track_covariance_ = fit ? fit->pose_covariance(predicted) : predicted;
   result->covariance = track_covariance_;
+}
+
+MotionPrior AlmLocalizer::motion_prior(const Pose2& prediction) const {
+  const TrackingConfig& tracking = config_.tracking;
+  return {prediction, tracking.prior_weight_m, tracking.prior_sigma_m, tracking.prior_sigma_rad};
 }
 
 void AlmLocalizer::process_plain(const ScanFitness& fitness, LocalizationResult* result) {
@@ -284,8 +285,7 @@ void AlmLocalizer::process_continuous(const ScanFitness& fitness, const Pose2& d
                                       LocalizationResult* result) {
   const TrackingConfig& tracking = config_.tracking;
   const Pose2 prediction = track_ * delta;
-  const MotionPrior prior{prediction, tracking.prior_weight_m, tracking.prior_sigma_m,
-                          tracking.prior_sigma_rad};
+  const MotionPrior prior = motion_prior(prediction);
   const MotionPrior* prior_ptr = tracking.prior_weight_m > 0.0 ? &prior : nullptr;
   // From a verified pose every scan is checked against the odometry accumulated
   // since it (Algorithm 5). From a re-anchored, unverified pose the check is an

@@ -30,6 +30,7 @@
 #include "core/localize/alm_window.h"
 #include "core/localize/localizer.h"
 #include "core/localize/localizer_config.h"
+#include "core/localize/motion_prior.h"
 #include "core/localize/odometry_noise_scale.h"
 #include "core/localize/pose_search.h"
 #include "core/map/search_space.h"
@@ -67,6 +68,8 @@ class AlmLocalizer final : public Localizer {
   // with the motion prior (else dead reckoning).
   void track_covariance(const ScanFitness& fitness, const Pose2& previous, const Pose2& delta,
                         bool matched, LocalizationResult* result);
+  // The tracking objective's motion prior around `prediction` (TrackingConfig).
+  MotionPrior motion_prior(const Pose2& prediction) const;
   void accept_verified(const Hypothesis& h, const ScanFitness& fitness, LocalizationResult* result);
   void record(const PoseSearchResult& search, LocalizationResult* result) const;
   void count_unverified(LocalizationResult* result);
