@@ -147,9 +147,8 @@ ScanInformation scan_information(const NearestWallDistance& distance,
     residuals[i] = terms[i].residual_m;
     depths[i] = terms[i].depth_m;
   }
-  const ResidualScale scale = fit_residual_scale(depths, residuals);
-  out.residual_scale_m = scale.at_robot_m;
-  out.residual_scale_per_m = scale.per_depth;
+  out.residual_scale = fit_residual_scale(depths, residuals);
+  const ResidualScale& scale = out.residual_scale;
   for (const PointTerm& t : terms) {
     out.curvature += t.information / scale.at(t.depth_m);
   }

@@ -70,9 +70,8 @@ ResidualScale fit_residual_scale(std::span<const double> depths_m,
 struct ScanInformation {
   Eigen::Matrix3d unit_information = Eigen::Matrix3d::Zero();  // dimensionless (1/m^2 per m^2)
   Eigen::Matrix3d curvature = Eigen::Matrix3d::Zero();         // 1/m
-  double residual_scale_m = 0.0;      // ResidualScale::at_robot_m of this scan
-  double residual_scale_per_m = 0.0;  // ResidualScale::per_depth of this scan
-  int points = 0;                     // wall points that contributed
+  ResidualScale residual_scale;  // this scan's, from its residuals at the pose
+  int points = 0;                // wall points that contributed
 };
 
 // O(points): nine distance lookups per point (the wall normal from the Hessian of

@@ -131,8 +131,8 @@ TEST(PoseCovariance, ScanInformationIsTheBowlsHessianThroughThePointJacobians) {
   EXPECT_EQ(info.points, 5);
   EXPECT_TRUE(info.unit_information.isApprox(expected, 1e-6)) << info.unit_information;
   EXPECT_TRUE(info.curvature.isApprox(expected_curvature, 1e-4)) << info.curvature;
-  EXPECT_NEAR(info.residual_scale_m, scale.at_robot_m, 1e-6);
-  EXPECT_NEAR(info.residual_scale_per_m, scale.per_depth, 1e-6);
+  EXPECT_NEAR(info.residual_scale.at_robot_m, scale.at_robot_m, 1e-6);
+  EXPECT_NEAR(info.residual_scale.per_depth, scale.per_depth, 1e-6);
   // Truncated points are outliers: they add nothing.
   EXPECT_LT(scan_information(distance, points, Pose2(), 0.4).points, 5);
 }
