@@ -166,6 +166,9 @@ std::vector<std::string> row_cells(const Row& r) {
           t.nees_count == 0 ? "n/a" : fixed(t.nees_sum / static_cast<double>(t.nees_count), 2),
           t.nees_count_all == 0 ? "n/a"
                                 : fixed(t.nees_sum_all / static_cast<double>(t.nees_count_all), 1),
+          t.unverified_nees_count == 0
+              ? "n/a"
+              : fixed(t.unverified_nees_sum / static_cast<double>(t.unverified_nees_count), 2),
           t.scans == 0 ? "n/a" : fixed(t.hypotheses_sum / static_cast<double>(t.scans), 2),
           t.scans == 0 ? "n/a" : fixed(r.cpu_ms / static_cast<double>(t.scans), 2)};
 }
@@ -183,6 +186,7 @@ const std::vector<std::string> kRowHeaders = {"world / log",
                                               "AMBIGUOUS [%]",
                                               "mean NEES (correct verified)",
                                               "mean NEES (all verified)",
+                                              "mean NEES (unverified, estimate at the truth)",
                                               "mean hypotheses",
                                               "CPU per scan [ms]"};
 
@@ -450,11 +454,13 @@ Result<IntegrityBenchSummary> run_integrity_bench(const IntegrityBenchOptions& o
   // Rows.
   IntegrityBenchSummary summary;
   std::vector<Row> rows;
-  ReportTable runs_table{"integrity_runs",
-                         {"world / log", "sensor", "range noise", "seed / start scan", "scans",
-                          "verified", "wrong verified", "AMBIGUOUS", "scans to first fix",
-                          "NEES sum (correct verified)", "NEES count", "first unique scan"},
-                         {}};
+  ReportTable runs_table{
+      "integrity_runs",
+      {"world / log", "sensor", "range noise", "seed / start scan", "scans", "verified",
+       "wrong verified", "AMBIGUOUS", "scans to first fix", "NEES sum (correct verified)",
+       "NEES count", "NEES sum (unverified, estimate at the truth)", "its count",
+       "first unique scan"},
+      {}};
   for (size_t gi = 0; gi < groups.size(); ++gi) {
     const SimGroup& g = groups[gi];
     Row row{g.world->name,       g.sensor, "+-" + fixed(g.noise, 0) + " %", 0, {}, {}, 0.0,
@@ -473,6 +479,7 @@ Result<IntegrityBenchSummary> run_integrity_bench(const IntegrityBenchOptions& o
            std::to_string(o.score.wrong), std::to_string(o.score.ambiguous),
            o.score.scans_to_fix ? std::to_string(*o.score.scans_to_fix) : "none",
            fixed(o.score.nees_sum, 3), std::to_string(o.score.nees_count),
+           fixed(o.score.unverified_nees_sum, 3), std::to_string(o.score.unverified_nees_count),
            o.unique_from ? std::to_string(*o.unique_from) : "never"});
     }
     summary.sim_verified += row.total.verified;
@@ -501,7 +508,9 @@ Result<IntegrityBenchSummary> run_integrity_bench(const IntegrityBenchOptions& o
            std::to_string(o.score.scans), std::to_string(o.score.verified),
            std::to_string(o.score.wrong), std::to_string(o.score.ambiguous),
            o.score.scans_to_fix ? std::to_string(*o.score.scans_to_fix) : "none",
-           fixed(o.score.nees_sum, 3), std::to_string(o.score.nees_count), "n/a"});
+           fixed(o.score.nees_sum, 3), std::to_string(o.score.nees_count),
+           fixed(o.score.unverified_nees_sum, 3), std::to_string(o.score.unverified_nees_count),
+           "n/a"});
     }
     summary.real_verified += row.total.verified;
     summary.real_wrong += row.total.wrong;
@@ -688,7 +697,10 @@ Result<IntegrityBenchSummary> run_integrity_bench(const IntegrityBenchOptions& o
       "NEES: e^T P^-1 e of each verified pose's covariance P against the truth (3 is right for "
       "x, y, theta; the issue's target is a mean in [2, 4.5]). The first NEES column averages "
       "the correct verified poses, the second every verified pose (a wrong one weighs its "
-      "metres in). On the real logs the reference's own error is in e. Scans to first fix: "
+      "metres in), the third the scans that are not verified: of their hypotheses (or their "
+      "pose when they list none) the one at the truth, within the tolerance a verified pose is "
+      "scored by, when there is one. On the real logs the reference's own error is in e. Scans "
+      "to first fix: "
       "scans fed up to and including the first LOCALIZED one, median over the runs that got "
       "one. CPU: the localizer's process() thread CPU time per scan.");
   for (size_t i = 0; i < specs.size(); ++i) {

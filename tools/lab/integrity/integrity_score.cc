@@ -18,6 +18,31 @@ double nees(const Pose2& estimate, const PoseCovariance& covariance, const Pose2
   return e.dot(ldlt.solve(e));
 }
 
+std::vector<PoseHypothesis> unverified_estimates(const LocalizationResult& result) {
+  if (!result.hypotheses.empty()) return result.hypotheses;
+  if (!result.has_pose || !result.covariance) return {};
+  return {PoseHypothesis{result.pose, *result.covariance, 0.0, 1.0}};
+}
+
+namespace {
+
+// unverified_estimates()' NEES of the one nearest the truth among those within the
+// tolerance; NaN when none is.
+double unverified_nees(const LocalizationResult& result, const Pose2& truth,
+                       const PoseTolerance& tolerance) {
+  double nearest_m = std::numeric_limits<double>::infinity();
+  double value = std::numeric_limits<double>::quiet_NaN();
+  for (const PoseHypothesis& h : unverified_estimates(result)) {
+    const PoseError error = pose_error(h.pose, truth);
+    if (!within_tolerance(error, tolerance) || !(error.translation_m() < nearest_m)) continue;
+    nearest_m = error.translation_m();
+    value = nees(h.pose, h.covariance, truth);
+  }
+  return value;
+}
+
+}  // namespace
+
 RunScore score_run(const std::vector<JudgedScan>& scans, std::optional<size_t> unique_from,
                    const PoseTolerance& tolerance) {
   RunScore score;
@@ -34,7 +59,14 @@ RunScore score_run(const std::vector<JudgedScan>& scans, std::optional<size_t> u
     if (score.scans_to_fix) ++score.after_fix;
     const bool after_unique = unique_from.has_value() && i >= *unique_from;
     if (after_unique) ++score.after_unique;
-    if (!verified) continue;
+    if (!verified) {
+      const double value = unverified_nees(r, s.truth, tolerance);
+      if (std::isfinite(value)) {
+        score.unverified_nees_sum += value;
+        ++score.unverified_nees_count;
+      }
+      continue;
+    }
     ++score.verified;
     ++score.verified_after_fix;
     if (after_unique) ++score.verified_after_unique;
@@ -70,6 +102,8 @@ void accumulate(RunScore& total, const RunScore& run) {
   total.nees_count += run.nees_count;
   total.nees_sum_all += run.nees_sum_all;
   total.nees_count_all += run.nees_count_all;
+  total.unverified_nees_sum += run.unverified_nees_sum;
+  total.unverified_nees_count += run.unverified_nees_count;
   total.hypotheses_sum += run.hypotheses_sum;
 }
 

@@ -2,7 +2,8 @@
 
 // Scoring one localization run for `psoloc-lab bench integrity` (issue 10): how many
 // verified (LOCALIZED) poses, how many of them wrong, coverage, scans to the first
-// fix, the AMBIGUOUS share, and the NEES of the verified poses' covariance. Rows of
+// fix, the AMBIGUOUS share, and the NEES of the verified poses' covariance and of
+// the unverified estimates' (the hypothesis at the truth). Rows of
 // the report sum these over seeds (or global starts).
 
 #include <cstddef>
@@ -38,6 +39,12 @@ struct RunScore {
   size_t nees_count = 0;
   double nees_sum_all = 0.0;  // over every verified pose with a covariance
   size_t nees_count_all = 0;
+  // Over judged scans with a pose that is not verified: the estimate that is at the
+  // truth (within the tolerance; the nearest), when there is one. A hypothesis the
+  // robot may still be at says how sure it is too; one at a twin is not wrong, only
+  // not the truth, so it is not scored.
+  double unverified_nees_sum = 0.0;
+  size_t unverified_nees_count = 0;
   double hypotheses_sum = 0.0;  // hypotheses reported, summed over scans
 };
 
@@ -45,6 +52,10 @@ struct RunScore {
 // e^T covariance^-1 e with e = (dx, dy, dtheta wrapped). 3 on average when the
 // covariance is right for three degrees of freedom. NaN for a singular covariance.
 double nees(const Pose2& estimate, const PoseCovariance& covariance, const Pose2& truth);
+
+// The estimates an unverified scan offers: its hypotheses, or its pose when it
+// lists none.
+std::vector<PoseHypothesis> unverified_estimates(const LocalizationResult& result);
 
 // Scores the scans in order; a verified pose outside `tolerance` is wrong
 // (kSimulationTolerance, kReferenceTolerance). unique_from: the index of the first scan after which

@@ -60,6 +60,26 @@ TEST(ScoreRun, CountsVerifiedWrongCoverageAndTheFirstFix) {
   EXPECT_EQ(total.scans, 12U);
 }
 
+TEST(ScoreRun, AnUnverifiedScanIsScoredByItsEstimateAtTheTruth) {
+  const Pose2 truth(1.0, 1.0, 0.0);
+  const PoseCovariance c = Eigen::Vector3d(0.01, 0.04, 0.0025).asDiagonal();
+  // AMBIGUOUS between the truth's place (0.1 m off in x: NEES 1) and a half-turn
+  // twin: the twin is not the truth, so only the first counts.
+  JudgedScan ambiguous = scan(LocalizationStatus::kAmbiguous, Pose2(4.0, 1.0, kPi), truth);
+  ambiguous.result.hypotheses = {{Pose2(4.0, 1.0, kPi), c, 0.0, 0.5},
+                                 {Pose2(1.1, 1.0, 0.0), c, 0.0, 0.5}};
+  // UNVERIFIED with no hypotheses listed: its pose, 0.2 m off in y (NEES 1).
+  JudgedScan unverified = scan(LocalizationStatus::kUnverified, Pose2(1.0, 1.2, 0.0), truth);
+  const RunScore wide = score_run({ambiguous, unverified}, std::nullopt, {0.25, 0.3});
+  EXPECT_EQ(wide.unverified_nees_count, 2U);
+  EXPECT_NEAR(wide.unverified_nees_sum, 2.0, 1e-9);
+  // At 15 cm the unverified pose is not at the truth: nothing to score on it.
+  const RunScore tight = score_run({ambiguous, unverified}, std::nullopt, kSimulationTolerance);
+  EXPECT_EQ(tight.unverified_nees_count, 1U);
+  EXPECT_NEAR(tight.unverified_nees_sum, 1.0, 1e-9);
+  EXPECT_EQ(tight.nees_count_all, 0U);  // nothing was verified
+}
+
 TEST(ScoreRun, NoFixAndNoUniqueObservation) {
   const std::vector<JudgedScan> scans = {scan(LocalizationStatus::kAmbiguous, Pose2(), Pose2()),
                                          scan(LocalizationStatus::kAmbiguous, Pose2(), Pose2())};
