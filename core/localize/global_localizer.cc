@@ -172,6 +172,10 @@ LocalizationResult GlobalLocalizer::process(const Scan& scan, const Pose2& odome
   BeamSelection every_beam = config_.beams;
   every_beam.max_beams_per_laser = 0;
   every_beam_.set_points(select_wall_points(scan, every_beam));
+  std::vector<float> point_ranges;
+  point_ranges.reserve(every_beam_.points().size());
+  for (const Eigen::Vector2f& p : every_beam_.points()) point_ranges.push_back(p.norm());
+  hypotheses_.set_point_ranges(std::move(point_ranges));
   const double novelty = novelty_.observe(points, delta);
   LocalizationResult result;
   if (tracking_ && tracker_ == nullptr && pending_start_) {

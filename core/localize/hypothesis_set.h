@@ -29,6 +29,7 @@
 #include <cstdint>
 #include <functional>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "core/geometry/pose2.h"
@@ -69,6 +70,9 @@ class HypothesisSet {
   // pose on the latest scan (ScanFitness::residuals; empty: none known): the
   // evidence then also compares places point by point (scan_evidence.h).
   using Residuals = std::function<std::vector<float>(const TrackedHypothesis&)>;
+  // Each of those points' distance from the robot on the latest scan (a far
+  // point's residual is noisier: scan_evidence.h); empty: none known.
+  void set_point_ranges(std::vector<float> ranges) { point_ranges_ = std::move(ranges); }
   void update(const Observer& observe, double novelty = 1.0, const Residuals& residuals = nullptr);
   // Moves every hypothesis by the odometry without a scan to check it against.
   void move(const Pose2& delta);
@@ -125,7 +129,8 @@ class HypothesisSet {
 
   GlobalSearchConfig config_;
   std::vector<TrackedHypothesis> hypotheses_;
-  double novelty_ = 1.0;  // the latest update()'s scan
+  double novelty_ = 1.0;             // the latest update()'s scan
+  std::vector<float> point_ranges_;  // set_point_ranges()
   uint64_t next_id_ = 1;
 };
 

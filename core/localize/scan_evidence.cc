@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
+
+#include "core/localize/pose_covariance.h"
 
 namespace psoloc {
 namespace {
@@ -10,6 +13,16 @@ namespace {
 // fits anything (pose_covariance.h: a direction fewer than two points see is
 // unseen).
 constexpr size_t kMinTellingPoints = 2;
+
+// The median (the mean of the middle two of an even count: antisymmetric, as the
+// evidence must be). Reorders `values`; not empty.
+double median_of(std::vector<double>& values) {
+  const auto middle = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
+  std::nth_element(values.begin(), middle, values.end());
+  if (values.size() % 2 == 1) return *middle;
+  return 0.5 * (*middle + *std::max_element(values.begin(), middle));
+}
+
 }  // namespace
 
 double fit_evidence(const GlobalSearchConfig& config, double fitness_m,
@@ -26,34 +39,48 @@ double fit_evidence(const GlobalSearchConfig& config, double fitness_m,
 
 double scan_evidence(const GlobalSearchConfig& config, double fitness_m,
                      std::span<const float> residuals, double reference_fitness_m,
-                     std::span<const float> reference_residuals) {
+                     std::span<const float> reference_residuals, std::span<const float> ranges) {
   double evidence = fit_evidence(config, fitness_m, reference_fitness_m);
   const size_t n = residuals.size();
   if (n == 0 || reference_residuals.size() != n) return evidence;
-  // The points that tell the two places apart: residuals more than the floor apart.
   const double floor = config.evidence_floor_m;
-  double telling_sum = 0.0, telling_reference_sum = 0.0;
-  size_t telling = 0, for_place = 0;
+  // Each point's residuals compared at its own noise scale: at 8 m and +-5 % a few
+  // centimetres are noise, and a far point 2 cm from one place's wall and 15 cm
+  // from the other's was worth 1.3 nats with the floor alone (a warehouse's
+  // half-turn twin led the truth by such points and was fixed 9.2 m off on a
+  // random path); 0.3 at a 35 cm scale.
+  // The scale is the sensor's as the better fit of the two shows it (the same
+  // whichever place is the reference), range standing in for depth (no wall
+  // normals here; at grazing incidence it overstates the scale).
+  const bool scaled = ranges.size() == n;
+  ResidualScale scale;
+  if (scaled) {
+    const std::span<const float> better =
+        fitness_m < reference_fitness_m ? residuals : reference_residuals;
+    scale = fit_residual_scale(std::vector<double>(ranges.begin(), ranges.end()),
+                               std::vector<double>(better.begin(), better.end()));
+  }
+  // The points that tell the two places apart: residuals more than the floor apart.
+  std::vector<double> log_ratios;
   for (size_t i = 0; i < n; ++i) {
     if (std::abs(residuals[i] - reference_residuals[i]) > floor) {
-      telling_sum += residuals[i];
-      telling_reference_sum += reference_residuals[i];
-      ++telling;
-      if (residuals[i] < reference_residuals[i]) ++for_place;
+      const double point_floor = scaled ? std::max(floor, scale.at(ranges[i])) : floor;
+      log_ratios.push_back(
+          std::log((residuals[i] + point_floor) / (reference_residuals[i] + point_floor)));
     }
   }
-  // A wall one place sees and the other does not is near every telling point under
-  // that place: the points agree on which. Points that disagree are range noise
-  // where both places have walls at different distances (far beams at +-5 %).
-  const bool one_wall = for_place == 0 || for_place == telling;
   // The whole-scan statistic gives the telling points their share of the scan's n
-  // residuals; a wall one place sees and the other does not is worth at least one.
+  // residuals; a wall one place sees and the other does not is worth at least one,
+  // as much as its median point says. Points that only scatter (range noise where
+  // both places have walls) split both ways and their median says little; a
+  // dissenting point or two (a noisy beam at the wall's edge) does not silence the
+  // wall, as a vote of every point did (door corridor at +-5 %: 3 chamfer points
+  // for the truth and 1 for the twin told nothing).
+  const size_t telling = log_ratios.size();
   const double share =
       config.evidence_beams * static_cast<double>(telling) / static_cast<double>(n);
-  if (telling >= kMinTellingPoints && share < 1.0 && one_wall) {
-    const double m = telling_sum / static_cast<double>(telling);
-    const double m_reference = telling_reference_sum / static_cast<double>(telling);
-    evidence -= (1.0 - share) * std::log((m + floor) / (m_reference + floor));
+  if (telling >= kMinTellingPoints && share < 1.0) {
+    evidence -= (1.0 - share) * median_of(log_ratios);
   }
   return evidence;
 }

@@ -428,9 +428,8 @@ TEST(DefaultOnTheDoorCorridor, TheChamferedEndTellsTheTruthFromItsHalfTurnTwin) 
   // 60 points. Averaged into the whole scan it gave the truth 0.2 nats a scan over
   // its half-turn twin, the forgetting held the lead near 4.6 nats, and no run
   // was fixed (bench, 20 of 20; here 0 of 3). As a wall one place sees and the
-  // other does not (scan_evidence.h) it is worth a whole residual; where the noise
-  // of the 8-10 m beams makes its points disagree it still counts for nothing, so
-  // not every run is fixed.
+  // other does not (scan_evidence.h) it is worth a whole residual, as much as its
+  // median point says at the noise of the 8-10 m beams.
   const Result<World> world = world_by_name("door_corridor");
   ASSERT_TRUE(world.ok()) << world.error();
   int fixed = 0;
@@ -455,6 +454,22 @@ TEST(DefaultOnTheDoorCorridor, AChamferNarrowerThanTheSearchsBeamStepCountsOnEve
     EXPECT_GE(run.verified_after_unique, 0.9 * run.after_unique)
         << "seed " << seed << ": " << run.verified_after_unique << " of " << run.after_unique;
   }
+}
+
+// A random path through the warehouse (bench integrity --random-paths, run seed
+// 1000012), the 270 deg laser at +-5 %: turning on the spot at (4.2, 2.1), a few far
+// points lay 2 cm from the half-turn twin's walls and 15 cm from the truth's. With
+// every point's residuals floored at 3 cm they were a wall the twin sees, 1.3 nats
+// a scan, and the twin was fixed 9.2 m off (159 wrong verified, this test without
+// the points' ranges); at the noise scale their ranges show, much less.
+TEST(DefaultInTheWarehouse, FarPointsNearerATwinsWallsByTheNoiseAreNoWallItSees) {
+  const Result<World> warehouse = world_by_name("shelf_aisles");
+  ASSERT_TRUE(warehouse.ok()) << warehouse.error();
+  const Result<World> world = with_random_path(*warehouse, 1000012);
+  ASSERT_TRUE(world.ok()) << world.error();
+  const WorldRun run = run_world(*world, "single270", 5.0, 1000012, /*through_text=*/true);
+  EXPECT_EQ(run.wrong, 0) << run.wrong << " wrong of " << run.verified << " verified, first "
+                          << run.first_wrong;
 }
 
 INSTANTIATE_TEST_SUITE_P(Worlds, DefaultOnRepeatedStructure,

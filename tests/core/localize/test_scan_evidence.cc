@@ -59,13 +59,56 @@ TEST(ScanEvidence, OnePointAloneTellsNothingMore) {
   EXPECT_NEAR(evidence(c, p), fit_evidence(c, mean(p.place), mean(p.reference)), 1e-9);
 }
 
-TEST(ScanEvidence, TellingPointsThatDisagreeAreNoiseNotAWall) {
+TEST(ScanEvidence, ADissentingPointDoesNotSilenceAWall) {
+  // The door corridor at +-5 %: three chamfer points for one place and a noisy
+  // beam at the chamfer's edge for the other. The wall is what most of its points
+  // say (their median), not a vote every point must join.
+  const GlobalSearchConfig c;
+  Pair p = sixty_points(3);
+  p.reference[20] = 0.1f;  // one telling point favours the place, mildly
+  const double whole = fit_evidence(c, mean(p.place), mean(p.reference));
+  const double share = c.evidence_beams * 4.0 / 60.0;
+  // Of the four log ratios (three of ln(0.43 / 0.06), one of ln(0.06 / 0.13)) the
+  // middle two are the first.
+  const double wall = std::log((0.4 + c.evidence_floor_m) / (0.03 + c.evidence_floor_m));
+  EXPECT_NEAR(evidence(c, p), whole - (1.0 - share) * wall, 1e-5);
+}
+
+TEST(ScanEvidence, PointsThatScatterBothWaysAreNoiseNotAWall) {
   // Far beams at +-5 %: both places have walls near them, at different distances,
   // and the noise puts some points nearer one place's, some nearer the other's.
   const GlobalSearchConfig c;
   Pair p = sixty_points(3);
-  p.reference[20] = 0.4f;  // one telling point favours the place
+  for (size_t i = 20; i < 23; ++i) p.reference[i] = 0.4f;  // three for the place
   EXPECT_NEAR(evidence(c, p), fit_evidence(c, mean(p.place), mean(p.reference)), 1e-9);
+}
+
+TEST(ScanEvidence, AFarPointsResidualsAreComparedAtItsNoiseScale) {
+  // A scan whose residuals grow with range (+-5 %: 1 cm at 1 m, 10 cm at 8 m) and
+  // two telling points 2 cm from one place's wall and 15 cm from the other's. Near
+  // the robot that is a wall one place sees; 8 m out it is within the noise, and
+  // worth much less than the fixed floor made it.
+  const GlobalSearchConfig c;
+  std::vector<float> ranges(60);
+  Pair p{std::vector<float>(60), std::vector<float>(60)};
+  for (size_t i = 0; i < 60; ++i) {
+    ranges[i] = 1.0f + 7.0f * static_cast<float>(i) / 59.0f;
+    p.place[i] = p.reference[i] = 0.0125f * ranges[i] * static_cast<float>(i % 2);
+  }
+  auto with_two_telling_at = [&](size_t i) {
+    Pair q = p;
+    q.place[i] = q.place[i + 2] = 0.15f;
+    q.reference[i] = q.reference[i + 2] = 0.02f;
+    return scan_evidence(c, mean(q.place), q.place, mean(q.reference), q.reference, ranges) -
+           fit_evidence(c, mean(q.place), mean(q.reference));
+  };
+  const double near = with_two_telling_at(0);
+  const double far = with_two_telling_at(56);
+  RecordProperty("near_wall_nats", std::to_string(near));
+  RecordProperty("far_wall_nats", std::to_string(far));
+  EXPECT_LT(near, -0.9);       // near the fixed floor's ln(0.18 / 0.05) x (1 - share)
+  EXPECT_GT(far, 0.5 * near);  // far: at most half of that
+  EXPECT_LT(far, 0.0);
 }
 
 TEST(ScanEvidence, DifferencesWithinTheFloorTellNothingMore) {
@@ -84,6 +127,15 @@ TEST(ScanEvidence, IsAntisymmetric) {
   const double back = scan_evidence(c, mean(p.reference), p.reference, mean(p.place), p.place);
   EXPECT_LT(forward, 0.0);
   EXPECT_NEAR(back, -forward, 1e-9);
+  // With the points' ranges (their noise scale from the better fit) too.
+  std::vector<float> ranges(60);
+  for (size_t i = 0; i < 60; ++i) ranges[i] = 1.0f + 0.1f * static_cast<float>(i);
+  const double scaled_forward =
+      scan_evidence(c, mean(p.place), p.place, mean(p.reference), p.reference, ranges);
+  const double scaled_back =
+      scan_evidence(c, mean(p.reference), p.reference, mean(p.place), p.place, ranges);
+  EXPECT_LT(scaled_forward, 0.0);
+  EXPECT_NEAR(scaled_back, -scaled_forward, 1e-9);
 }
 
 TEST(ScanEvidence, WithoutMatchingResidualsItIsTheWholeScanStatistic) {
