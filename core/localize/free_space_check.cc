@@ -26,27 +26,28 @@ FreeSpaceCheck free_space_check_for(const Map& map, const DistanceConfig& distan
   return check;
 }
 
+bool crosses_wall(const BeamRay& beam, const Pose2& pose, const NearestWallDistance& distance,
+                  const FreeSpaceCheck& check) {
+  const Eigen::Vector2d origin = pose * beam.origin.cast<double>();
+  const Eigen::Vector2d end = pose * beam.end.cast<double>();
+  const double length = (end - origin).norm();
+  if (length <= check.end_margin_m) return false;
+  const Eigen::Vector2d direction = (end - origin) / length;
+  // Sphere tracing: no wall is nearer than the distance, so a step of it never
+  // jumps over one, and every step is at least touch_m.
+  for (double t = check.touch_m; t < length - check.end_margin_m;) {
+    const double d = distance.distance(origin + t * direction);
+    if (d < check.touch_m) return true;
+    t += d;
+  }
+  return false;
+}
+
 double through_wall_share(const std::vector<BeamRay>& beams, const Pose2& pose,
                           const NearestWallDistance& distance, const FreeSpaceCheck& check) {
   if (beams.empty()) return 0.0;
   size_t crossed = 0;
-  for (const BeamRay& beam : beams) {
-    const Eigen::Vector2d origin = pose * beam.origin.cast<double>();
-    const Eigen::Vector2d end = pose * beam.end.cast<double>();
-    const double length = (end - origin).norm();
-    if (length <= check.end_margin_m) continue;
-    const Eigen::Vector2d direction = (end - origin) / length;
-    // Sphere tracing: no wall is nearer than the distance, so a step of it never
-    // jumps over one, and every step is at least touch_m.
-    for (double t = check.touch_m; t < length - check.end_margin_m;) {
-      const double d = distance.distance(origin + t * direction);
-      if (d < check.touch_m) {
-        ++crossed;
-        break;
-      }
-      t += d;
-    }
-  }
+  for (const BeamRay& beam : beams) crossed += crosses_wall(beam, pose, distance, check) ? 1 : 0;
   return static_cast<double>(crossed) / static_cast<double>(beams.size());
 }
 

@@ -40,6 +40,11 @@ struct FreeSpaceCheck {
 // ray's step (sphere tracing needs touch_m > 0).
 FreeSpaceCheck free_space_check_for(const Map& map, const DistanceConfig& distance);
 
+// Whether `beam` (robot frame) crosses a wall under `pose`: its ray touches one
+// more than end_margin_m before its end.
+bool crosses_wall(const BeamRay& beam, const Pose2& pose, const NearestWallDistance& distance,
+                  const FreeSpaceCheck& check);
+
 // Share in [0, 1] of `beams` (robot frame) that cross a wall under `pose`; 0 with
 // no beams.
 double through_wall_share(const std::vector<BeamRay>& beams, const Pose2& pose,

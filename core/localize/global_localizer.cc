@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 
 #include "core/config/config_validation.h"
@@ -675,10 +676,13 @@ bool GlobalLocalizer::precise(const TrackedHypothesis& best) const {
   // with it: restarted on a match 16 cm off at a 2 cm sigma, it was fixed there on
   // that scan (twin_alcoves, single 270 deg laser, +-5 %, run seed 4000022).
   if (fused->measurements < config_.global.evidence_min_scans) return false;
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> position(
-      fused->covariance.topLeftCorner<2, 2>());
+  return within_fix_margins(fused->covariance);
+}
+
+bool GlobalLocalizer::within_fix_margins(const PoseCovariance& covariance) const {
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> position(covariance.topLeftCorner<2, 2>());
   const double sigma_m = std::sqrt(std::max(0.0, position.eigenvalues().maxCoeff()));
-  const double sigma_rad = std::sqrt(std::max(0.0, fused->covariance(2, 2)));
+  const double sigma_rad = std::sqrt(std::max(0.0, covariance(2, 2)));
   constexpr double kSigmas = 3.0;
   return kSigmas * sigma_m <= config_.alm.max_translation_error_m &&
          kSigmas * sigma_rad <= config_.alm.max_rotation_error_rad;
@@ -734,6 +738,43 @@ bool GlobalLocalizer::contradicted(const TrackedHypothesis& best) const {
   return scan_contradicts(hypotheses_, best, config_.global);
 }
 
+bool GlobalLocalizer::leans_on_unseen_walls(const ScanFitness& fitness, const Pose2& pose,
+                                            const PoseCovariance& match) const {
+  // A beam the pose puts through a wall ends near a wall it could not have reached,
+  // and the likelihood field scores it all the same: the door corridor's recesses
+  // behind the robot, whose beams a pose 17 cm too far east sent through the
+  // corridor wall to end beside the recess's face, gave that pose 85 % of its
+  // information along the corridor (sigma 2.5 cm; the end wall, the only true
+  // witness, said 6 cm), and it was fixed 16 cm off (--odom-error seed 1, run
+  // 1000011, single 270 deg laser, +-5 %). Such a scan pins nothing down. It still
+  // counts in the fused pose as it is (dropping those beams there favours a pose
+  // that is off, for the beams it drops are the ones that contradict it).
+  std::vector<Eigen::Vector2f> reachable;
+  reachable.reserve(beams_.size());
+  for (const BeamRay& beam : beams_) {
+    if (!crosses_wall(beam, pose, *distance_, free_space_)) reachable.push_back(beam.end);
+  }
+  if (reachable.size() == beams_.size()) return false;
+  const std::optional<PoseCovariance> seen = match_pose_covariance(fitness, pose, reachable);
+  if (!seen) return true;
+  // The largest ratio of the two variances over all directions: the largest
+  // eigenvalue of match^-1/2 seen match^-1/2.
+  const Eigen::LLT<Eigen::Matrix3d> whitening(match);
+  if (whitening.info() != Eigen::Success) return true;
+  const Eigen::Matrix3d l_inverse = whitening.matrixL().solve(Eigen::Matrix3d::Identity());
+  const Eigen::Matrix3d ratio = l_inverse * *seen * l_inverse.transpose();
+  constexpr double kHalfTheInformation = 2.0;
+  if (!(Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(ratio).eigenvalues().maxCoeff() >
+        kHalfTheInformation)) {
+    return false;
+  }
+  // Leaning on them matters only where the beams it can see would not know the pose
+  // as well as a fix must: in clutter and behind glass a real log's true pose sends
+  // many beams through its map's walls and still sees plenty (fr079's window at
+  // scan 874, seed 3: without this its re-fix came 56 scans later).
+  return !within_fix_margins(*seen);
+}
+
 bool GlobalLocalizer::free_space_consistent(const Pose2& pose) const {
   return through_wall_share(beams_, pose, *distance_, free_space_) <=
          config_.global.max_fix_through_wall_share;
@@ -774,9 +815,8 @@ void GlobalLocalizer::count_pinned(const ScanFitness& fitness, const TrackedHypo
       const double sigma_rad = std::sqrt(std::max(0.0, c(2, 2)));
       return 3.0 * sigma_m <= global.separation_m && 3.0 * sigma_rad <= global.separation_rad;
     };
-    if (const std::optional<PoseCovariance> c = match_pose_covariance(fitness, best->pose)) {
-      pinned = in_one_basin(*c);
-    }
+    const std::optional<PoseCovariance> match = match_pose_covariance(fitness, best->pose);
+    if (match) pinned = in_one_basin(*match);
     const auto fused = fused_.find(best->id);
     if (!pinned && fused != fused_.end() && fused->second.scan == scan_count_) {
       pinned = in_one_basin(fused->second.fused.covariance);
@@ -789,7 +829,8 @@ void GlobalLocalizer::count_pinned(const ScanFitness& fitness, const TrackedHypo
     // clutter (seed 2: its beams through walls on 5 of the 6 scans before, a fit of
     // 1.08 on one) was fixed on the first scan that passed both.
     pinned = pinned && !contradicted(*best) && best->fitness_m <= global.max_fix_fitness_m &&
-             free_space_consistent(best->pose);
+             free_space_consistent(best->pose) &&
+             !(match && leans_on_unseen_walls(fitness, best->pose, *match));
   }
   if (!pinned) {
     pinned_scans_ = 0;

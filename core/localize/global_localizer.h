@@ -205,6 +205,15 @@ class GlobalLocalizer final : public Localizer {
   // At most max_fix_through_wall_share of the latest scan's beams cross a mapped
   // wall under `pose` (free_space_check.h).
   bool free_space_consistent(const Pose2& pose) const;
+  // Three sigma of `covariance` (its longest position axis, and the heading) inside
+  // the ALM margins: known as well as a fix must be (precise()).
+  bool within_fix_margins(const PoseCovariance& covariance) const;
+  // Whether `match` (the latest scan's match covariance at `pose`) leans on beams
+  // that `pose` sends through a mapped wall (free_space_check.h): more than half of
+  // what it knows in some direction comes from them, and the other beams alone do
+  // not know the pose within_fix_margins().
+  bool leans_on_unseen_walls(const ScanFitness& fitness, const Pose2& pose,
+                             const PoseCovariance& match) const;
   // Counts the consecutive scans on which `best`'s pose is pinned down by the scan
   // (pinned_scans_; a new `best` starts a new run). Acquisition counts
   // best_for_pinning(), probation the dominant hypothesis.

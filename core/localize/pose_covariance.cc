@@ -245,8 +245,13 @@ std::optional<PoseCovariance> scan_pose_covariance(const ScanFitness& fitness, c
 }
 
 std::optional<PoseCovariance> match_pose_covariance(const ScanFitness& fitness, const Pose2& pose) {
+  return match_pose_covariance(fitness, pose, fitness.points());
+}
+
+std::optional<PoseCovariance> match_pose_covariance(const ScanFitness& fitness, const Pose2& pose,
+                                                    std::span<const Eigen::Vector2f> points) {
   const ScanInformation info =
-      scan_information(fitness.distance(), fitness.points(), pose, fitness.config().truncate_m);
+      scan_information(fitness.distance(), points, pose, fitness.config().truncate_m);
   const Eigen::Vector3d prior = prior_variance_of(fitness);
   const std::optional<PoseCovariance> laplace = laplace_covariance(info, prior);
   if (!laplace) return std::nullopt;

@@ -117,6 +117,10 @@ PoseCovariance checked_against_the_fitness(const ScanFitness& fitness, const Pos
 // scan_pose_covariance of a pose that is a minimum of `fitness` (a global search's
 // match), checked against the cost around it (checked_against_the_fitness).
 std::optional<PoseCovariance> match_pose_covariance(const ScanFitness& fitness, const Pose2& pose);
+// The same with the information from `points` only (robot frame, a subset of the
+// fitness's: those the pose explains), the cost check on all of them.
+std::optional<PoseCovariance> match_pose_covariance(const ScanFitness& fitness, const Pose2& pose,
+                                                    std::span<const Eigen::Vector2f> points);
 
 // A tracked pose: the minimum of Eq. (3) + `prior` (motion_prior.h), the prior
 // around a prediction whose error has covariance S. Linearized at the minimum, n x

@@ -43,8 +43,9 @@ constexpr LookAlikeTolerance kIdenticalScans{0.001, 1};
 
 // through_text: the log as `psoloc localize` reads it from `psoloc simulate`'s file,
 // as the integrity bench runs it (its last digits differ from the log in memory).
+// odometry_error: wheel slip and drift (`psoloc simulate --odom-slip --odom-drift`).
 WorldRun run_world(const World& world, const std::string& sensor, double noise_percent,
-                   uint64_t seed, bool through_text = false) {
+                   uint64_t seed, bool through_text = false, bool odometry_error = false) {
   WorldRun out;
   const Result<LidarLayout> layout = lidar_layout_by_name(sensor);
   EXPECT_TRUE(layout.ok()) << layout.error();
@@ -55,6 +56,8 @@ WorldRun run_world(const World& world, const std::string& sensor, double noise_p
   sim.path = world_path_steps(world);
   sim.pcl_percent = noise_percent;
   sim.seed = seed;
+  sim.odometry.slip = odometry_error;
+  sim.odometry.drift = odometry_error;
   const Result<SimulationResult> made = run_simulation(sim);
   EXPECT_TRUE(made.ok()) << made.error();
   if (!made.ok()) return out;
@@ -470,6 +473,25 @@ TEST(DefaultInTheWarehouse, FarPointsNearerATwinsWallsByTheNoiseAreNoWallItSees)
   const WorldRun run = run_world(*world, "single270", 5.0, 1000012, /*through_text=*/true);
   EXPECT_EQ(run.wrong, 0) << run.wrong << " wrong of " << run.verified << " verified, first "
                           << run.first_wrong;
+}
+
+// The door corridor with wheel slip and drift (bench integrity --odom-error, run
+// seed 1000011), the 270 deg laser at +-5 %: on scans 65 and 66 the end wall's
+// beams, the only ones that see where along the corridor the robot is, came back
+// 2-4 % short, and the scans' matches lay 10 and 17 cm too far east. There the
+// beams into the door recess behind the robot passed through the corridor wall
+// and ended at the recess's face, which counted as 85 % of the match's
+// information along the corridor (sigma 2.5 cm), and the place was fixed 16 cm
+// off (with the median evidence, before leans_on_unseen_walls()). A scan whose
+// match leans on beams its pose sends through walls pins nothing down.
+TEST(DefaultOnTheDoorCorridor, AMatchThatLeansOnBeamsThroughWallsDoesNotPinTheFix) {
+  const Result<World> world = world_by_name("door_corridor");
+  ASSERT_TRUE(world.ok()) << world.error();
+  const WorldRun run = run_world(*world, "single270", 5.0, 1000011, /*through_text=*/true,
+                                 /*odometry_error=*/true);
+  EXPECT_EQ(run.wrong, 0) << run.wrong << " wrong of " << run.verified << " verified, first "
+                          << run.first_wrong;
+  EXPECT_GT(run.verified, 0);
 }
 
 INSTANTIATE_TEST_SUITE_P(Worlds, DefaultOnRepeatedStructure,

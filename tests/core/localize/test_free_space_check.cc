@@ -66,6 +66,16 @@ TEST(FreeSpaceCheck, TheLasersOriginIsWhereTheRayStarts) {
                    1.0);
 }
 
+TEST(FreeSpaceCheck, EachBeamSaysWhetherItCrosses) {
+  // crosses_wall() is through_wall_share()'s test of one beam: from (4, 1.5) the
+  // beam 3 m ahead passes the split wall at 1 m, the one to the floor does not.
+  const auto distance = split_room();
+  const Pose2 pose(4.0, 1.5, 0.0);
+  EXPECT_TRUE(crosses_wall(beam_to(3.0f, 0.0f), pose, *distance, FreeSpaceCheck{}));
+  EXPECT_FALSE(crosses_wall(beam_to(0.0f, -1.5f), pose, *distance, FreeSpaceCheck{}));
+  EXPECT_FALSE(crosses_wall(beam_to(1.0f, 0.0f), pose, *distance, FreeSpaceCheck{}));
+}
+
 TEST(FreeSpaceCheck, NoBeamsIsNoCrossing) {
   const auto distance = split_room();
   EXPECT_DOUBLE_EQ(through_wall_share({}, Pose2(), *distance, FreeSpaceCheck{}), 0.0);
