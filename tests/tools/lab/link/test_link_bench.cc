@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -49,7 +50,15 @@ TEST(LinkBench, SessionSurvivesAStallAndADropOutWithoutLosingMotion) {
         << "no verified pose arrived during the fault, so its age grew";
   }
   EXPECT_GT(report->clean.count, 0u);
-  EXPECT_GT(report->impaired.p50_ms, report->clean.p50_ms) << "the delay is on the link";
+  // Every chunk waits at least mean - jitter each way on the delayed link, so each
+  // estimate there took at least twice that, however busy the machine. Comparing
+  // with the clean stretch instead measured the machine: the clean stretch is the
+  // global search, and under load its median (40 ms) outran the tracked scans' on
+  // the delayed link (34 ms).
+  const double least_round_trip_ms =
+      2.0 * std::max(0.0, params.delay.mean_ms - params.delay.jitter_ms);
+  ASSERT_GT(least_round_trip_ms, 0.0);
+  EXPECT_GE(report->impaired.p50_ms, least_round_trip_ms) << "the delay is on the link";
 
   const std::filesystem::path dir =
       std::filesystem::temp_directory_path() / ("link_bench_" + std::to_string(::getpid()));
