@@ -44,30 +44,10 @@ double scan_evidence(const GlobalSearchConfig& config, double fitness_m,
   const size_t n = residuals.size();
   if (n == 0 || reference_residuals.size() != n) return evidence;
   const double floor = config.evidence_floor_m;
-  // Each point's residuals compared at its own noise scale: at 8 m and +-5 % a few
-  // centimetres are noise, and a far point 2 cm from one place's wall and 15 cm
-  // from the other's was worth 1.3 nats with the floor alone (a warehouse's
-  // half-turn twin led the truth by such points and was fixed 9.2 m off on a
-  // random path); 0.3 at a 35 cm scale.
-  // The scale is the sensor's as the better fit of the two shows it (the same
-  // whichever place is the reference), range standing in for depth (no wall
-  // normals here; at grazing incidence it overstates the scale).
-  const bool scaled = ranges.size() == n;
-  ResidualScale scale;
-  if (scaled) {
-    const std::span<const float> better =
-        fitness_m < reference_fitness_m ? residuals : reference_residuals;
-    scale = fit_residual_scale(std::vector<double>(ranges.begin(), ranges.end()),
-                               std::vector<double>(better.begin(), better.end()));
-  }
   // The points that tell the two places apart: residuals more than the floor apart.
-  std::vector<double> log_ratios;
+  std::vector<size_t> telling_points;
   for (size_t i = 0; i < n; ++i) {
-    if (std::abs(residuals[i] - reference_residuals[i]) > floor) {
-      const double point_floor = scaled ? std::max(floor, scale.at(ranges[i])) : floor;
-      log_ratios.push_back(
-          std::log((residuals[i] + point_floor) / (reference_residuals[i] + point_floor)));
-    }
+    if (std::abs(residuals[i] - reference_residuals[i]) > floor) telling_points.push_back(i);
   }
   // The whole-scan statistic gives the telling points their share of the scan's n
   // residuals; a wall one place sees and the other does not is worth at least one,
@@ -76,12 +56,35 @@ double scan_evidence(const GlobalSearchConfig& config, double fitness_m,
   // dissenting point or two (a noisy beam at the wall's edge) does not silence the
   // wall, as a vote of every point did (door corridor at +-5 %: 3 chamfer points
   // for the truth and 1 for the twin told nothing).
-  const size_t telling = log_ratios.size();
+  const size_t telling = telling_points.size();
   const double share =
       config.evidence_beams * static_cast<double>(telling) / static_cast<double>(n);
-  if (telling >= kMinTellingPoints && share < 1.0) {
-    evidence -= (1.0 - share) * median_of(log_ratios);
+  if (telling < kMinTellingPoints || share >= 1.0) return evidence;
+  // Each point's residuals compared at its own noise scale: at 8 m and +-5 % a few
+  // centimetres are noise, and a far point 2 cm from one place's wall and 15 cm
+  // from the other's was worth 1.3 nats with the floor alone (a warehouse's
+  // half-turn twin led the truth by such points and was fixed 9.2 m off on a
+  // random path); 0.3 at a 35 cm scale.
+  // The scale is the sensor's as the better fit of the two shows it (the same
+  // whichever place is the reference), range standing in for depth (no wall
+  // normals here; at grazing incidence it overstates the scale). Fitted only here,
+  // where it is used: most comparisons have no telling points.
+  const bool scaled = ranges.size() == n;
+  ResidualScale scale;
+  if (scaled) {
+    const std::span<const float> better =
+        fitness_m < reference_fitness_m ? residuals : reference_residuals;
+    scale = fit_residual_scale(std::vector<double>(ranges.begin(), ranges.end()),
+                               std::vector<double>(better.begin(), better.end()));
   }
+  std::vector<double> log_ratios;
+  log_ratios.reserve(telling);
+  for (const size_t i : telling_points) {
+    const double point_floor = scaled ? std::max(floor, scale.at(ranges[i])) : floor;
+    log_ratios.push_back(
+        std::log((residuals[i] + point_floor) / (reference_residuals[i] + point_floor)));
+  }
+  evidence -= (1.0 - share) * median_of(log_ratios);
   return evidence;
 }
 
