@@ -71,7 +71,10 @@ struct GlobalSearchConfig {
   //    at least evidence_min_scans independent observations.
   //  - evidence_window_scans: older evidence is forgotten with factor 1 - 1/window
   //    per observation, so a set does not freeze on what it saw long ago, and a
-  //    symmetric place's random fit differences cannot add up to a verdict.
+  //    symmetric place's random fit differences cannot add up to a verdict. What
+  //    the points that tell two places apart said is forgotten only on scans where
+  //    such points tell them apart again: a stretch where nothing does (identical
+  //    doors after a unique corridor end) has nothing to say against it.
   double evidence_floor_m = 0.03;
   double evidence_beams = 5.0;
   int evidence_min_scans = 3;

@@ -93,14 +93,29 @@ void HypothesisSet::update(const Observer& observe, double novelty, const Residu
   hypotheses_ = std::move(kept);
   if (hypotheses_.empty()) return;
   const TrackedHypothesis best = *best_fit();
+  const TrackedHypothesis leader = hypotheses_.front();  // still in evidence order
   const double cap = config_.observation_cap_nats();
   const double keep = std::pow(1.0 - 1.0 / config_.evidence_window_scans, novelty_);
   for (TrackedHypothesis& h : hypotheses_) {
     // Only the scans' part is forgotten; the handicap stays. Beam by beam a place
     // may out-score the best fit on the points that tell them apart (r > 0).
-    const double scans = h.evidence + h.handicap_nats;
     const double r = std::clamp(scan_evidence(h, best), -cap, cap);
-    h.evidence = keep * scans + novelty_ * r - h.handicap_nats;
+    // A scan on which no point tells this place from the leader can neither
+    // confirm nor undo what earlier scans' points told: it forgets only the
+    // whole-scan part, whose small differences the forgetting keeps from adding up
+    // (a symmetric place's random fits). Forgotten on every scan, the door
+    // corridor's lead from its chamfered end was taken back on the way back past
+    // identical doors (Pepper +-5 %: 6.3 of 6.9 nats at the turn-around, 1.1 later).
+    double told = h.told_nats;
+    double untold = h.evidence + h.handicap_nats - told;
+    if (tells_apart(config_, h.residuals, leader.residuals)) {
+      told = keep * told + novelty_ * r;
+      untold = keep * untold;
+    } else {
+      untold = keep * untold + novelty_ * r;
+    }
+    h.told_nats = told;
+    h.evidence = told + untold - h.handicap_nats;
   }
   settle();
 }
@@ -160,9 +175,17 @@ void HypothesisSet::count_search() {
 
 void HypothesisSet::settle() {
   if (hypotheses_.empty()) return;
-  double top = -std::numeric_limits<double>::infinity();
-  for (const TrackedHypothesis& h : hypotheses_) top = std::max(top, h.evidence);
-  for (TrackedHypothesis& h : hypotheses_) h.evidence -= top;
+  const TrackedHypothesis& top =
+      *std::max_element(hypotheses_.begin(), hypotheses_.end(),
+                        [](const TrackedHypothesis& a, const TrackedHypothesis& b) {
+                          return a.evidence < b.evidence;
+                        });
+  const double top_evidence = top.evidence;
+  const double top_told = top.told_nats;
+  for (TrackedHypothesis& h : hypotheses_) {
+    h.evidence -= top_evidence;
+    h.told_nats -= top_told;
+  }
   // Best first; on equal evidence the better fit, then the older.
   std::stable_sort(hypotheses_.begin(), hypotheses_.end(),
                    [](const TrackedHypothesis& a, const TrackedHypothesis& b) {

@@ -11,7 +11,9 @@
 //    E <- (1 - 1/window)^w * E + w * clamp(r, -cap, cap) with r the scan's evidence
 //    against the best fit on it (scan_evidence.h: beam by beam where the residuals
 //    are known, else n * ln((f_best + floor) / (f + floor))), then shifted so the
-//    best is at 0. Hypotheses that
+//    best is at 0. What the scans told point by point is forgotten only on scans
+//    that can tell the place from the leader (tells_apart()): on the others only
+//    the whole-scan part (update()). Hypotheses that
 //    converged into one basin merge (the better evidence stays), those behind by
 //    more than drop_nats are dropped. Best first.
 //  - add(): newcomers from a global search join, unless their basin is known, with
@@ -46,6 +48,10 @@ struct TrackedHypothesis {
   // scan evidence minus the constant handicap it joined with.
   double evidence = 0.0;
   double handicap_nats = 0.0;
+  // The part of `evidence` gathered on scans that told this place from the leader
+  // point by point (tells_apart(), scan_evidence.h), relative to the best's: it is
+  // forgotten only on such scans (HypothesisSet::update()).
+  double told_nats = 0.0;
   int age_scans = 0;  // scans observed since it joined
   int searches_survived = 0;
   double observations = 0.0;  // independent observations since it joined: sum of novelty

@@ -23,7 +23,27 @@ double median_of(std::vector<double>& values) {
   return 0.5 * (*middle + *std::max_element(values.begin(), middle));
 }
 
+// The points whose residuals at the two places differ by more than the floor.
+std::vector<size_t> telling_points(const GlobalSearchConfig& config,
+                                   std::span<const float> residuals,
+                                   std::span<const float> reference_residuals) {
+  std::vector<size_t> points;
+  if (residuals.empty() || reference_residuals.size() != residuals.size()) return points;
+  for (size_t i = 0; i < residuals.size(); ++i) {
+    if (std::abs(residuals[i] - reference_residuals[i]) > config.evidence_floor_m) {
+      points.push_back(i);
+    }
+  }
+  return points;
+}
+
 }  // namespace
+
+bool tells_apart(const GlobalSearchConfig& config, std::span<const float> residuals,
+                 std::span<const float> reference_residuals) {
+  if (residuals.empty() || reference_residuals.size() != residuals.size()) return true;
+  return telling_points(config, residuals, reference_residuals).size() >= kMinTellingPoints;
+}
 
 double fit_evidence(const GlobalSearchConfig& config, double fitness_m,
                     double reference_fitness_m) {
@@ -44,11 +64,8 @@ double scan_evidence(const GlobalSearchConfig& config, double fitness_m,
   const size_t n = residuals.size();
   if (n == 0 || reference_residuals.size() != n) return evidence;
   const double floor = config.evidence_floor_m;
-  // The points that tell the two places apart: residuals more than the floor apart.
-  std::vector<size_t> telling_points;
-  for (size_t i = 0; i < n; ++i) {
-    if (std::abs(residuals[i] - reference_residuals[i]) > floor) telling_points.push_back(i);
-  }
+  // The points that tell the two places apart.
+  const std::vector<size_t> telling = telling_points(config, residuals, reference_residuals);
   // The whole-scan statistic gives the telling points their share of the scan's n
   // residuals; a wall one place sees and the other does not is worth at least one,
   // as much as its median point says. Points that only scatter (range noise where
@@ -56,10 +73,9 @@ double scan_evidence(const GlobalSearchConfig& config, double fitness_m,
   // dissenting point or two (a noisy beam at the wall's edge) does not silence the
   // wall, as a vote of every point did (door corridor at +-5 %: 3 chamfer points
   // for the truth and 1 for the twin told nothing).
-  const size_t telling = telling_points.size();
   const double share =
-      config.evidence_beams * static_cast<double>(telling) / static_cast<double>(n);
-  if (telling < kMinTellingPoints || share >= 1.0) return evidence;
+      config.evidence_beams * static_cast<double>(telling.size()) / static_cast<double>(n);
+  if (telling.size() < kMinTellingPoints || share >= 1.0) return evidence;
   // Each point's residuals compared at its own noise scale: at 8 m and +-5 % a few
   // centimetres are noise, and a far point 2 cm from one place's wall and 15 cm
   // from the other's was worth 1.3 nats with the floor alone (a warehouse's
@@ -78,8 +94,8 @@ double scan_evidence(const GlobalSearchConfig& config, double fitness_m,
                                std::vector<double>(better.begin(), better.end()));
   }
   std::vector<double> log_ratios;
-  log_ratios.reserve(telling);
-  for (const size_t i : telling_points) {
+  log_ratios.reserve(telling.size());
+  for (const size_t i : telling) {
     const double point_floor = scaled ? std::max(floor, scale.at(ranges[i])) : floor;
     log_ratios.push_back(
         std::log((residuals[i] + point_floor) / (reference_residuals[i] + point_floor)));

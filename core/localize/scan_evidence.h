@@ -46,4 +46,11 @@ double scan_evidence(const GlobalSearchConfig& config, double fitness_m,
                      std::span<const float> reference_residuals,
                      std::span<const float> ranges = {});
 
+// Whether a scan can tell the two places apart point by point: at least two of
+// its points (one point fits anything) with residuals more than evidence_floor_m
+// apart, the points scan_evidence() weighs as a wall. Without residuals (lengths
+// differ, empty) nothing is known against it: true.
+bool tells_apart(const GlobalSearchConfig& config, std::span<const float> residuals,
+                 std::span<const float> reference_residuals);
+
 }  // namespace psoloc

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <random>
 #include <vector>
 
 namespace psoloc {
@@ -159,6 +160,75 @@ TEST(HypothesisSet, OldEvidenceIsForgottenSoTheSetDoesNotFreeze) {
   }
   EXPECT_GT(leads_after, 0);
   EXPECT_LE(leads_after, 4);
+}
+
+// Residuals of 60 scan points: every point 2 cm from its wall, plus `add` on the
+// first `points` of them.
+std::vector<float> residuals_with(int points, float add) {
+  std::vector<float> r(60, 0.02F);
+  for (int i = 0; i < points; ++i) r[static_cast<size_t>(i)] += add;
+  return r;
+}
+
+// Each hypothesis' residuals by its side of the map (x < 3: place A, else B), as
+// the test's current scan gives them.
+HypothesisSet::Residuals residuals_by_place(const std::vector<float>& a,
+                                            const std::vector<float>& b) {
+  return [a, b](const TrackedHypothesis& t) { return t.pose.x < 3.0 ? a : b; };
+}
+
+TEST(HypothesisSet, WhatTellingPointsToldIsHeldWhileNoPointTellsThePlacesApart) {
+  // The door corridor: a feature only one place has (its chamfered end, seen by 5
+  // of 60 points) puts the truth ahead; then the robot drives back past identical
+  // doors, where both places explain every point alike.
+  const GlobalSearchConfig c = config();
+  const std::vector<float> plain = residuals_with(0, 0.0F);
+  HypothesisSet set(c);
+  set.add({{Pose2(1.0, 1.0, 0.0), 0.03}, {Pose2(5.0, 3.0, kPi), 0.03}}, 0.0, nullptr,
+          residuals_by_place(plain, plain));
+  const auto feature = residuals_by_place(plain, residuals_with(5, 0.20F));
+  for (int i = 0; i < 3; ++i)
+    set.update(moved_with(Pose2(), {{1, 0.03}, {2, 0.045}}), 1.0, feature);
+  const double lead = set.find(2)->evidence;
+  ASSERT_LT(lead, -1.0);
+  const auto alike = residuals_by_place(plain, plain);
+  for (int i = 0; i < 100; ++i) set.update(moved_with(Pose2(), {{1, 0.03}, {2, 0.03}}), 1.0, alike);
+  EXPECT_NEAR(set.find(2)->evidence, lead, 1e-12) << "nothing said against it: held";
+
+  // A worse whole-scan fit with no point telling the places apart (every point
+  // 1 cm worse, within the floor) is forgotten on every new view, as before.
+  HypothesisSet fits(c);
+  fits.add({{Pose2(1.0, 1.0, 0.0), 0.03}, {Pose2(5.0, 3.0, kPi), 0.03}}, 0.0, nullptr, alike);
+  const auto uniformly_worse = residuals_by_place(plain, residuals_with(60, 0.01F));
+  for (int i = 0; i < 3; ++i) {
+    fits.update(moved_with(Pose2(), {{1, 0.02}, {2, 0.03}}), 1.0, uniformly_worse);
+  }
+  const double fit_lead = fits.find(2)->evidence;
+  ASSERT_LT(fit_lead, -1.0);
+  for (int i = 0; i < 100; ++i)
+    fits.update(moved_with(Pose2(), {{1, 0.03}, {2, 0.03}}), 1.0, alike);
+  const double keep = 1.0 - 1.0 / c.evidence_window_scans;
+  EXPECT_NEAR(fits.find(2)->evidence, std::pow(keep, 100) * fit_lead, 1e-12);
+}
+
+TEST(HypothesisSet, TellingPointsThatSplitBothWaysNeverDominate) {
+  // The symmetric room with a jittering fit: at random, now one place's points
+  // miss a corner, now the other's. Summed without forgetting that is a random
+  // walk, which reaches any margin; what they tell is forgotten on each such scan.
+  HypothesisSet set(config());
+  const std::vector<float> plain = residuals_with(0, 0.0F);
+  set.add({{Pose2(1.0, 1.0, 0.0), 0.03}, {Pose2(5.0, 3.0, kPi), 0.03}}, 0.0, nullptr,
+          residuals_by_place(plain, plain));
+  const std::vector<float> corner = residuals_with(4, 0.08F);
+  std::mt19937 rng(7);
+  std::bernoulli_distribution a_misses(0.5);
+  for (int i = 0; i < 1000; ++i) {
+    const auto jitter =
+        a_misses(rng) ? residuals_by_place(corner, plain) : residuals_by_place(plain, corner);
+    set.update(moved_with(Pose2(), {{1, 0.03}, {2, 0.03}}), 1.0, jitter);
+    ASSERT_EQ(set.size(), 2u) << "scan " << i;
+    ASSERT_EQ(set.dominant(), nullptr) << "scan " << i;
+  }
 }
 
 TEST(HypothesisSet, AHandicappedRivalMustOutFitTheTrack) {
