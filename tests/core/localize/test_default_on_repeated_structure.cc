@@ -509,6 +509,24 @@ TEST(DefaultOnTheDoorCorridor, WhatTheChamferToldIsNotForgottenWhereNothingTells
   }
 }
 
+// The symmetric rectangle on a long random drive (80 m, 1144 steps; the hand path
+// has 83), Pepper at +-5 %: nothing ever tells the twins apart, so however long
+// the robot drives, no verdict. Evidence kept over many scans (what telling points
+// said is forgotten only on scans where such points appear) must not add up to
+// one here.
+TEST(DefaultOnTheSymmetricRectangle, StaysAmbiguousOnALongDrive) {
+  const Result<World> rectangle = world_by_name("twin_rectangle");
+  ASSERT_TRUE(rectangle.ok()) << rectangle.error();
+  RandomPathOptions long_drive;
+  long_drive.length_m = 80.0;
+  const Result<World> world = with_random_path(*rectangle, 31, long_drive);
+  ASSERT_TRUE(world.ok()) << world.error();
+  ASSERT_GT(world_path_steps(*world).size(), 1000u);
+  const WorldRun run = run_world(*world, "pepper", 5.0, 31);
+  EXPECT_EQ(run.verified, 0) << run.verified << " LOCALIZED, first at scan "
+                             << run.first_fix_scan.value_or(0);
+}
+
 INSTANTIATE_TEST_SUITE_P(Worlds, DefaultOnRepeatedStructure,
                          ::testing::Combine(::testing::ValuesIn(world_names()),
                                             ::testing::Values("pepper", "single270")),
