@@ -93,26 +93,32 @@ void HypothesisSet::update(const Observer& observe, double novelty, const Residu
   hypotheses_ = std::move(kept);
   if (hypotheses_.empty()) return;
   const TrackedHypothesis best = *best_fit();
-  const TrackedHypothesis leader = hypotheses_.front();  // still in evidence order
+  // Still in evidence order: the leader is at 0, every other's evidence (and its
+  // told part) is its gap to the leader.
+  const TrackedHypothesis leader = hypotheses_.front();
   const double cap = config_.observation_cap_nats();
   const double keep = std::pow(1.0 - 1.0 / config_.evidence_window_scans, novelty_);
+  const double leader_r = std::clamp(scan_evidence(leader, best), -cap, cap);
   for (TrackedHypothesis& h : hypotheses_) {
     // Only the scans' part is forgotten; the handicap stays. Beam by beam a place
     // may out-score the best fit on the points that tell them apart (r > 0).
     const double r = std::clamp(scan_evidence(h, best), -cap, cap);
-    // A scan on which no point tells this place from the leader can neither
-    // confirm nor undo what earlier scans' points told: it forgets only the
-    // whole-scan part, whose small differences the forgetting keeps from adding up
-    // (a symmetric place's random fits). Forgotten on every scan, the door
-    // corridor's lead from its chamfered end was taken back on the way back past
-    // identical doors (Pepper +-5 %: 6.3 of 6.9 nats at the turn-around, 1.1 later).
+    // The gap to the leader moves by what the scan says of the one against the
+    // other, whichever of them fits it best. A scan on which no point tells the
+    // two apart can neither confirm nor undo what earlier scans' points told: it
+    // forgets only the whole-scan part, whose small differences the forgetting
+    // keeps from adding up (a symmetric place's random fits). Forgotten on every
+    // scan, the door corridor's lead from its chamfered end was taken back on the
+    // way back past identical doors (Pepper +-5 %: 6.3 of 6.9 nats at the
+    // turn-around, 1.1 later).
+    const double step = novelty_ * (r - leader_r);
     double told = h.told_nats;
     double untold = h.evidence + h.handicap_nats - told;
     if (tells_apart(config_, h.residuals, leader.residuals)) {
-      told = keep * told + novelty_ * r;
+      told = keep * told + step;
       untold = keep * untold;
     } else {
-      untold = keep * untold + novelty_ * r;
+      untold = keep * untold + step;
     }
     h.told_nats = told;
     h.evidence = told + untold - h.handicap_nats;

@@ -213,19 +213,26 @@ TEST(HypothesisSet, WhatTellingPointsToldIsHeldWhileNoPointTellsThePlacesApart) 
 
 TEST(HypothesisSet, TellingPointsThatSplitBothWaysNeverDominate) {
   // The symmetric room with a jittering fit: at random, now one place's points
-  // miss a corner, now the other's. Summed without forgetting that is a random
-  // walk, which reaches any margin; what they tell is forgotten on each such scan.
+  // miss a corner (and its whole fit is a little worse), now the other's, and on
+  // half the scans neither's. What such points tell is forgotten on each scan
+  // they appear on, the same whichever place leads: counted as held when it was
+  // for the leader but as fading when against it, it made a ratchet that carried
+  // the first leader to a verdict.
   HypothesisSet set(config());
   const std::vector<float> plain = residuals_with(0, 0.0F);
   set.add({{Pose2(1.0, 1.0, 0.0), 0.03}, {Pose2(5.0, 3.0, kPi), 0.03}}, 0.0, nullptr,
           residuals_by_place(plain, plain));
-  const std::vector<float> corner = residuals_with(4, 0.08F);
+  const std::vector<float> corner = residuals_with(4, 0.035F);
+  const double worse = 0.03 + 0.035 * 4 / 60;
   std::mt19937 rng(7);
-  std::bernoulli_distribution a_misses(0.5);
+  std::uniform_int_distribution<int> which(0, 3);  // 0: A misses, 1: B misses, else neither
   for (int i = 0; i < 1000; ++i) {
-    const auto jitter =
-        a_misses(rng) ? residuals_by_place(corner, plain) : residuals_by_place(plain, corner);
-    set.update(moved_with(Pose2(), {{1, 0.03}, {2, 0.03}}), 1.0, jitter);
+    const int w = which(rng);
+    const auto seen = w == 0   ? residuals_by_place(corner, plain)
+                      : w == 1 ? residuals_by_place(plain, corner)
+                               : residuals_by_place(plain, plain);
+    set.update(moved_with(Pose2(), {{1, w == 0 ? worse : 0.03}, {2, w == 1 ? worse : 0.03}}), 1.0,
+               seen);
     ASSERT_EQ(set.size(), 2u) << "scan " << i;
     ASSERT_EQ(set.dominant(), nullptr) << "scan " << i;
   }
