@@ -494,15 +494,16 @@ TEST(DefaultOnTheDoorCorridor, AMatchThatLeansOnBeamsThroughWallsDoesNotPinTheFi
   EXPECT_GT(run.verified, 0);
 }
 
-// The door corridor with Pepper at +-5 % (bench integrity runs 1000013 and
+// The door corridor with Pepper at +-5 % (bench integrity runs 1000004 and
 // 1000018): the chamfered end is in view only at the far end of the path, and what
 // its points told the truth from its half-turn twin was forgotten on every scan
-// after it, while the scans said nothing either way. Neither run was ever fixed.
+// after it, while the scans said nothing either way (1000004: 6.3 of the 6.9 nats
+// at the turn-around, 1.1 later). Neither run was ever fixed.
 // Forgotten only on scans whose points tell the places apart, the lead holds.
 TEST(DefaultOnTheDoorCorridor, WhatTheChamferToldIsNotForgottenWhereNothingTellsThePlacesApart) {
   const Result<World> world = world_by_name("door_corridor");
   ASSERT_TRUE(world.ok()) << world.error();
-  for (const uint64_t seed : {1000013, 1000018}) {
+  for (const uint64_t seed : {1000004, 1000018}) {
     const WorldRun run = run_world(*world, "pepper", 5.0, seed, /*through_text=*/true);
     EXPECT_EQ(run.wrong, 0) << "seed " << seed << ": first " << run.first_wrong;
     EXPECT_TRUE(run.first_fix.has_value()) << "seed " << seed << ": never LOCALIZED";
