@@ -98,11 +98,18 @@ void HypothesisSet::update(const Observer& observe, double novelty, const Residu
   const TrackedHypothesis leader = hypotheses_.front();
   const double cap = config_.observation_cap_nats();
   const double keep = std::pow(1.0 - 1.0 / config_.evidence_window_scans, novelty_);
-  const double leader_r = std::clamp(scan_evidence(leader, best), -cap, cap);
-  for (TrackedHypothesis& h : hypotheses_) {
-    // Only the scans' part is forgotten; the handicap stays. Beam by beam a place
-    // may out-score the best fit on the points that tell them apart (r > 0).
-    const double r = std::clamp(scan_evidence(h, best), -cap, cap);
+  // Each one's evidence on this scan against the best fit. Beam by beam a place
+  // may out-score the best fit on the points that tell them apart (r > 0).
+  std::vector<double> scan_r;
+  scan_r.reserve(hypotheses_.size());
+  for (const TrackedHypothesis& h : hypotheses_) {
+    scan_r.push_back(std::clamp(scan_evidence(h, best), -cap, cap));
+  }
+  const double leader_r = scan_r.front();
+  for (size_t i = 0; i < hypotheses_.size(); ++i) {
+    TrackedHypothesis& h = hypotheses_[i];
+    const double r = scan_r[i];
+    // Only the scans' part is forgotten; the handicap stays.
     // The gap to the leader moves by what the scan says of the one against the
     // other, whichever of them fits it best. A scan on which no point tells the
     // two apart can neither confirm nor undo what earlier scans' points told: it

@@ -49,7 +49,7 @@ struct TrackedHypothesis {
   double evidence = 0.0;
   double handicap_nats = 0.0;
   // The part of `evidence` gathered on scans that told this place from the leader
-  // point by point (tells_apart(), scan_evidence.h), relative to the best's: it is
+  // point by point (tells_apart(), scan_evidence.h), relative to the leader's: it is
   // forgotten only on such scans (HypothesisSet::update()).
   double told_nats = 0.0;
   int age_scans = 0;  // scans observed since it joined
