@@ -43,6 +43,37 @@ bool crosses_wall(const BeamRay& beam, const Pose2& pose, const NearestWallDista
   return false;
 }
 
+double depth_behind_wall(const BeamRay& beam, const Pose2& pose,
+                         const NearestWallDistance& distance, const FreeSpaceCheck& check) {
+  const Eigen::Vector2d origin = pose * beam.origin.cast<double>();
+  const Eigen::Vector2d end = pose * beam.end.cast<double>();
+  const double length = (end - origin).norm();
+  if (length <= check.touch_m) return 0.0;
+  const Eigen::Vector2d direction = (end - origin) / length;
+  double t = check.touch_m;
+  double d = 0.0;
+  for (; t < length; t += d) {
+    d = distance.distance(origin + t * direction);
+    if (d < check.touch_m) break;
+  }
+  if (t >= length) return 0.0;
+  // Touching: on at steps of touch_m to the bottom of the valley, where the ray
+  // crosses. A ray that reaches its end still nearing the wall ends on it (a
+  // grazing beam on its wall), not behind it.
+  double crossing_t = t;
+  double nearest = d;
+  for (t += check.touch_m; t < length; t += check.touch_m) {
+    d = distance.distance(origin + t * direction);
+    if (d < nearest) {
+      nearest = d;
+      crossing_t = t;
+    } else if (d > nearest + check.touch_m) {
+      return length - crossing_t;
+    }
+  }
+  return 0.0;
+}
+
 double through_wall_share(const std::vector<BeamRay>& beams, const Pose2& pose,
                           const NearestWallDistance& distance, const FreeSpaceCheck& check) {
   if (beams.empty()) return 0.0;

@@ -50,4 +50,12 @@ bool crosses_wall(const BeamRay& beam, const Pose2& pose, const NearestWallDista
 double through_wall_share(const std::vector<BeamRay>& beams, const Pose2& pose,
                           const NearestWallDistance& distance, const FreeSpaceCheck& check);
 
+// How far `beam`'s end (robot frame) lies beyond the first wall its ray crosses
+// under `pose` (m), 0 when it crosses none. The likelihood field measures an end
+// to its nearest wall whichever side it is on, so an end just inside an obstacle
+// the ray passed through (a dock the other place has in front of its wall) looks
+// as good as one on a wall; along the ray it is as far off as it is deep.
+double depth_behind_wall(const BeamRay& beam, const Pose2& pose,
+                         const NearestWallDistance& distance, const FreeSpaceCheck& check);
+
 }  // namespace psoloc

@@ -56,7 +56,8 @@ struct GlobalSearchConfig {
   //    beams on one wall share its map error, a person hides a run of them, a laser
   //    has one bias. A scan is worth a handful of independent residuals (one per wall
   //    it sees), not its beam count; the points that tell two places apart, a wall
-  //    one sees and the other does not, count as at least one (scan_evidence.h).
+  //    one sees and the other does not, count as at least one (scan_evidence.h;
+  //    a scan's points include its beams that returned nothing within range).
   //  - Independent observations (observation_novelty.h): a scan counts as w in
   //    [0, 1], how far its viewpoint is from every recent scan's (odometry frame;
   //    a turn moves it by the scan's median range times the angle) in units of

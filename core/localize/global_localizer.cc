@@ -136,7 +136,18 @@ void GlobalLocalizer::start_tracking(const Pose2& pose) {
 
 HypothesisSet::Residuals GlobalLocalizer::residuals_except(uint64_t track_id) const {
   return [this, track_id](const TrackedHypothesis& h) {
-    return h.id != 0 && h.id == track_id ? std::vector<float>() : every_beam_.residuals(h.pose);
+    if (h.id != 0 && h.id == track_id) return std::vector<float>();
+    std::vector<float> residuals = every_beam_.residuals(h.pose);
+    // A free ray is as far off as the map's wall on it lies short of its end,
+    // truncated as the wall points are.
+    const double truncate_m = every_beam_.config().truncate_m;
+    residuals.reserve(residuals.size() + free_rays_.size());
+    for (const BeamRay& ray : free_rays_) {
+      const double depth = depth_behind_wall(ray, h.pose, *distance_, free_space_);
+      residuals.push_back(
+          static_cast<float>(truncate_m > 0.0 ? std::min(depth, truncate_m) : depth));
+    }
+    return residuals;
   };
 }
 
@@ -173,10 +184,12 @@ LocalizationResult GlobalLocalizer::process(const Scan& scan, const Pose2& odome
   BeamSelection every_beam = config_.beams;
   every_beam.max_beams_per_laser = 0;
   every_beam_.set_points(select_wall_points(scan, every_beam));
+  free_rays_ = select_free_rays(scan, every_beam);
   std::vector<float> point_ranges;
-  point_ranges.reserve(every_beam_.points().size());
+  point_ranges.reserve(every_beam_.points().size() + free_rays_.size());
   for (const Eigen::Vector2f& p : every_beam_.points()) point_ranges.push_back(p.norm());
-  hypotheses_.set_point_ranges(std::move(point_ranges));
+  for (const BeamRay& ray : free_rays_) point_ranges.push_back((ray.end - ray.origin).norm());
+  hypotheses_.set_point_ranges(std::move(point_ranges), every_beam_.points().size());
   const double novelty = novelty_.observe(points, delta);
   LocalizationResult result;
   if (tracking_ && tracker_ == nullptr && pending_start_) {

@@ -303,7 +303,11 @@ class GlobalLocalizer final : public Localizer {
   // (scan_evidence.h): a feature narrower than the subsample's beam step (a
   // chamfer 9 m away: a few of 271 beams, at most one of 60) would be invisible.
   ScanFitness every_beam_;
-  // What every_beam_ gives the set for a hypothesis: its residuals at its pose; none
+  // The same beams' that saw no wall within their usable range (select_free_rays()):
+  // the set compares places on them too, after every_beam_'s points.
+  std::vector<BeamRay> free_rays_;
+  // What every_beam_ and free_rays_ give the set for a hypothesis: their residuals at
+  // its pose (a free ray's: depth_behind_wall()); none
   // for the track (`track_id`: scored by the fit refined in its basin, not at its pose).
   HypothesisSet::Residuals residuals_except(uint64_t track_id) const;
 };

@@ -23,7 +23,7 @@ double HypothesisSet::scan_evidence(double fitness_m, double best_fitness_m) con
 double HypothesisSet::scan_evidence(const TrackedHypothesis& h,
                                     const TrackedHypothesis& reference) const {
   return psoloc::scan_evidence(config_, h.fitness_m, h.residuals, reference.fitness_m,
-                               reference.residuals, point_ranges_);
+                               reference.residuals, point_ranges_, wall_points_);
 }
 
 double HypothesisSet::past_evidence(const std::vector<PastFit>& newest_first) const {

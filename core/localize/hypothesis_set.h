@@ -30,6 +30,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <optional>
 #include <utility>
 #include <vector>
@@ -77,8 +78,13 @@ class HypothesisSet {
   // evidence then also compares places point by point (scan_evidence.h).
   using Residuals = std::function<std::vector<float>(const TrackedHypothesis&)>;
   // Each of those points' distance from the robot on the latest scan (a far
-  // point's residual is noisier: scan_evidence.h); empty: none known.
-  void set_point_ranges(std::vector<float> ranges) { point_ranges_ = std::move(ranges); }
+  // point's residual is noisier: scan_evidence.h); empty: none known. The first
+  // `wall_points` are readings' ends, the rest free rays (scan_evidence.h).
+  void set_point_ranges(std::vector<float> ranges,
+                        size_t wall_points = std::numeric_limits<size_t>::max()) {
+    point_ranges_ = std::move(ranges);
+    wall_points_ = wall_points;
+  }
   void update(const Observer& observe, double novelty = 1.0, const Residuals& residuals = nullptr);
   // Moves every hypothesis by the odometry without a scan to check it against.
   void move(const Pose2& delta);
@@ -137,6 +143,7 @@ class HypothesisSet {
   std::vector<TrackedHypothesis> hypotheses_;
   double novelty_ = 1.0;             // the latest update()'s scan
   std::vector<float> point_ranges_;  // set_point_ranges()
+  size_t wall_points_ = std::numeric_limits<size_t>::max();
   uint64_t next_id_ = 1;
 };
 

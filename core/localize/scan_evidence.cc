@@ -59,7 +59,8 @@ double fit_evidence(const GlobalSearchConfig& config, double fitness_m,
 
 double scan_evidence(const GlobalSearchConfig& config, double fitness_m,
                      std::span<const float> residuals, double reference_fitness_m,
-                     std::span<const float> reference_residuals, std::span<const float> ranges) {
+                     std::span<const float> reference_residuals, std::span<const float> ranges,
+                     size_t wall_points) {
   double evidence = fit_evidence(config, fitness_m, reference_fitness_m);
   const size_t n = residuals.size();
   if (n == 0 || reference_residuals.size() != n) return evidence;
@@ -88,9 +89,10 @@ double scan_evidence(const GlobalSearchConfig& config, double fitness_m,
   const bool scaled = ranges.size() == n;
   ResidualScale scale;
   if (scaled) {
+    const size_t fitted = std::min(wall_points, n);
     const std::span<const float> better =
-        fitness_m < reference_fitness_m ? residuals : reference_residuals;
-    scale = fit_residual_scale(std::vector<double>(ranges.begin(), ranges.end()),
+        (fitness_m < reference_fitness_m ? residuals : reference_residuals).first(fitted);
+    scale = fit_residual_scale(std::vector<double>(ranges.begin(), ranges.begin() + fitted),
                                std::vector<double>(better.begin(), better.end()));
   }
   std::vector<double> log_ratios;

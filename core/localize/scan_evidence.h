@@ -24,8 +24,18 @@
 //    off. When the telling points are the scan's share of one residual or more
 //    (places that differ broadly, as a building's look-alikes do), it is
 //    fit_evidence() exactly.
+//  - The points include the scan's free rays (select_free_rays(),
+//    beam_selection.h: beams that saw no wall within their usable range), each
+//    one's residual how far the place's wall on it lies short of its end
+//    (depth_behind_wall(), free_space_check.h). Judged by its returns alone, a
+//    range-limited scan loses exactly the readings that would speak against a
+//    place with a wall in front of the truth's: in the warehouse above the
+//    truth's far corner was 9.9 m off, its +-5 % readings beyond the laser's 10 m
+//    came back as nothing and the short ones remained, and those the twin's dock
+//    (0.4 m in front of its wall) fitted better: 5.8 nats for the twin.
 // Positive when the place explains the scan better than the reference.
 
+#include <limits>
 #include <span>
 
 #include "core/localize/global_config.h"
@@ -40,11 +50,17 @@ double fit_evidence(const GlobalSearchConfig& config, double fitness_m, double r
 // beam step would be invisible). Without them (lengths differ, empty) it is
 // fit_evidence(). `ranges`: each point's distance from the robot, for its noise
 // scale; without them (lengths differ, empty) every point's floor is
-// evidence_floor_m.
+// evidence_floor_m. The first `wall_points` are readings' ends, whose residuals
+// show the sensor's noise; the rest are free rays (select_free_rays(),
+// beam_selection.h: no wall within the usable range), each residual how far the
+// place's wall on it lies short of its end (depth_behind_wall(),
+// free_space_check.h). They tell places apart as the points do and are weighed at
+// the noise scale of their range, which their residuals (0 wherever the map
+// agrees) would understate.
 double scan_evidence(const GlobalSearchConfig& config, double fitness_m,
                      std::span<const float> residuals, double reference_fitness_m,
-                     std::span<const float> reference_residuals,
-                     std::span<const float> ranges = {});
+                     std::span<const float> reference_residuals, std::span<const float> ranges = {},
+                     size_t wall_points = std::numeric_limits<size_t>::max());
 
 // Whether a scan can tell the two places apart point by point: at least two of
 // its points (one point fits anything) with residuals more than evidence_floor_m

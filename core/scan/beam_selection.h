@@ -31,6 +31,12 @@ struct BeamRay {
   Eigen::Vector2f end;
 };
 std::vector<BeamRay> select_beams(const Scan& scan, const BeamSelection& selection);
+// The selected readings that saw no wall within their usable range (no return, or
+// a return beyond max_usable_range_m), as rays to that range: whatever the map
+// puts on such a ray short of its end, the beam passed. A place whose map does is
+// contradicted by the scan as much as by a reading that ends behind a wall.
+std::vector<BeamRay> select_free_rays(const Scan& scan, const BeamSelection& selection);
+
 // The rays' ends: the wall points the fitness scores.
 std::vector<Eigen::Vector2f> select_wall_points(const Scan& scan, const BeamSelection& selection);
 

@@ -35,6 +35,9 @@ struct WorldRun {
   std::optional<LocalizationResult> first_fix;
   std::optional<Pose2> first_fix_truth;
   std::optional<size_t> first_fix_scan;
+  // The most any other place led the truth's hypothesis by, in nats, over the scans
+  // the truth was among the reported hypotheses.
+  double deepest_truth_deficit_nats = 0.0;
 };
 
 // A look-alike that agrees with the truth within 1 mm on every beam: far below the
@@ -77,6 +80,20 @@ WorldRun run_world(const World& world, const std::string& sensor, double noise_p
         (*localizer)->process(log.scans[i].scan, i == 0 ? Pose2() : deltas[i]);
     const bool after_unique = unique_from.has_value() && i >= *unique_from;
     out.after_unique += after_unique ? 1 : 0;
+    const Pose2& true_pose = *log.scans[i].true_pose;
+    std::optional<double> truth_evidence;
+    std::optional<double> best_other;
+    for (const PoseHypothesis& h : r.hypotheses) {
+      if (within_tolerance(pose_error(h.pose, true_pose), kSimulationTolerance)) {
+        truth_evidence = std::max(truth_evidence.value_or(h.evidence), h.evidence);
+      } else {
+        best_other = std::max(best_other.value_or(h.evidence), h.evidence);
+      }
+    }
+    if (truth_evidence && best_other) {
+      out.deepest_truth_deficit_nats =
+          std::max(out.deepest_truth_deficit_nats, *best_other - *truth_evidence);
+    }
     if (r.status != LocalizationStatus::kLocalized || !r.has_pose) continue;
     ++out.verified;
     out.verified_after_unique += after_unique ? 1 : 0;
@@ -473,6 +490,24 @@ TEST(DefaultInTheWarehouse, FarPointsNearerATwinsWallsByTheNoiseAreNoWallItSees)
   const WorldRun run = run_world(*world, "single270", 5.0, 1000012, /*through_text=*/true);
   EXPECT_EQ(run.wrong, 0) << run.wrong << " wrong of " << run.verified << " verified, first "
                           << run.first_wrong;
+}
+
+// The same run: driving south to the hall's south wall, the laser's beams to the
+// far south-east corner (9.9 m) often return nothing within its 10 m, and those
+// that do, +-5 %, came back short as often as long. Under the half turn that
+// corner is the dock's, whose face stands 0.4 m in front of its wall: the short
+// readings end on it and the long ones are gone, so every reading the wall points
+// held fitted the twin as well or better, and it led the truth by 5.8 nats (6.9
+// fix it). That the beams passed the dock is evidence too (a free ray,
+// beam_selection.h): the twin must never come within half a verdict of the truth.
+TEST(DefaultInTheWarehouse, BeamsThatReturnedNothingPassedTheTwinsDock) {
+  const Result<World> warehouse = world_by_name("shelf_aisles");
+  ASSERT_TRUE(warehouse.ok()) << warehouse.error();
+  const Result<World> world = with_random_path(*warehouse, 1000012);
+  ASSERT_TRUE(world.ok()) << world.error();
+  const WorldRun run = run_world(*world, "single270", 5.0, 1000012, /*through_text=*/true);
+  EXPECT_LT(run.deepest_truth_deficit_nats, 0.5 * default_preset().global.dominance_nats);
+  EXPECT_EQ(run.wrong, 0) << run.first_wrong;
 }
 
 // The door corridor with wheel slip and drift (bench integrity --odom-error, run

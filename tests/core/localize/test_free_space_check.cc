@@ -76,6 +76,25 @@ TEST(FreeSpaceCheck, EachBeamSaysWhetherItCrosses) {
   EXPECT_FALSE(crosses_wall(beam_to(1.0f, 0.0f), pose, *distance, FreeSpaceCheck{}));
 }
 
+TEST(FreeSpaceCheck, ARaysDepthBehindAWallIsHowFarItEndsPastTheWallItCrossed) {
+  const auto distance = split_room();
+  const Pose2 pose(4.0, 1.5, 0.0);
+  // Through the split wall at x = 5 to x = 7: 2 m behind it, however near the end
+  // lies to the room's other walls.
+  EXPECT_NEAR(depth_behind_wall(beam_to(3.0f, 0.0f), pose, *distance, FreeSpaceCheck{}), 2.0, 0.05);
+  // Through it near the room's floor (y = 0.2): the end is 0.2 m from the floor but
+  // 1 m behind the wall the ray crossed.
+  EXPECT_NEAR(depth_behind_wall(beam_to(2.0f, -1.3f), pose, *distance, FreeSpaceCheck{}),
+              std::hypot(2.0, 1.3) * 0.5, 0.05);
+  // Ending on a wall, short of one, or grazing one to its end: no depth.
+  EXPECT_EQ(depth_behind_wall(beam_to(1.0f, 0.0f), pose, *distance, FreeSpaceCheck{}), 0.0);
+  EXPECT_EQ(depth_behind_wall(beam_to(0.5f, 0.0f), pose, *distance, FreeSpaceCheck{}), 0.0);
+  EXPECT_EQ(depth_behind_wall(beam_to(0.0f, -1.5f), pose, *distance, FreeSpaceCheck{}), 0.0);
+  EXPECT_EQ(depth_behind_wall(beam_to(-3.9f, -1.45f), pose, *distance, FreeSpaceCheck{}), 0.0);
+  // Through the door above the split wall (x = 5 at y = 3.5): nothing crossed.
+  EXPECT_EQ(depth_behind_wall(beam_to(1.2f, 2.4f), pose, *distance, FreeSpaceCheck{}), 0.0);
+}
+
 TEST(FreeSpaceCheck, NoBeamsIsNoCrossing) {
   const auto distance = split_room();
   EXPECT_DOUBLE_EQ(through_wall_share({}, Pose2(), *distance, FreeSpaceCheck{}), 0.0);

@@ -111,6 +111,36 @@ TEST(ScanEvidence, AFarPointsResidualsAreComparedAtItsNoiseScale) {
   EXPECT_LT(far, 0.0);
 }
 
+TEST(ScanEvidence, FreeRaysTellPlacesApartButDoNotSetTheNoiseScale) {
+  // Sixty wall points whose residuals grow with range (+-5 %) and twenty free rays
+  // 8 m long (no wall within the usable range) after them. Two of the rays end
+  // 0.4 m behind a wall of the place's map: it is contradicted there.
+  const GlobalSearchConfig c;
+  const size_t walls = 60;
+  std::vector<float> ranges(walls + 20, 8.0f);
+  Pair p{std::vector<float>(ranges.size(), 0.0f), std::vector<float>(ranges.size(), 0.0f)};
+  for (size_t i = 0; i < walls; ++i) {
+    ranges[i] = 1.0f + 7.0f * static_cast<float>(i) / 59.0f;
+    p.place[i] = p.reference[i] = 0.0125f * ranges[i] * static_cast<float>(i % 2);
+  }
+  const double fit_m = mean(std::vector<float>(p.place.begin(), p.place.begin() + walls));
+  auto evidence_of = [&](const Pair& q) {
+    return scan_evidence(c, fit_m, q.place, fit_m, q.reference, ranges, walls);
+  };
+  EXPECT_EQ(evidence_of(p), 0.0);
+  Pair cut_short = p;
+  cut_short.place[walls + 3] = cut_short.place[walls + 4] = 0.4f;
+  const double against = evidence_of(cut_short);
+  EXPECT_LT(against, -0.1);
+  // A ray's residual is 0 wherever the map agrees: were the rays fitted with the
+  // wall points, the 8 m scale would shrink to the floor and the same two rays say
+  // more. Rays the two places agree on do not move it, whatever their residual.
+  Pair agreed = cut_short;
+  for (size_t i = walls + 10; i < ranges.size(); ++i) agreed.place[i] = agreed.reference[i] = 0.3f;
+  EXPECT_EQ(evidence_of(agreed), against);
+  EXPECT_LT(scan_evidence(c, fit_m, cut_short.place, fit_m, cut_short.reference, ranges), against);
+}
+
 TEST(ScanEvidence, DifferencesWithinTheFloorTellNothingMore) {
   const GlobalSearchConfig c;
   Pair p = sixty_points(0);

@@ -31,6 +31,38 @@ TEST(BeamSelection, NoReturnReadingsAreNeverWallPoints) {
   EXPECT_EQ(select_wall_points(scan, {}).size(), 2u);
 }
 
+TEST(BeamSelection, BeamsThatSawNoWallWithinTheUsableRangeAreFreeRaysToIt) {
+  Scan scan;
+  scan.lasers.push_back(fan(7, 2.0));
+  scan.lasers[0].mount = Pose2(0.5, 0.0, 0.0);
+  auto& r = scan.lasers[0].ranges_m;
+  r[0] = std::numeric_limits<float>::quiet_NaN();  // unknown: says nothing
+  r[1] = std::numeric_limits<float>::infinity();   // no return
+  r[2] = 5.0f;                                     // at range_max: no return
+  r[3] = 0.05f;                                    // below range_min: says nothing
+  r[4] = 4.0f;                                     // a return beyond the usable 3.5 m
+  r[5] = -std::numeric_limits<float>::infinity();  // too close to measure: says nothing
+  BeamSelection selection;
+  selection.max_usable_range_m = 3.5;
+  const std::vector<BeamRay> rays = select_free_rays(scan, selection);
+  ASSERT_EQ(rays.size(), 3u);
+  for (const BeamRay& ray : rays) {
+    // From the laser, as far as the beam is known to have gone: the usable range.
+    EXPECT_FLOAT_EQ(ray.origin.x(), 0.5f);
+    EXPECT_NEAR((ray.end - ray.origin).norm(), 3.5, 1e-5);
+  }
+  // Its direction is the beam's.
+  const double a = scan.lasers[0].beam_angle(4);
+  EXPECT_NEAR(rays[2].end.x(), 0.5 + 3.5 * std::cos(a), 1e-5);
+  EXPECT_NEAR(rays[2].end.y(), 3.5 * std::sin(a), 1e-5);
+  // Without a usable limit, a no return went as far as the laser reaches.
+  const std::vector<BeamRay> unlimited = select_free_rays(scan, {});
+  ASSERT_EQ(unlimited.size(), 2u);
+  EXPECT_NEAR((unlimited[0].end - unlimited[0].origin).norm(), 5.0, 1e-5);
+  // The wall points and the free rays never share a reading.
+  EXPECT_EQ(select_wall_points(scan, selection).size() + rays.size(), 4u);
+}
+
 TEST(BeamSelection, CentralBeamsKeepsThePaperFov) {
   Scan scan;
   scan.lasers.push_back(fan(15, 2.0));
