@@ -477,12 +477,20 @@ TEST(DefaultOnTheDoorCorridor, AChamferNarrowerThanTheSearchsBeamStepCountsOnEve
 }
 
 // A random path through the warehouse (bench integrity --random-paths, run seed
-// 1000012), the 270 deg laser at +-5 %: turning on the spot at (4.2, 2.1), a few far
-// points lay 2 cm from the half-turn twin's walls and 15 cm from the truth's. With
-// every point's residuals floored at 3 cm they were a wall the twin sees, 1.3 nats
-// a scan, and the twin was fixed 9.2 m off (159 wrong verified, this test without
-// the points' ranges); at the noise scale their ranges show, much less.
-TEST(DefaultInTheWarehouse, FarPointsNearerATwinsWallsByTheNoiseAreNoWallItSees) {
+// 1000012), the 270 deg laser at +-5 %.
+//  - Turning on the spot at (4.2, 2.1), a few far points lay 2 cm from the
+//    half-turn twin's walls and 15 cm from the truth's. With every point's
+//    residuals floored at 3 cm they were a wall the twin sees, 1.3 nats a scan, and
+//    the twin was fixed 9.2 m off (159 wrong verified, this test without the
+//    points' ranges); at the noise scale their ranges show, much less.
+//  - Driving south from there, the laser's beams to the hall's far south-east
+//    corner (9.9 m) came back only when short: the long ones were past its 10 m.
+//    Under the half turn that corner is the dock's, whose face stands 0.4 m in front
+//    of its wall, and the short readings end on it: every reading that came back
+//    fitted the twin as well or better, and it led the truth by 5.8 nats (6.9 fix
+//    it). That the other beams passed the dock is evidence too (free rays,
+//    beam_selection.h): the twin must never come within half a verdict of the truth.
+TEST(DefaultInTheWarehouse, NeitherFarPointsInTheNoiseNorLostLongReadingsFavourTheTwin) {
   const Result<World> warehouse = world_by_name("shelf_aisles");
   ASSERT_TRUE(warehouse.ok()) << warehouse.error();
   const Result<World> world = with_random_path(*warehouse, 1000012);
@@ -490,24 +498,7 @@ TEST(DefaultInTheWarehouse, FarPointsNearerATwinsWallsByTheNoiseAreNoWallItSees)
   const WorldRun run = run_world(*world, "single270", 5.0, 1000012, /*through_text=*/true);
   EXPECT_EQ(run.wrong, 0) << run.wrong << " wrong of " << run.verified << " verified, first "
                           << run.first_wrong;
-}
-
-// The same run: driving south to the hall's south wall, the laser's beams to the
-// far south-east corner (9.9 m) often return nothing within its 10 m, and those
-// that do, +-5 %, came back short as often as long. Under the half turn that
-// corner is the dock's, whose face stands 0.4 m in front of its wall: the short
-// readings end on it and the long ones are gone, so every reading the wall points
-// held fitted the twin as well or better, and it led the truth by 5.8 nats (6.9
-// fix it). That the beams passed the dock is evidence too (a free ray,
-// beam_selection.h): the twin must never come within half a verdict of the truth.
-TEST(DefaultInTheWarehouse, BeamsThatReturnedNothingPassedTheTwinsDock) {
-  const Result<World> warehouse = world_by_name("shelf_aisles");
-  ASSERT_TRUE(warehouse.ok()) << warehouse.error();
-  const Result<World> world = with_random_path(*warehouse, 1000012);
-  ASSERT_TRUE(world.ok()) << world.error();
-  const WorldRun run = run_world(*world, "single270", 5.0, 1000012, /*through_text=*/true);
   EXPECT_LT(run.deepest_truth_deficit_nats, 0.5 * default_preset().global.dominance_nats);
-  EXPECT_EQ(run.wrong, 0) << run.first_wrong;
 }
 
 // The door corridor with wheel slip and drift (bench integrity --odom-error, run
