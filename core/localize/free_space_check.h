@@ -51,10 +51,11 @@ double through_wall_share(const std::vector<BeamRay>& beams, const Pose2& pose,
                           const NearestWallDistance& distance, const FreeSpaceCheck& check);
 
 // How far `beam`'s end (robot frame) lies beyond the first wall its ray crosses
-// under `pose` (m), 0 when it crosses none. The likelihood field measures an end
-// to its nearest wall whichever side it is on, so an end just inside an obstacle
-// the ray passed through (a dock the other place has in front of its wall) looks
-// as good as one on a wall; along the ray it is as far off as it is deep.
+// under `pose` (m), measured along the ray; 0 when it crosses none, or when it
+// ends still nearing the wall it touches (a grazing beam ending on its wall). For
+// a beam known to have gone at least that far (a free ray, beam_selection.h) this
+// is how far the map at `pose` contradicts it. Walks the distance structure in
+// steps of touch_m past the first touch, O(depth / touch_m) lookups.
 double depth_behind_wall(const BeamRay& beam, const Pose2& pose,
                          const NearestWallDistance& distance, const FreeSpaceCheck& check);
 
