@@ -23,6 +23,7 @@ set(PSOLOC_SANITIZE "" CACHE STRING "Sanitizers to build with: '', 'address,unde
 include(cmake/Warnings.cmake)
 include(cmake/BuildInfo.cmake)
 include(cmake/Sanitizers.cmake)
+include(cmake/Linker.cmake)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(spdlog REQUIRED)

@@ -69,16 +69,24 @@ run_tsan() {
   if [[ -f "$root/tests/tsan.supp" ]]; then suppressions=":suppressions=$root/tests/tsan.supp"; fi
   # The binaries run directly (one process per executable, the environment ctest
   # would give them): ctest would also list the unbuilt executables of this tree.
+  # Each binary runs in seconds; the limit turns a hang into a failure that names it
+  # instead of a CI run that times out with no verdict.
+  local limit_s=300
   local failed=0
   for exe in "${tsan_tests[@]}"; do
     local bin
     bin=$(find "$build/tests" -type f -name "$exe" -perm -u+x | head -1)
     if [[ -z "$bin" ]]; then echo "tsan: no test binary $exe" >&2; exit 1; fi
     echo "--- tsan: $exe"
-    if ! PSOLOC_SHARED_DIR="${PSOLOC_SHARED_DIR:-$root/../shared}" PSOLOC_BINARY_DIR="$build" \
+    local rc=0
+    PSOLOC_SHARED_DIR="${PSOLOC_SHARED_DIR:-$root/../shared}" PSOLOC_BINARY_DIR="$build" \
       TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1${suppressions}" \
-      "$bin" --gtest_brief=1; then
-      echo "tsan: $exe FAILED" >&2
+      timeout --kill-after=10 "$limit_s" "$bin" --gtest_brief=1 || rc=$?
+    if ((rc == 124 || rc == 137)); then
+      echo "tsan: $exe FAILED: still running after ${limit_s} s (a hang)" >&2
+      failed=1
+    elif ((rc != 0)); then
+      echo "tsan: $exe FAILED (exit $rc)" >&2
       failed=1
     fi
   done

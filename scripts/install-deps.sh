@@ -39,8 +39,9 @@ dev_packages=(
   libdiagnostic-msgs-dev python3-rosbag python3-rospy python3-sensor-msgs
   python3-nav-msgs python3-geometry-msgs python3-tf2-msgs python3-diagnostic-msgs
   python3-std-srvs
-  # sanitizers, fuzzing and static checks
-  clang libclang-rt-14-dev clang-format clang-tidy
+  # sanitizers, fuzzing and static checks; lld links the test executables about 4x
+  # faster than GNU ld (cmake/Linker.cmake)
+  clang libclang-rt-14-dev clang-format clang-tidy lld
 )
 
 print=0

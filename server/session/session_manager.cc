@@ -10,10 +10,14 @@
 namespace psoloc {
 
 SessionManager::SessionManager(boost::asio::any_io_executor pool, SessionManagerOptions options)
-    : pool_(std::move(pool)), options_(options), timer_(pool_) {}
+    : pool_(std::move(pool)), options_(std::move(options)), timer_(pool_) {}
 
 SessionManager::~SessionManager() {
-  stop(grpc::Status(grpc::StatusCode::CANCELLED, "server stopped"));
+  try {
+    stop(grpc::Status(grpc::StatusCode::CANCELLED, "server stopped"));
+  } catch (const std::exception& error) {  // a destructor must not throw
+    spdlog::error("session manager: stopping failed: {}", error.what());
+  }
 }
 
 grpc::Status SessionManager::reserve(const std::string& map_name) {
@@ -107,10 +111,20 @@ void SessionManager::schedule_sweep() {
   if (stopped_) return;
   timer_.expires_after(std::chrono::duration_cast<std::chrono::steady_clock::duration>(
       std::chrono::duration<double>(period_s)));
-  timer_.async_wait([this](const boost::system::error_code& ec) {
+  timer_.async_wait([this, state = sweep_state_](const boost::system::error_code& ec) {
     if (ec) return;  // cancelled by stop()
+    {
+      std::lock_guard<std::mutex> state_lock(state->mutex);
+      if (state->stopped) return;  // fired before stop(): the manager may be gone
+      state->running = true;
+    }
     expire_idle();
     schedule_sweep();
+    {
+      std::lock_guard<std::mutex> state_lock(state->mutex);
+      state->running = false;
+    }
+    state->finished.notify_all();
   });
 }
 
@@ -142,6 +156,11 @@ void SessionManager::stop(const grpc::Status& reason) {
     timer_.cancel();
     sessions.swap(sessions_);
     map_users_.clear();
+  }
+  {
+    std::unique_lock<std::mutex> state_lock(sweep_state_->mutex);
+    sweep_state_->stopped = true;
+    sweep_state_->finished.wait(state_lock, [this] { return !sweep_state_->running; });
   }
   for (auto& [id, session] : sessions) session->close(reason);
 }

@@ -8,6 +8,7 @@
 
 #include <boost/asio/any_io_executor.hpp>
 #include <boost/asio/steady_timer.hpp>
+#include <condition_variable>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -57,6 +58,16 @@ class SessionManager {
   void stop(const grpc::Status& reason);
 
  private:
+  // The sweep's handler runs on a pool thread, possibly while stop() or the
+  // destructor runs, and a timer that fired just before cancel() still calls it:
+  // it reaches the manager only after checking this state, which it co-owns, and
+  // stop() waits until no sweep is running.
+  struct SweepState {
+    std::mutex mutex;
+    std::condition_variable finished;
+    bool stopped = false;
+    bool running = false;
+  };
   void schedule_sweep();
 
   boost::asio::any_io_executor pool_;
@@ -67,6 +78,7 @@ class SessionManager {
   size_t reserved_ = 0;
   bool stopped_ = false;
   boost::asio::steady_timer timer_;
+  std::shared_ptr<SweepState> sweep_state_ = std::make_shared<SweepState>();
 };
 
 }  // namespace psoloc

@@ -2,6 +2,14 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <string_view>
+#include <thread>
+
+#include <spdlog/sinks/sink.h>
+#include <spdlog/spdlog.h>
 #include <boost/asio/thread_pool.hpp>
 
 #include "server/session/session_id.h"
@@ -79,6 +87,74 @@ TEST_F(SessionManagerTest, AttachedSessionsDoNotExpire) {
   ASSERT_TRUE(sink->finished().has_value());
   EXPECT_EQ(sink->finished()->error_code(), grpc::StatusCode::CANCELLED);
   EXPECT_EQ(manager.reserve("room").error_code(), grpc::StatusCode::UNAVAILABLE);
+}
+
+// Holds a sweep inside expire_idle(): the log line it writes for an expired session
+// waits here until released, so the test can act while the sweep runs. Other lines
+// pass (and are dropped) at once: no lock is shared with them.
+class ExpiryLogGate : public spdlog::sinks::sink {
+ public:
+  bool wait_until_entered() {
+    std::unique_lock<std::mutex> lock(gate_mutex_);
+    return changed_.wait_for(lock, std::chrono::seconds(20), [&] { return entered_; });
+  }
+  void release() {
+    std::lock_guard<std::mutex> lock(gate_mutex_);
+    released_ = true;
+    changed_.notify_all();
+  }
+  void log(const spdlog::details::log_msg& message) override {
+    const std::string_view text(message.payload.data(), message.payload.size());
+    if (text.find("event=expire") == std::string_view::npos) return;
+    std::unique_lock<std::mutex> lock(gate_mutex_);
+    entered_ = true;
+    changed_.notify_all();
+    changed_.wait(lock, [&] { return released_; });
+  }
+  void flush() override {}
+  void set_pattern(const std::string& /*pattern*/) override {}
+  void set_formatter(std::unique_ptr<spdlog::formatter> /*formatter*/) override {}
+
+ private:
+  std::mutex gate_mutex_;
+  std::condition_variable changed_;
+  bool entered_ = false;
+  bool released_ = false;
+};
+
+// The sweep runs on a pool thread: a manager destroyed while one runs must wait for
+// it (before the fix it returned at once, and the sweep went on in freed memory: a
+// hang of the whole TSan stage in CI).
+TEST_F(SessionManagerTest, DestroyingTheManagerWaitsForTheSweepInProgress) {
+  auto gate = std::make_shared<ExpiryLogGate>();
+  const auto previous_logger = spdlog::default_logger();
+  spdlog::set_default_logger(std::make_shared<spdlog::logger>("expiry-gate", gate));
+  struct Restore {
+    std::shared_ptr<ExpiryLogGate> gate;
+    std::shared_ptr<spdlog::logger> logger;
+    ~Restore() {
+      gate->release();
+      spdlog::set_default_logger(logger);
+    }
+  } restore{gate, previous_logger};
+
+  auto manager = std::make_unique<SessionManager>(pool_.get_executor(),
+                                                  SessionManagerOptions{8, 0.01, nullptr});
+  ASSERT_NE(create(*manager, "room"), nullptr);  // idle from the start
+  manager->start_expiry();
+  ASSERT_TRUE(gate->wait_until_entered());
+  std::atomic<bool> destroyed{false};
+  std::thread destroyer([&] {
+    manager.reset();
+    destroyed = true;
+  });
+  // Ample time for a destructor that does not wait to return (not a timing check:
+  // one that waits cannot return before the release below, however long this is).
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  EXPECT_FALSE(destroyed.load());
+  gate->release();
+  destroyer.join();
+  EXPECT_TRUE(destroyed.load());
 }
 
 TEST(SessionId, RandomAndValidated) {
