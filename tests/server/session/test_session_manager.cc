@@ -123,8 +123,9 @@ class ExpiryLogGate : public spdlog::sinks::sink {
 };
 
 // The sweep runs on a pool thread: a manager destroyed while one runs must wait for
-// it (before the fix it returned at once, and the sweep went on in freed memory: a
-// hang of the whole TSan stage in CI).
+// it. Before, it returned at once and the sweep went on in freed memory (a test's
+// manager on the stack): the likeliest cause of the TSan stage's hang in this binary
+// in CI (stop 26), right after IdleSessionsExpireAndReleaseEverything.
 TEST_F(SessionManagerTest, DestroyingTheManagerWaitsForTheSweepInProgress) {
   auto gate = std::make_shared<ExpiryLogGate>();
   const auto previous_logger = spdlog::default_logger();
